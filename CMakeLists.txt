@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(navbake VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Offline navmesh baker and compact runtime")
+
+# Options only when navbake is the top-level project (STYLE.md rule 11).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(NAV_TOP_LEVEL ON)
+else()
+  set(NAV_TOP_LEVEL OFF)
+endif()
+
+option(NAV_BUILD_BAKE "Build the baker (needs assimp, Embree, Eigen)" ON)
+option(NAV_BUILD_TOOLS "Build navbake, navinspect, navbench (needs CLI11)" ${NAV_TOP_LEVEL})
+option(NAV_BUILD_TESTS "Build the Catch2 test suite" ${NAV_TOP_LEVEL})
+option(NAV_BUILD_SAMPLES "Build the sample programs" ${NAV_TOP_LEVEL})
+option(NAV_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+set(NAV_SANITIZE "" CACHE STRING "Sanitizers for every target: '', 'address,undefined' or 'thread'")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(NavWarnings)
+include(NavDependencies)
+
+if(NAV_SANITIZE)
+  add_compile_options(-fsanitize=${NAV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${NAV_SANITIZE})
+endif()
+
+add_subdirectory(format)
+add_subdirectory(runtime)
+if(NAV_BUILD_BAKE)
+  add_subdirectory(bake)
+endif()
+if(NAV_BUILD_TOOLS AND NAV_BUILD_BAKE)
+  add_subdirectory(cli)
+endif()
+if(NAV_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(NAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(NavInstall)

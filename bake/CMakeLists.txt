@@ -1,0 +1,24 @@
+# nav::bake: import (assimp), Embree voxelization, the Recast-class pipeline, tile assembly.
+# assimp and Embree are PRIVATE: nothing above bake sees them.
+
+# Raster half: import .. watershed regions.
+set(NAV_BAKE_RASTER_SOURCES
+)
+# Mesh half: contours .. tile blobs, the tile pipeline and the tiled parallel bake.
+set(NAV_BAKE_MESH_SOURCES
+)
+
+add_library(nav_bake STATIC
+  src/version.cpp
+  ${NAV_BAKE_RASTER_SOURCES}
+  ${NAV_BAKE_MESH_SOURCES}
+)
+add_library(nav::bake ALIAS nav_bake)
+target_include_directories(nav_bake
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nav_bake
+  PUBLIC nav::format
+  PRIVATE assimp::assimp embree Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(nav_bake PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")
+nav_target_warnings(nav_bake)

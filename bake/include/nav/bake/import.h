@@ -1,0 +1,34 @@
+#pragma once
+/// @file import.h
+/// Level import through assimp: glTF/GLB, OBJ, FBX and every other format assimp reads.
+/// Node transforms applied, faces triangulated; area tags from node/material names or glTF
+/// extras ("nav_exclude" removes geometry, other tags become named area ids).
+///
+/// Threading: importLevel() is safe to call from any thread (each call has its own importer).
+
+#include <cstdint>
+#include <filesystem>
+
+#include "nav/bake/input_mesh.h"
+#include "nav/format/result.h"
+
+namespace nav::bake {
+
+/// What the importer dropped or changed.
+struct ImportStats {
+  int64_t trianglesRead = 0;      ///< triangles assimp produced
+  int64_t droppedNonFinite = 0;   ///< dropped: a NaN or Inf coordinate
+  int64_t droppedDegenerate = 0;  ///< dropped: zero area
+  int64_t excluded = 0;           ///< removed by nav_exclude tags
+};
+
+/// An imported level.
+struct ImportedLevel {
+  InputMesh mesh;     ///< the usable triangles
+  ImportStats stats;  ///< what was dropped
+};
+
+/// Reads `path`. Errors (unreadable, unsupported, no usable triangle) name the file.
+Result<ImportedLevel> importLevel(const std::filesystem::path& path);
+
+}  // namespace nav::bake

@@ -1,0 +1,74 @@
+#pragma once
+/// @file compact_heightfield.h
+/// Internal to nav::bake. The compact heightfield: for each cell of a tile (plus border), the
+/// walkable floor spans with their clearance, neighbour links, area ids, distance field and
+/// region ids. The raster stages (voxelize .. watershed) fill it; the mesh stages (contours ..
+/// detail mesh) read it. Layout follows Recast's rcCompactHeightfield, with spelled-out names.
+///
+/// Threading: plain data, one per tile in flight; never shared between threads while written.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "nav/format/geometry.h"
+
+namespace nav::bake {
+
+/// Direction index 0..3: -x, +z, +x, -z (Recast's order).
+inline constexpr std::array<int, 4> kDirOffsetX = {-1, 0, 1, 0};
+/// Direction index 0..3: -x, +z, +x, -z (Recast's order).
+inline constexpr std::array<int, 4> kDirOffsetZ = {0, 1, 0, -1};
+/// Value of CompactSpan::neighbourLayer for "no walkable neighbour in that direction".
+inline constexpr uint8_t kNoNeighbour = 0xff;
+/// Region id 0: the span belongs to no region.
+inline constexpr uint16_t kNoRegion = 0;
+/// Bit set in a region id for regions in the tile border (dropped when building contours).
+inline constexpr uint16_t kBorderRegionBit = 0x8000;
+
+/// The spans of one cell: spans[firstSpan .. firstSpan + spanCount).
+struct CompactCell {
+  uint32_t firstSpan = 0;  ///< index of the cell's lowest span
+  uint32_t spanCount = 0;  ///< number of spans in the column
+};
+
+/// One walkable floor surface in a column.
+struct CompactSpan {
+  int32_t floorY = 0;      ///< floor height, in cell heights above CompactHeightfield::origin.y
+  int32_t clearance = 0;   ///< free space above the floor, in cell heights (capped at 0xffff)
+  std::array<uint8_t, 4> neighbourLayer = {kNoNeighbour, kNoNeighbour, kNoNeighbour, kNoNeighbour};
+  ///< per direction: index within the neighbour cell's spans, or kNoNeighbour
+};
+
+/// A tile's compact heightfield. Cell (cx, cz) covers world x in
+/// [origin.x + cx*cellSizeM, origin.x + (cx+1)*cellSizeM), likewise z.
+struct CompactHeightfield {
+  int32_t width = 0;        ///< cells along x, border included
+  int32_t depth = 0;        ///< cells along z, border included
+  int32_t borderCells = 0;  ///< border width on each side, cells
+  float cellSizeM = 0;      ///< XZ cell size, metres
+  float cellHeightM = 0;    ///< vertical cell size, metres
+  Vec3 origin;              ///< world position of cell (0, 0)'s min corner; y is the base height
+  int32_t walkableHeightCells = 0;  ///< agent height, cell heights (rounded up)
+  int32_t walkableClimbCells = 0;   ///< agent climb, cell heights (rounded down)
+  int32_t walkableRadiusCells = 0;  ///< agent radius, cells (rounded up)
+  std::vector<CompactCell> cells;   ///< width * depth, index cx + cz * width
+  std::vector<CompactSpan> spans;   ///< all spans
+  std::vector<uint8_t> areas;       ///< per span: area id (kAreaNull = not walkable)
+  std::vector<uint16_t> distances;  ///< per span: distance to the nearest boundary (filled by the distance stage)
+  std::vector<uint16_t> regions;    ///< per span: region id (filled by the watershed stage)
+  uint16_t maxDistance = 0;         ///< largest value in distances
+  uint16_t regionCount = 0;         ///< region ids used are 1 .. regionCount (plus border bit)
+
+  /// Index of cell (cx, cz).
+  int32_t cellIndex(int32_t cx, int32_t cz) const { return cx + cz * width; }
+  /// Index of the neighbour of span `spanIndex` (in cell cx, cz) in direction `dir`, or -1.
+  int64_t neighbourSpan(int32_t cx, int32_t cz, uint32_t spanIndex, int dir) const {
+    const uint8_t layer = spans[spanIndex].neighbourLayer[dir];
+    if (layer == kNoNeighbour) return -1;
+    const CompactCell& cell = cells[cellIndex(cx + kDirOffsetX[dir], cz + kDirOffsetZ[dir])];
+    return static_cast<int64_t>(cell.firstSpan) + layer;
+  }
+};
+
+}  // namespace nav::bake

@@ -1,0 +1,59 @@
+#pragma once
+/// @file raster_pipeline.h
+/// Internal to nav::bake: the raster half of the per-tile pipeline (voxelize with Embree rays,
+/// filter, compact, erode, mark areas, distance field, watershed regions). The mesh half
+/// (contours .. tile blob) consumes the CompactHeightfield it returns.
+///
+/// Threading: a RasterLevel is built once per bake and is then read-only; any number of threads
+/// may call rasterizeTile() on the same RasterLevel concurrently, each with its own output.
+
+#include <cstdint>
+#include <memory>
+
+#include "compact_heightfield.h"
+#include "nav/bake/input_mesh.h"
+#include "nav/format/bake_config.h"
+#include "nav/format/result.h"
+
+namespace nav::bake {
+
+/// The cells a tile covers on the level's global cell grid (border excluded).
+struct TileCellRect {
+  int32_t tileX = 0;       ///< tile grid column
+  int32_t tileZ = 0;       ///< tile grid row
+  int32_t minCellX = 0;    ///< first cell column of the tile (global grid)
+  int32_t minCellZ = 0;    ///< first cell row of the tile (global grid)
+  int32_t widthCells = 0;  ///< tile width, cells (== config.tileSizeCells)
+  int32_t depthCells = 0;  ///< tile depth, cells (== config.tileSizeCells)
+  int32_t borderCells = 0; ///< extra cells baked on each side so tiles join seamlessly
+};
+
+/// Wall-clock time of each raster stage, summed over tiles by the caller, milliseconds.
+struct RasterTimings {
+  double voxelizeMs = 0;  ///< Embree rays + conservative solid capture
+  double filterMs = 0;    ///< low-hanging, ledge and low-height filters
+  double compactMs = 0;   ///< compact heightfield and neighbour links
+  double erodeMs = 0;     ///< erosion by agent radius and area marking
+  double distanceMs = 0;  ///< distance field
+  double regionsMs = 0;   ///< watershed, small-region removal and merging
+};
+
+/// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
+/// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of
+/// triangles. Created once per bake.
+class RasterLevel {
+ public:
+  /// Builds the Embree scene and triangle index for `mesh` (which must outlive the RasterLevel).
+  static Result<std::unique_ptr<RasterLevel>> create(const InputMesh& mesh, const BakeConfig& config);
+  virtual ~RasterLevel() = default;
+  /// The cell rect of tile (tileX, tileZ), border from the config (agent radius + 3 cells).
+  virtual TileCellRect tileRect(int32_t tileX, int32_t tileZ) const = 0;
+  /// Indices of the triangles that overlap the tile including its border, ascending
+  /// (the input hash of an incremental bake is computed over these).
+  virtual std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const = 0;
+  /// Runs voxelize .. watershed for one tile. Deterministic: the result depends only on the mesh,
+  /// the config and the rect.
+  virtual Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const = 0;
+};
+
+}  // namespace nav::bake

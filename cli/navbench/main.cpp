@@ -1,0 +1,11 @@
+/// @file main.cpp
+/// navbench: benchmarks of the bake and the runtime, with --json output.
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"navbench: navbake's benchmarks"};
+  app.require_subcommand(1);
+  std::vector<nav::cli::Subcommand> subcommands;
+  return nav::cli::runTool("navbench", app, argc, argv, subcommands);
+}

@@ -1,0 +1,11 @@
+# nav::format: the .nav container and tile blob codec. Depends on zstd only.
+add_library(nav_format STATIC
+  src/bake_config.cpp
+  src/hash.cpp
+)
+add_library(nav::format ALIAS nav_format)
+target_include_directories(nav_format PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(nav_format PRIVATE ${NAV_ZSTD_TARGET})
+target_compile_features(nav_format PUBLIC cxx_std_20)
+nav_target_warnings(nav_format)

@@ -1,0 +1,29 @@
+# Catch2 2.13 tests, one executable per module area, every TEST_CASE registered with ctest.
+include(Catch)
+
+# Where tests find data: this repository's samples, and ../shared beside the clone (optional:
+# tests that need it skip with a message when it is absent).
+set(NAV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared levels and Recast reference")
+
+add_library(nav_test_main STATIC catch_main.cpp test_paths.cpp)
+target_include_directories(nav_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nav_test_main PUBLIC Catch2::Catch2 nav::format)
+target_compile_definitions(nav_test_main PRIVATE
+  NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NAV_SHARED_DIR="${NAV_SHARED_DIR}"
+  NAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# nav_add_test(name SOURCES... [LIBS ...]): a Catch2 executable whose test cases ctest lists.
+function(nav_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE nav_test_main ${ARG_LIBS})
+  nav_target_warnings(${name})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(format)
+add_subdirectory(bake)
+add_subdirectory(runtime)
+add_subdirectory(cli)

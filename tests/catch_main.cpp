@@ -1,0 +1,4 @@
+/// @file catch_main.cpp
+/// The Catch2 main shared by every test executable.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
