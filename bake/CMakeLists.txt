@@ -8,10 +8,16 @@ set(NAV_BAKE_RASTER_SOURCES
 set(NAV_BAKE_MESH_SOURCES
 )
 
+# BakeConfig <-> JSON (--config files, stats), shared by navbake and navbench.
+set(NAV_BAKE_CONFIG_SOURCES
+  src/config_json.cpp
+)
+
 add_library(nav_bake STATIC
   src/version.cpp
   ${NAV_BAKE_RASTER_SOURCES}
   ${NAV_BAKE_MESH_SOURCES}
+  ${NAV_BAKE_CONFIG_SOURCES}
 )
 add_library(nav::bake ALIAS nav_bake)
 target_include_directories(nav_bake
