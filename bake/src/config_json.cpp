@@ -20,36 +20,36 @@ namespace {
 using nlohmann::json;
 
 const std::array<ConfigField, 17> kConfigFields = {{
-    {"cell_size_m", "--cell-size", "XZ size of a voxel column, metres (0.01 .. 10)", &BakeConfig::cellSizeM},
-    {"cell_height_m", "--cell-height", "vertical voxel size, metres (0.01 .. 10)", &BakeConfig::cellHeightM},
-    {"agent_height_m", "--agent-height", "clearance an agent needs above the floor, metres (0.01 .. 100)",
+    {"cellSizeM", "cell_size_m", "--cell-size", "XZ size of a voxel column, metres (0.01 .. 10)", &BakeConfig::cellSizeM},
+    {"cellHeightM", "cell_height_m", "--cell-height", "vertical voxel size, metres (0.01 .. 10)", &BakeConfig::cellHeightM},
+    {"agentHeightM", "agent_height_m", "--agent-height", "clearance an agent needs above the floor, metres (0.01 .. 100)",
      &BakeConfig::agentHeightM},
-    {"agent_radius_m", "--agent-radius", "agent radius; walls are kept this far away, metres (0 .. 100)",
+    {"agentRadiusM", "agent_radius_m", "--agent-radius", "agent radius; walls are kept this far away, metres (0 .. 100)",
      &BakeConfig::agentRadiusM},
-    {"agent_climb_m", "--agent-climb", "highest step an agent climbs, metres (0 .. 100)", &BakeConfig::agentClimbM},
-    {"max_slope_deg", "--max-slope", "steepest walkable floor, degrees (0 .. 89.9)", &BakeConfig::maxSlopeDeg},
-    {"max_edge_length_m", "--max-edge-length", "longest contour edge before it is split, metres (0 = no limit .. 10000)",
+    {"agentClimbM", "agent_climb_m", "--agent-climb", "highest step an agent climbs, metres (0 .. 100)", &BakeConfig::agentClimbM},
+    {"maxSlopeDeg", "max_slope_deg", "--max-slope", "steepest walkable floor, degrees (0 .. 89.9)", &BakeConfig::maxSlopeDeg},
+    {"maxEdgeLengthM", "max_edge_length_m", "--max-edge-length", "longest contour edge before it is split, metres (0 = no limit .. 10000)",
      &BakeConfig::maxEdgeLengthM},
-    {"max_edge_error_cells", "--max-edge-error", "contour simplification tolerance, cells (0.1 .. 20)",
+    {"maxEdgeErrorCells", "max_edge_error_cells", "--max-edge-error", "contour simplification tolerance, cells (0.1 .. 20)",
      &BakeConfig::maxEdgeErrorCells},
-    {"region_min_size_cells", "--region-min-size",
+    {"regionMinSizeCells", "region_min_size_cells", "--region-min-size",
      "regions with fewer than this squared cells are removed, cells (0 .. 10000)", &BakeConfig::regionMinSizeCells},
-    {"region_merge_size_cells", "--region-merge-size",
+    {"regionMergeSizeCells", "region_merge_size_cells", "--region-merge-size",
      "regions with fewer than this squared cells are merged into a neighbour, cells (0 .. 10000)",
      &BakeConfig::regionMergeSizeCells},
-    {"max_verts_per_poly", "--verts-per-poly", "most vertices in one polygon (3 .. 8)", &BakeConfig::maxVertsPerPoly},
-    {"detail_sample_dist_cells", "--detail-sample-dist",
+    {"maxVertsPerPoly", "max_verts_per_poly", "--verts-per-poly", "most vertices in one polygon (3 .. 8)", &BakeConfig::maxVertsPerPoly},
+    {"detailSampleDistCells", "detail_sample_dist_cells", "--detail-sample-dist",
      "detail mesh sample spacing, cells (0 = no samples, else 0.9 .. 1000)", &BakeConfig::detailSampleDistCells},
-    {"detail_max_error_cell_heights", "--detail-max-error", "detail mesh height tolerance, cell heights (0 .. 1000)",
+    {"detailMaxErrorCellHeights", "detail_max_error_cell_heights", "--detail-max-error", "detail mesh height tolerance, cell heights (0 .. 1000)",
      &BakeConfig::detailMaxErrorCellHeights},
-    {"tile_size_cells", "--tile-size", "tile width and depth without border, cells (16 .. 4096)",
+    {"tileSizeCells", "tile_size_cells", "--tile-size", "tile width and depth without border, cells (16 .. 4096)",
      &BakeConfig::tileSizeCells},
-    {"filter_low_hanging_obstacles", "--no-filter-low-hanging",
+    {"filterLowHangingObstacles", "filter_low_hanging_obstacles", "--no-filter-low-hanging",
      "turn off: a non-walkable span within climb above a walkable one becomes walkable",
      &BakeConfig::filterLowHangingObstacles},
-    {"filter_ledge_spans", "--no-filter-ledge-spans",
+    {"filterLedgeSpans", "filter_ledge_spans", "--no-filter-ledge-spans",
      "turn off: spans next to a drop deeper than the agent climb are not walkable", &BakeConfig::filterLedgeSpans},
-    {"filter_low_height_spans", "--no-filter-low-height",
+    {"filterLowHeightSpans", "filter_low_height_spans", "--no-filter-low-height",
      "turn off: spans with less clearance than the agent height are not walkable",
      &BakeConfig::filterLowHeightSpans},
 }};
@@ -152,6 +152,18 @@ Status applyConfigFile(const std::filesystem::path& path, BakeConfig& config) {
   json parsed = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (parsed.is_discarded()) return makeError(ErrorKind::InvalidInput, name + ": not valid JSON");
   return applyConfigJson(parsed, config, name);
+}
+
+Status validateConfig(const BakeConfig& config) {
+  Status status = validate(config);
+  if (status.ok()) return status;
+  const std::string& message = status.error().message;
+  for (const ConfigField& field : kConfigFields) {
+    if (message.find(std::string(field.fieldName) + " ") != std::string::npos)
+      return makeError(status.error().kind,
+                       message + " (key " + field.jsonKey + ", flag " + field.flag + ")");
+  }
+  return status;
 }
 
 Result<BakeConfig> presetByName(const std::string& name) {

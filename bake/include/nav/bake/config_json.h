@@ -22,6 +22,7 @@ namespace nav::bake {
 
 /// One numeric or boolean BakeConfig field: its JSON key, its command-line flag and its help.
 struct ConfigField {
+  const char* fieldName;  ///< the C++ member name validate() reports, e.g. "cellSizeM"
   const char* jsonKey;  ///< snake_case key with unit, e.g. "cell_size_m"
   const char* flag;     ///< long flag, e.g. "--cell-size"; a bool field's flag turns it off
   const char* help;     ///< one line: what it does, unit and limits
@@ -43,6 +44,10 @@ Status applyConfigJson(const nlohmann::json& json, BakeConfig& config, const std
 /// Reads a JSON config file and applies it over `config` (see applyConfigJson); the error names
 /// the file (unreadable, not JSON, unknown key, wrong type).
 Status applyConfigFile(const std::filesystem::path& path, BakeConfig& config);
+
+/// nav::validate(), with the offending field's JSON key and flag added to the message
+/// ("... (key cell_size_m, flag --cell-size)").
+Status validateConfig(const BakeConfig& config);
 
 /// The preset called `name` ("paper" or "recast-demo"); an error lists the known names.
 Result<BakeConfig> presetByName(const std::string& name);
