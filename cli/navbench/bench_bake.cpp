@@ -1,0 +1,151 @@
+/// @file bench_bake.cpp
+/// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--repeat R] [--json]`:
+/// imports the level once, then bakes it R times and reports the median wall time of the bake
+/// (import excluded) and the median of every per-stage timing. When a Recast reference for the
+/// level exists (../reference/<level>_<preset>.json beside the level's folder, or --reference),
+/// its solo bake time, polygon count and walkable area are reported beside ours.
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "nav/bake/bake.h"
+#include "nav/bake/config_json.h"
+#include "nav/bake/import.h"
+
+namespace nav::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kTool = "navbench";
+
+struct BenchBakeOptions {
+  std::string levelPath;
+  std::string preset = "recast-demo";
+  std::string referencePath;  // empty: look beside the level
+  int threads = 0;
+  int repeat = 3;
+  bool json = false;
+};
+
+/// One bake's measurements.
+struct BakeSample {
+  double bakeMs = 0;
+  std::map<std::string, double> timingsMs;
+};
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t mid = values.size() / 2;
+  return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+/// The Recast reference JSON for this level and preset, or nullopt when there is none.
+std::optional<nlohmann::json> loadReference(const BenchBakeOptions& options) {
+  fs::path path = options.referencePath;
+  if (path.empty()) {
+    const std::string config = options.preset == "recast-demo" ? "recastdemo" : "paper";
+    const fs::path level = options.levelPath;
+    path = level.parent_path().parent_path() / "reference" / (level.stem().string() + "_" + config + ".json");
+  }
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  nlohmann::json parsed = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (parsed.is_discarded() || !parsed.contains("detour")) return std::nullopt;
+  return parsed;
+}
+
+/// The median over samples of bake_ms and of every stage timing.
+nlohmann::json medianTimings(const std::vector<BakeSample>& samples) {
+  std::map<std::string, std::vector<double>> byStage;
+  for (const BakeSample& sample : samples) {
+    for (const auto& [stage, ms] : sample.timingsMs) byStage[stage].push_back(ms);
+  }
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& [stage, values] : byStage) timings[stage] = median(values);
+  return timings;
+}
+
+void addReferenceFields(nlohmann::json& out, const std::optional<nlohmann::json>& reference) {
+  if (!reference) return;
+  const nlohmann::json& detour = (*reference)["detour"];
+  if (detour.contains("solo_bake_ms")) out["recast_solo_bake_ms"] = detour["solo_bake_ms"];
+  if (detour.contains("polygons")) out["recast_polygons"] = detour["polygons"];
+  if (detour.contains("walkable_area_xz_m2")) out["recast_walkable_area_m2"] = detour["walkable_area_xz_m2"];
+}
+
+int runBenchBake(const BenchBakeOptions& options) {
+  Result<BakeConfig> config = bake::presetByName(options.preset);
+  if (!config.ok()) return fail(kTool, config.error());
+  const auto importStart = std::chrono::steady_clock::now();
+  Result<bake::ImportedLevel> level = bake::importLevel(options.levelPath);
+  if (!level.ok()) return fail(kTool, level.error());
+  const double importMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - importStart).count();
+
+  bake::BakeOptions bakeOptions;
+  bakeOptions.threads = options.threads;
+  std::vector<BakeSample> samples;
+  std::optional<bake::BakeStats> lastStats;
+  for (int run = 0; run < options.repeat; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config.value(), bakeOptions);
+    const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!baked.ok()) return fail(kTool, baked.error());
+    samples.push_back({wallMs, baked.value().stats.timingsMs});
+    lastStats = baked.value().stats;
+  }
+
+  std::vector<double> bakeMs;
+  for (const BakeSample& sample : samples) bakeMs.push_back(sample.bakeMs);
+  nlohmann::json out = {{"level", fs::path(options.levelPath).stem().string()},
+                        {"preset", options.preset},
+                        {"threads", lastStats->threads},
+                        {"repeat", options.repeat},
+                        {"triangles", level.value().mesh.triangleCount()},
+                        {"tiles", lastStats->tilesTotal},
+                        {"polygons", lastStats->polygons},
+                        {"walkable_area_m2", lastStats->walkableAreaM2},
+                        {"import_ms", importMs},
+                        {"bake_ms", median(bakeMs)},
+                        {"timings_ms", medianTimings(samples)}};
+  addReferenceFields(out, loadReference(options));
+  if (options.json) {
+    std::cout << out.dump(2) << '\n';
+  } else {
+    std::printf("%s (%s, %d threads): bake %.1f ms median of %d, %lld polygons, %.1f m2\n",
+                out["level"].get<std::string>().c_str(), options.preset.c_str(), lastStats->threads,
+                median(bakeMs), options.repeat, static_cast<long long>(lastStats->polygons),
+                lastStats->walkableAreaM2);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Subcommand addBenchBake(CLI::App& app) {
+  auto options = std::make_shared<BenchBakeOptions>();
+  CLI::App* sub = app.add_subcommand("bake", "bake a level repeatedly; median wall time and per-stage times");
+  sub->add_option("LEVEL", options->levelPath, "level file to bake")->required()->check(CLI::ExistingFile);
+  sub->add_option("--preset", options->preset, "paper or recast-demo (default)")
+      ->check(CLI::IsMember({"paper", "recast-demo"}));
+  sub->add_option("--threads", options->threads, "worker threads; 0 = every core (default)")->check(CLI::Range(0, 1024));
+  sub->add_option("--repeat", options->repeat, "bakes to take the median of (default 3)")->check(CLI::Range(1, 1000));
+  sub->add_option("--reference", options->referencePath,
+                  "Recast reference JSON (default: ../reference/<level>_<preset>.json beside the level's folder)");
+  sub->add_flag("--json", options->json, "print the result as JSON on stdout");
+  return Subcommand{sub, [options] { return runBenchBake(*options); }};
+}
+
+}  // namespace nav::cli
