@@ -1,0 +1,192 @@
+#pragma once
+/// @file nav_mesh.h
+/// NavMesh: the tile store a game shares between threads, with hot-swap.
+///
+/// Tiles are immutable once added. Cross-tile links (portal edges matched to the adjacent tile's
+/// polygons) live in small per-tile link tables; adding, replacing or removing a tile rebuilds
+/// only the tables of that tile and its 4 neighbours. Every change builds a complete new
+/// Snapshot (sharing every untouched tile and link table with the old one) and publishes it in
+/// one step; readers keep whatever Snapshot they hold, so they never see half an update.
+/// docs/runtime.md explains the mechanism and its memory cost.
+///
+/// Threading: every NavMesh member function is safe to call from any thread at any time.
+/// Writers (addTile, replaceTile, removeTile, updateFrom, addTileFromFile) are serialised among
+/// themselves; readers (snapshot(), NavQuery) never wait for a writer's work, only for a pointer
+/// copy. A Snapshot is immutable and may be read by any number of threads; a swapped-out tile is
+/// freed when the last Snapshot holding it is released (by whichever thread releases it).
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "nav/format/container.h"
+#include "nav/format/result.h"
+#include "nav/format/tile.h"
+#include "nav/runtime/poly_ref.h"
+#include "nav/runtime/status.h"
+
+namespace nav::runtime {
+
+/// How tiles are located and linked.
+struct NavMeshParams {
+  TileGrid grid;                 ///< tile grid; tileSizeM 0 = tiles are found by their bounds
+  float linkClimbM = 0.5f;       ///< most height difference across a portal, metres (agentClimbM)
+  float linkToleranceM = 0.05f;  ///< portal edges this close to the shared boundary match, metres
+};
+
+/// Grid coordinate of a tile.
+struct TileKey {
+  int32_t x = 0;       ///< tile grid column
+  int32_t z = 0;       ///< tile grid row
+  uint32_t layer = 0;  ///< layer at (x, z)
+  friend constexpr auto operator<=>(const TileKey&, const TileKey&) = default;
+};
+
+namespace detail {
+/// One cross-tile link: the part [tMin, tMax] of a polygon's portal edge that opens onto `target`.
+/// t runs along the source edge from verts[edge] (0) to verts[edge + 1] (1).
+struct CrossLink {
+  PolyRef target;      ///< polygon in the adjacent tile
+  uint32_t edge = 0;   ///< edge index in the source polygon
+  float tMin = 0;      ///< start of the shared part along the source edge, 0..1
+  float tMax = 1;      ///< end of the shared part along the source edge, 0..1
+};
+/// The cross-tile links of one tile: polygon p's links are links[firstByPoly[p] .. firstByPoly[p+1]).
+struct TileLinks {
+  std::vector<uint32_t> firstByPoly;  ///< polygon count + 1 offsets into links
+  std::vector<CrossLink> links;       ///< every link of the tile, grouped by polygon
+};
+/// A resident tile: immutable geometry plus what the runtime derives from it once.
+struct MeshTile {
+  TileData data;             ///< the cooked tile
+  uint64_t contentHash = 0;  ///< content hash it was added with (0 = unknown)
+  /// (polygon, edge) of every portal edge, by TileSide: what the neighbours link against.
+  std::vector<std::pair<uint16_t, uint8_t>> portalEdges[4];
+};
+/// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
+struct SlotEntry {
+  const MeshTile* tile = nullptr;    ///< null: empty slot
+  const TileLinks* links = nullptr;  ///< cross-tile links of this tile (never null when tile is set)
+  uint32_t salt = 0;                 ///< current generation of the slot
+  uint32_t polyBase = 0;             ///< sum of polygon counts of lower slots (dense poly index)
+};
+/// Sorted (x, z, layer) -> slot index entry.
+struct TileIndexEntry {
+  TileKey key;        ///< grid coordinate
+  uint32_t slot = 0;  ///< slot holding the tile
+};
+}  // namespace detail
+
+/// An immutable view of the mesh at one moment: every tile, its links and its generation.
+/// Obtained from NavMesh::snapshot(); cheap to hold, safe to read from any number of threads.
+class Snapshot {
+ public:
+  /// The change counter of the NavMesh when this snapshot was published (starts at 1).
+  uint64_t version() const noexcept { return version_; }
+  /// Parameters of the mesh.
+  const NavMeshParams& params() const noexcept { return params_; }
+  /// Number of resident tiles.
+  size_t tileCount() const noexcept { return index_.size(); }
+  /// Number of polygons over every resident tile.
+  uint32_t polygonCount() const noexcept { return totalPolys_; }
+  /// Grid coordinates of every resident tile, sorted by (x, z, layer).
+  std::vector<TileKey> tileKeys() const;
+  /// The tile at `key`, or null.
+  const TileData* tileAt(const TileKey& key) const noexcept;
+  /// The content hash the tile at `key` was added with (0 when absent or unknown).
+  uint64_t contentHashAt(const TileKey& key) const noexcept;
+  /// Ref of polygon `polyIndex` of the tile at `key`; null when absent or out of range.
+  PolyRef polyRef(const TileKey& key, uint32_t polyIndex) const noexcept;
+  /// Ok for a ref into this snapshot; StaleRef for a replaced/removed tile; InvalidInput for null
+  /// or out-of-range refs.
+  QueryStatus check(PolyRef ref) const noexcept;
+  /// True when `ref` names a polygon of this snapshot.
+  bool isValid(PolyRef ref) const noexcept { return check(ref) == QueryStatus::Ok; }
+  /// The polygon and its tile for a valid ref, else {nullptr, nullptr}.
+  std::pair<const TileData*, const Poly*> polyOf(PolyRef ref) const noexcept;
+  /// Dense index 0 .. polygonCount()-1 of a valid ref (for per-polygon scratch arrays).
+  uint32_t denseIndexOf(PolyRef ref) const noexcept {
+    return slots_[slotOf(ref)].polyBase + polyIndexOf(ref);
+  }
+  /// The cross-tile links of the polygon of a valid ref.
+  std::span<const detail::CrossLink> crossLinksOf(PolyRef ref) const noexcept;
+
+  /// Internal: the slot table (valid refs index it).
+  std::span<const detail::SlotEntry> slots() const noexcept { return slots_; }
+  /// Internal: sorted tile index.
+  std::span<const detail::TileIndexEntry> index() const noexcept { return index_; }
+  /// Internal: slots of every layer at (x, z) appended to `out`.
+  void slotsAt(int32_t x, int32_t z, std::vector<uint32_t>& out) const;
+
+ private:
+  friend class NavMesh;
+  friend class SnapshotBuilder;
+  uint64_t version_ = 0;
+  NavMeshParams params_;
+  uint32_t totalPolys_ = 0;
+  std::vector<detail::SlotEntry> slots_;
+  std::vector<std::shared_ptr<const detail::MeshTile>> tileOwners_;    // by slot
+  std::vector<std::shared_ptr<const detail::TileLinks>> linkOwners_;   // by slot
+  std::vector<detail::TileIndexEntry> index_;                          // sorted by key
+  std::vector<uint32_t> freeSlots_;  // empty slots whose salt was bumped, reused LIFO
+};
+
+/// What NavMesh::updateFrom did, tile by tile.
+struct UpdateReport {
+  std::vector<TileKey> added;     ///< tiles that were not resident
+  std::vector<TileKey> replaced;  ///< tiles whose content hash differed
+  std::vector<TileKey> removed;   ///< resident tiles the newer file no longer has
+  size_t unchanged = 0;           ///< tiles kept as they were
+};
+
+/// The shared tile store. Construct it empty with params, or load a .nav with fromNavFile().
+class NavMesh {
+ public:
+  /// An empty mesh.
+  explicit NavMesh(const NavMeshParams& params = {});
+  NavMesh(const NavMesh&) = delete;
+  NavMesh& operator=(const NavMesh&) = delete;
+
+  /// Params for a mesh holding tiles of `header` (grid and climb from its config).
+  static NavMeshParams paramsFor(const NavHeader& header) noexcept;
+  /// A mesh holding every tile of `file`; the error names the tile that failed to load.
+  static Result<std::unique_ptr<NavMesh>> fromNavFile(const NavFile& file);
+
+  /// The current snapshot (never null; empty before the first tile). Lock-free for readers in
+  /// effect: the only wait is a pointer copy under a short critical section.
+  std::shared_ptr<const Snapshot> snapshot() const noexcept;
+  /// The version of the current snapshot; changes on every publish. Wait-free.
+  uint64_t version() const noexcept;
+  /// Parameters.
+  const NavMeshParams& params() const noexcept { return params_; }
+
+  /// Adds a tile that is not resident yet (validated; links to its neighbours).
+  Status addTile(TileData tile, uint64_t contentHash = 0) noexcept;
+  /// Replaces the resident tile at the same (x, z, layer) (or adds it): refs into the old tile
+  /// become stale.
+  Status replaceTile(TileData tile, uint64_t contentHash = 0) noexcept;
+  /// Removes the tile at (x, z, layer); refs into it become stale.
+  Status removeTile(int32_t x, int32_t z, uint32_t layer) noexcept;
+  /// Loads tile `index` of `file` and adds or replaces it.
+  Status addTileFromFile(const NavFile& file, size_t index) noexcept;
+  /// Makes the mesh match `newer`: replaces exactly the tiles whose content hash differs, adds
+  /// new ones, removes missing ones, all published as one snapshot.
+  Result<UpdateReport> updateFrom(const NavFile& newer) noexcept;
+
+ private:
+  struct Change;
+  Status applyChanges(std::vector<Change>& changes);
+  void publish(std::shared_ptr<const Snapshot> next) noexcept;
+
+  NavMeshParams params_;
+  std::mutex writerMutex_;               // serialises writers (held while building)
+  mutable std::mutex publishMutex_;      // guards current_ (held for a pointer copy only)
+  std::shared_ptr<const Snapshot> current_;
+  std::atomic<uint64_t> version_{1};
+};
+
+}  // namespace nav::runtime

@@ -1,0 +1,183 @@
+#pragma once
+/// @file nav_query.h
+/// NavQuery: the path queries over a NavMesh - nearest polygon, A* over polygons, straight path
+/// (funnel), raycast along the surface, polygon height, seeded random points.
+///
+/// Threading: a NavQuery is NOT thread-safe: use one per thread (it owns its scratch memory: the
+/// node pool and open list, which grow as needed and are reused, so there is no allocation per
+/// query after warm-up). Any number of NavQuery objects may share one NavMesh, also while tiles
+/// are swapped. Each call reads the snapshot current when the call starts and keeps it pinned
+/// until a later call sees a newer version (or release() is called); snapshot() names it. A ref
+/// from an older snapshot whose tile was replaced or removed is rejected with StaleRef.
+/// No member function throws; every one validates its input (NaN/Inf -> InvalidInput).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "nav/format/geometry.h"
+#include "nav/runtime/nav_mesh.h"
+#include "nav/runtime/poly_ref.h"
+#include "nav/runtime/query_filter.h"
+#include "nav/runtime/status.h"
+
+namespace nav::runtime {
+
+/// Default half extents of the nearest-polygon search box, metres (x, y, z).
+inline constexpr Vec3 kDefaultHalfExtents{2.0f, 4.0f, 2.0f};
+
+/// Result of findNearestPoly.
+struct NearestPoly {
+  QueryStatus status = QueryStatus::NotFound;  ///< Ok, NotFound (nothing in the box), InvalidInput
+  PolyRef ref;                                 ///< nearest polygon passing the filter
+  Vec3 point;                                  ///< closest point on it (detail-mesh height)
+  bool overPoly = false;                       ///< the query point lies over the polygon in XZ
+};
+
+/// A point on a polygon (closestPointOnPoly).
+struct PolyPoint {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, StaleRef, InvalidInput
+  Vec3 point;                                      ///< closest point on the polygon
+  bool overPoly = false;                           ///< the input lies over the polygon in XZ
+};
+
+/// Result of getPolyHeight.
+struct PolyHeight {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok; NotFound when outside the polygon in XZ
+  float heightM = 0;                               ///< surface height (detail mesh) at (x, z)
+};
+
+/// Options of findPath.
+struct PathOptions {
+  uint32_t maxNodes = 0;  ///< node budget: 0 = unlimited; when hit the result is Partial
+};
+
+/// Result of findPath; the corridor (polygons start .. last) is in the caller's buffer.
+struct PathResult {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, Partial, BufferTooSmall, or an error
+  size_t polyCount = 0;       ///< corridor polygons written (a prefix when BufferTooSmall)
+  size_t polysNeeded = 0;     ///< corridor length the full result needs
+  bool complete = false;      ///< the corridor reaches the end polygon
+  bool budgetHit = false;     ///< PathOptions::maxNodes stopped the search
+  uint32_t nodesTouched = 0;  ///< A* nodes created (the work done)
+};
+
+/// Flags of one straight-path corner.
+enum CornerFlags : uint8_t {
+  kCornerStart = 1,  ///< the path's start point
+  kCornerEnd = 2,    ///< the path's end point
+};
+
+/// One corner of a straight path.
+struct PathCorner {
+  Vec3 pos;           ///< corner position, metres
+  PolyRef poly;       ///< corridor polygon the path enters at this corner
+  uint8_t flags = 0;  ///< CornerFlags
+};
+
+/// Result of findStraightPath; corners are in the caller's buffer.
+struct StraightPathResult {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, BufferTooSmall, or an error
+  size_t cornerCount = 0;   ///< corners written (a prefix when BufferTooSmall)
+  size_t cornersNeeded = 0; ///< corners the full result needs
+};
+
+/// Result of raycast; crossed polygons are in the caller's buffer.
+struct RaycastResult {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, BufferTooSmall, or an error
+  bool hit = false;     ///< a wall (or a filtered polygon) stops the ray before the end
+  float t = 1.0f;       ///< fraction of start->end reached, 0..1 (1 when not hit)
+  Vec3 hitPoint;        ///< start + t * (end - start), y on the surface
+  Vec3 hitNormal;       ///< normal of the wall edge that was hit, in XZ, unit (0 when not hit)
+  size_t polyCount = 0;     ///< polygons crossed, written to the buffer (prefix when too small)
+  size_t polysNeeded = 0;   ///< polygons crossed in total
+  PolyRef lastPoly;         ///< polygon the ray ends in (or hits the wall of)
+};
+
+/// Result of the random point queries.
+struct RandomPoint {
+  QueryStatus status = QueryStatus::NotFound;  ///< Ok, NotFound (no polygon passes), or an error
+  PolyRef ref;                                 ///< polygon holding the point
+  Vec3 point;                                  ///< the point, on the detail surface
+};
+
+/// One thread's query context over a shared NavMesh (which must outlive it).
+class NavQuery {
+ public:
+  /// A query context reading `mesh`.
+  explicit NavQuery(const NavMesh& mesh) noexcept;
+  ~NavQuery();
+  NavQuery(const NavQuery&) = delete;
+  NavQuery& operator=(const NavQuery&) = delete;
+
+  /// The polygon nearest to `center` inside the box center +- halfExtents that passes `filter`.
+  NearestPoly findNearestPoly(const Vec3& center, const Vec3& halfExtents, const QueryFilter& filter) noexcept;
+  /// findNearestPoly with kDefaultHalfExtents.
+  NearestPoly findNearestPoly(const Vec3& center, const QueryFilter& filter) noexcept {
+    return findNearestPoly(center, kDefaultHalfExtents, filter);
+  }
+  /// The point of polygon `ref` closest to `pos` (inside: pos at the detail-mesh height).
+  PolyPoint closestPointOnPoly(PolyRef ref, const Vec3& pos) noexcept;
+  /// The detail-mesh height of polygon `ref` at (pos.x, pos.z).
+  PolyHeight getPolyHeight(PolyRef ref, const Vec3& pos) noexcept;
+
+  /// A* from startRef to endRef; startPos/endPos lie on those polygons. When the goal cannot be
+  /// reached, the corridor leads to the reachable polygon closest to endPos (Partial).
+  PathResult findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
+                      const QueryFilter& filter, std::span<PolyRef> corridor,
+                      const PathOptions& options = {}) noexcept;
+  /// findPath into a vector (resized to the corridor).
+  PathResult findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
+                      const QueryFilter& filter, std::vector<PolyRef>& corridor,
+                      const PathOptions& options = {}) noexcept;
+
+  /// String pulling (funnel) through `corridor` from startPos to endPos (clamped onto the first
+  /// and last polygons).
+  StraightPathResult findStraightPath(const Vec3& startPos, const Vec3& endPos,
+                                      std::span<const PolyRef> corridor,
+                                      std::span<PathCorner> corners) noexcept;
+  /// findStraightPath into a vector (resized to the corners).
+  StraightPathResult findStraightPath(const Vec3& startPos, const Vec3& endPos,
+                                      std::span<const PolyRef> corridor,
+                                      std::vector<PathCorner>& corners) noexcept;
+
+  /// Walks the surface from startPos (on startRef) towards endPos in XZ; stops at the first wall
+  /// edge or polygon rejected by `filter`.
+  RaycastResult raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                        const QueryFilter& filter, std::span<PolyRef> crossed) noexcept;
+  /// raycast into a vector (resized to the crossed polygons).
+  RaycastResult raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                        const QueryFilter& filter, std::vector<PolyRef>& crossed) noexcept;
+  /// raycast without the crossed polygons.
+  RaycastResult raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                        const QueryFilter& filter) noexcept {
+    return raycast(startRef, startPos, endPos, filter, std::span<PolyRef>{});
+  }
+
+  /// A random point on the mesh, uniform by XZ area over the polygons passing `filter`.
+  /// `rngState` is the caller's generator state (any value; advanced by the call): the same
+  /// state on the same mesh gives the same point.
+  RandomPoint findRandomPoint(const QueryFilter& filter, uint64_t& rngState) noexcept;
+  /// A random point within radiusM of `center` (XZ), on a polygon connected to startRef,
+  /// area-weighted over the polygons the circle touches.
+  RandomPoint findRandomPointAround(PolyRef startRef, const Vec3& center, float radiusM,
+                                    const QueryFilter& filter, uint64_t& rngState) noexcept;
+
+  /// True when `ref` is valid in the mesh's current snapshot.
+  bool isValid(PolyRef ref) noexcept;
+  /// The snapshot the last call read (null before the first call and after release()).
+  const std::shared_ptr<const Snapshot>& snapshot() const noexcept { return snapshot_; }
+  /// Drops the pinned snapshot (so swapped-out tiles can be freed) until the next call.
+  void release() noexcept;
+
+ private:
+  struct Scratch;
+  const Snapshot& acquire() noexcept;
+
+  const NavMesh* mesh_;
+  std::shared_ptr<const Snapshot> snapshot_;
+  std::unique_ptr<Scratch> scratch_;
+};
+
+}  // namespace nav::runtime
