@@ -1,7 +1,10 @@
 # nav::format: the .nav container and tile blob codec. Depends on zstd only.
 add_library(nav_format STATIC
   src/bake_config.cpp
+  src/container_codec.cpp
+  src/file_io.cpp
   src/hash.cpp
+  src/tile_codec.cpp
 )
 add_library(nav::format ALIAS nav_format)
 target_include_directories(nav_format PUBLIC

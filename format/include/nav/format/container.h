@@ -90,6 +90,7 @@ struct NavFile {
   NavHeader header;                 ///< parsed header
   std::vector<TileRecord> tiles;    ///< parsed tile table
   std::vector<uint8_t> bytes;       ///< the whole file
+  std::string name = "<memory>";    ///< the file's name (usually its path), used in error messages
 
   /// The compressed blob of tile `index` (bounds already validated by parse).
   std::span<const uint8_t> compressedBlob(size_t index) const;
