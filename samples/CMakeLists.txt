@@ -1,2 +1,18 @@
 # Sample programs and the sample-level generator. samples/levels/*.glb are committed outputs of
-# navbake_levelgen (regenerate: see README "Sample levels").
+# navbake_levelgen (regenerate: see docs/samples.md).
+
+# The level generator as a library (the tests rebuild the levels from it) and its command line.
+add_library(nav_levelgen STATIC
+  levelgen/courtyard.cpp
+  levelgen/gltf_writer.cpp
+  levelgen/maze.cpp
+  levelgen/mesh.cpp
+  levelgen/terrain.cpp
+)
+target_include_directories(nav_levelgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/levelgen)
+target_link_libraries(nav_levelgen PUBLIC nav::format PRIVATE nlohmann_json::nlohmann_json)
+nav_target_warnings(nav_levelgen)
+
+add_executable(navbake_levelgen levelgen/main.cpp)
+target_link_libraries(navbake_levelgen PRIVATE nav_levelgen)
+nav_target_warnings(navbake_levelgen)

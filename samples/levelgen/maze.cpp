@@ -1,0 +1,91 @@
+/// @file maze.cpp
+/// maze.glb: a perfect maze (one route between any two open cells) carved by an iterative
+/// randomized depth-first search ("recursive backtracker") on a grid whose odd cells are rooms,
+/// driven by splitmix64 so the bytes are the same with every compiler and standard library.
+
+#include <array>
+#include <vector>
+
+#include "courtyard_layout.h"
+#include "levels.h"
+
+namespace nav::samples {
+
+uint64_t SplitMix64::next() {
+  state_ += 0x9E3779B97F4A7C15ull;
+  uint64_t z = state_;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+constexpr int kN = maze::kGridCells;
+
+/// true = wall cell. Index: z * kN + x.
+using WallGrid = std::vector<bool>;
+
+WallGrid carveMaze(uint64_t seed) {
+  WallGrid wall(kN * kN, true);
+  SplitMix64 random(seed);
+  struct Cell {
+    int x, z;
+  };
+  std::vector<Cell> stack = {{1, 1}};
+  wall[1 * kN + 1] = false;
+  constexpr std::array<Cell, 4> kSteps = {{{2, 0}, {-2, 0}, {0, 2}, {0, -2}}};
+  while (!stack.empty()) {
+    const Cell here = stack.back();
+    std::array<Cell, 4> options{};
+    uint32_t count = 0;
+    for (const Cell step : kSteps) {
+      const Cell next{here.x + step.x, here.z + step.z};
+      if (next.x > 0 && next.x < kN - 1 && next.z > 0 && next.z < kN - 1 && wall[next.z * kN + next.x]) {
+        options[count++] = next;
+      }
+    }
+    if (count == 0) {
+      stack.pop_back();
+      continue;
+    }
+    const Cell next = options[random.below(count)];
+    wall[((here.z + next.z) / 2) * kN + (here.x + next.x) / 2] = false;  // the wall between them
+    wall[next.z * kN + next.x] = false;
+    stack.push_back(next);
+  }
+  return wall;
+}
+
+}  // namespace
+
+Scene buildMaze(uint64_t seed) {
+  const WallGrid wall = carveMaze(seed);
+  const auto cell = static_cast<float>(maze::kCellSizeM);
+  const auto height = static_cast<float>(maze::kWallHeightM);
+  SceneNode floor;
+  floor.name = "floor";
+  const float extent = cell * kN;
+  addBox(floor.mesh, {{0, -static_cast<float>(maze::kFloorThicknessM), 0}, {extent, 0, extent}});
+  SceneNode walls;
+  walls.name = "maze_walls";
+  for (int z = 0; z < kN; ++z) {  // one box per run of wall cells along x
+    int x = 0;
+    while (x < kN) {
+      if (!wall[z * kN + x]) {
+        ++x;
+        continue;
+      }
+      const int runStart = x;
+      while (x < kN && wall[z * kN + x]) ++x;
+      addBox(walls.mesh, {{cell * static_cast<float>(runStart), 0, cell * static_cast<float>(z)},
+                          {cell * static_cast<float>(x), height, cell * static_cast<float>(z + 1)}});
+    }
+  }
+  Scene scene;
+  scene.nodes.push_back(std::move(floor));
+  scene.nodes.push_back(std::move(walls));
+  return scene;
+}
+
+}  // namespace nav::samples

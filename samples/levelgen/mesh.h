@@ -1,0 +1,62 @@
+#pragma once
+/// @file mesh.h
+/// Triangle meshes for the sample levels and the solids they are built from: boxes, ramps,
+/// stairs, slabs with holes and one-sided quads. Every face is wound counter-clockwise seen from
+/// outside (its normal points out of the solid) and carries a flat normal.
+///
+/// Threading: plain values and free functions; a Mesh may be used by one thread at a time.
+
+#include <cstdint>
+#include <vector>
+
+namespace nav::samples {
+
+/// A position or direction, metres.
+struct Vec3 {
+  float x = 0;  ///< east
+  float y = 0;  ///< up
+  float z = 0;  ///< south
+};
+
+/// An indexed triangle list with one flat normal per vertex (vertices are not shared between faces).
+struct Mesh {
+  std::vector<Vec3> positions;    ///< metres
+  std::vector<Vec3> normals;      ///< unit length, one per position
+  std::vector<uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
+};
+
+/// An axis-aligned box, metres.
+struct Box {
+  Vec3 min;  ///< lowest corner
+  Vec3 max;  ///< highest corner
+};
+
+/// Appends a planar convex polygon (3 or 4 corners in order around it). The corners are
+/// reordered when needed so that the face normal points along `outward`.
+void addFacing(Mesh& mesh, const std::vector<Vec3>& corners, Vec3 outward);
+
+/// Appends a closed box with six outward faces.
+void addBox(Mesh& mesh, const Box& box);
+
+/// Appends a closed wedge on the footprint of `box`: its walkable top rises along +x from
+/// box.min.y at x = box.min.x to box.max.y at x = box.max.x (a vertical face closes the high end).
+void addRampRisingX(Mesh& mesh, const Box& box);
+
+/// Appends `steps` solid step boxes filling `box`: step k (from 1) is box.max.y * k / steps high
+/// and the steps rise along +z, each one tread deep (box depth / steps).
+void addStairsRisingZ(Mesh& mesh, const Box& box, int steps);
+
+/// Appends a slab (a set of closed boxes) covering `slab` minus the rectangles `holes` (only
+/// their x and z are used; they must lie inside the slab's footprint and not overlap).
+void addSlabWithHoles(Mesh& mesh, const Box& slab, const std::vector<Box>& holes);
+
+/// Appends one single-sided quad (no thickness) facing `outward`.
+void addOneSidedQuad(Mesh& mesh, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 outward);
+
+/// Appends every triangle of `from` to `into`.
+void appendMesh(Mesh& into, const Mesh& from);
+
+/// Number of triangles in `mesh`.
+inline std::size_t triangleCount(const Mesh& mesh) { return mesh.indices.size() / 3; }
+
+}  // namespace nav::samples
