@@ -1,0 +1,116 @@
+/// @file levelgen_support.cpp
+/// assimp import and a brute-force Moller-Trumbore ray cast for the sample-level tests.
+
+#include "levelgen_support.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+namespace nav::test::levelgen {
+namespace {
+
+V3 sub(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+V3 toV3(const aiVector3D& v) { return {v.x, v.y, v.z}; }
+
+std::string metadataText(const aiMetadata& meta, unsigned i) {
+  const aiMetadataEntry& entry = meta.mValues[i];
+  switch (entry.mType) {
+    case AI_BOOL: return *static_cast<bool*>(entry.mData) ? "true" : "false";
+    case AI_AISTRING: return static_cast<aiString*>(entry.mData)->C_Str();
+    case AI_INT32: return std::to_string(*static_cast<int32_t*>(entry.mData));
+    default: return "?";
+  }
+}
+
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, Level& level) {
+  const aiMatrix4x4 world = parent * node.mTransformation;
+  const std::string name = node.mName.C_Str();
+  if (node.mMetaData) {
+    for (unsigned i = 0; i < node.mMetaData->mNumProperties; ++i) {
+      level.extras[name][node.mMetaData->mKeys[i].C_Str()] = metadataText(*node.mMetaData, i);
+    }
+  }
+  if (node.mNumMeshes > 0) level.nodeNames.push_back(name);
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      Triangle triangle;
+      triangle.a = toV3(world * mesh.mVertices[face.mIndices[0]]);
+      triangle.b = toV3(world * mesh.mVertices[face.mIndices[1]]);
+      triangle.c = toV3(world * mesh.mVertices[face.mIndices[2]]);
+      if (mesh.HasNormals()) triangle.storedNormal = toV3(mesh.mNormals[face.mIndices[0]]);
+      triangle.node = name;
+      level.triangles.push_back(triangle);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], world, level);
+}
+
+std::optional<Level> fromScene(const aiScene* scene, const Assimp::Importer& importer, std::string* error) {
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    if (error) *error = importer.GetErrorString();
+    return std::nullopt;
+  }
+  Level level;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), level);
+  return level;
+}
+
+}  // namespace
+
+std::optional<Level> importWithAssimp(const std::filesystem::path& path, std::string* error) {
+  Assimp::Importer importer;
+  return fromScene(importer.ReadFile(path.string(), aiProcess_Triangulate), importer, error);
+}
+
+std::optional<Level> importGlbBytes(const std::vector<uint8_t>& bytes, std::string* error) {
+  Assimp::Importer importer;
+  return fromScene(importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_Triangulate, "glb"), importer,
+                   error);
+}
+
+V3 windingNormal(const Triangle& t) {
+  const V3 n = cross(sub(t.b, t.a), sub(t.c, t.a));
+  const double length = std::sqrt(dot(n, n));
+  return {n.x / length, n.y / length, n.z / length};
+}
+
+std::optional<Hit> castRay(const Level& level, V3 origin, V3 direction, double maxDistance,
+                           const std::string& skipNode) {
+  std::optional<Hit> best;
+  for (const Triangle& t : level.triangles) {
+    if (!skipNode.empty() && t.node == skipNode) continue;
+    const V3 edge1 = sub(t.b, t.a);
+    const V3 edge2 = sub(t.c, t.a);
+    const V3 p = cross(direction, edge2);
+    const double det = dot(edge1, p);
+    if (std::abs(det) < 1e-12) continue;  // parallel to the triangle
+    const V3 s = sub(origin, t.a);
+    const double u = dot(s, p) / det;
+    if (u < 0 || u > 1) continue;
+    const V3 q = cross(s, edge1);
+    const double v = dot(direction, q) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double distance = dot(edge2, q) / det;
+    if (distance < 0 || distance > maxDistance) continue;
+    if (!best || distance < best->distance) best = Hit{distance, windingNormal(t), t.node};
+  }
+  return best;
+}
+
+std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace nav::test::levelgen
