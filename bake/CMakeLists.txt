@@ -3,6 +3,15 @@
 
 # Raster half: import .. watershed regions.
 set(NAV_BAKE_RASTER_SOURCES
+  src/import.cpp
+  src/raster_level.cpp
+  src/voxelize.cpp
+  src/solid_raster.cpp
+  src/span_filters.cpp
+  src/compact_build.cpp
+  src/erode_areas.cpp
+  src/distance_field.cpp
+  src/watershed.cpp
 )
 # Mesh half: contours .. tile blobs, the tile pipeline and the tiled parallel bake.
 set(NAV_BAKE_MESH_SOURCES

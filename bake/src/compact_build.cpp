@@ -1,0 +1,95 @@
+/// @file compact_build.cpp
+/// Builds the compact heightfield (Recast's rcBuildCompactHeightfield): one CompactSpan per
+/// walkable solid span, its floor height and the free space above it, and links to the first
+/// span of each 4-neighbour cell that an agent can step to (floor step within climb, shared
+/// free space at least the agent height).
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+
+#include "raster_stages.h"
+
+namespace nav::bake {
+namespace {
+
+constexpr int32_t kMaxClearance = 0xffff;
+
+void copyWalkableSpans(const SolidHeightfield& field, CompactHeightfield& out) {
+  out.cells.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), CompactCell{});
+  out.spans.clear();
+  out.areas.clear();
+  for (int32_t cz = 0; cz < field.depth; ++cz) {
+    for (int32_t cx = 0; cx < field.width; ++cx) {
+      const std::span<const SolidSpan> column = field.column(cx, cz);
+      CompactCell& cell = out.cells[static_cast<size_t>(out.cellIndex(cx, cz))];
+      cell.firstSpan = static_cast<uint32_t>(out.spans.size());
+      for (size_t i = 0; i < column.size(); ++i) {
+        if (column[i].area == kAreaNull) continue;
+        CompactSpan span;
+        span.floorY = column[i].maxY;
+        const int64_t ceiling = i + 1 < column.size() ? column[i + 1].minY : int64_t{kMaxClearance} + span.floorY;
+        span.clearance = static_cast<int32_t>(std::clamp<int64_t>(ceiling - span.floorY, 0, kMaxClearance));
+        out.spans.push_back(span);
+        out.areas.push_back(column[i].area);
+      }
+      cell.spanCount = static_cast<uint32_t>(out.spans.size()) - cell.firstSpan;
+    }
+  }
+}
+
+/// Index within the neighbour cell of the first span reachable from `span`, or kNoNeighbour.
+uint8_t findNeighbourLayer(const CompactHeightfield& field, const CompactSpan& span, const CompactCell& neighbour,
+                           const AgentCells& agent) {
+  const int64_t ceiling = int64_t{span.floorY} + span.clearance;
+  const uint32_t layers = std::min<uint32_t>(neighbour.spanCount, kNoNeighbour);
+  for (uint32_t k = 0; k < layers; ++k) {
+    const CompactSpan& other = field.spans[neighbour.firstSpan + k];
+    const int64_t bottom = std::max(span.floorY, other.floorY);
+    const int64_t top = std::min(ceiling, int64_t{other.floorY} + other.clearance);
+    if (top - bottom >= agent.heightCells && std::abs(other.floorY - span.floorY) <= agent.climbCells) {
+      return static_cast<uint8_t>(k);
+    }
+  }
+  return kNoNeighbour;
+}
+
+void linkNeighbours(CompactHeightfield& field, const AgentCells& agent) {
+  for (int32_t cz = 0; cz < field.depth; ++cz) {
+    for (int32_t cx = 0; cx < field.width; ++cx) {
+      const CompactCell& cell = field.cells[static_cast<size_t>(field.cellIndex(cx, cz))];
+      for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
+        CompactSpan& span = field.spans[s];
+        for (int dir = 0; dir < 4; ++dir) {
+          const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
+          span.neighbourLayer[dir] = kNoNeighbour;
+          if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) continue;
+          const CompactCell& neighbour = field.cells[static_cast<size_t>(field.cellIndex(nx, nz))];
+          span.neighbourLayer[dir] = findNeighbourLayer(field, span, neighbour, agent);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void buildCompactHeightfield(const SolidHeightfield& field, const AgentCells& agent, CompactHeightfield& out) {
+  out.width = field.width;
+  out.depth = field.depth;
+  out.borderCells = field.borderCells;
+  out.cellSizeM = field.cellSizeM;
+  out.cellHeightM = field.cellHeightM;
+  out.origin = field.origin;
+  out.walkableHeightCells = agent.heightCells;
+  out.walkableClimbCells = agent.climbCells;
+  out.walkableRadiusCells = agent.radiusCells;
+  copyWalkableSpans(field, out);
+  linkNeighbours(out, agent);
+  out.distances.assign(out.spans.size(), 0);
+  out.regions.assign(out.spans.size(), kNoRegion);
+  out.maxDistance = 0;
+  out.regionCount = 0;
+}
+
+}  // namespace nav::bake

@@ -1,0 +1,273 @@
+/// @file import.cpp
+/// Level import through assimp. Walks the node tree itself (instead of assimp's
+/// PreTransformVertices) so that node transforms are accumulated per instance and area tags
+/// on nodes are inherited by their children. Tags: a node, mesh or material name equal to or
+/// starting with "nav_exclude" removes the geometry; a name equal to a known area tag
+/// ("water", "road", ...) or starting with "nav_area_" names an area; glTF extras arrive as
+/// node metadata `nav_area` (string) and `nav_exclude` (bool). Triangles with a non-finite
+/// coordinate or zero area are dropped and counted.
+
+#include "nav/bake/import.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <system_error>
+#include <unordered_set>
+
+#include "nav/format/tile.h"
+
+namespace nav::bake {
+namespace {
+
+/// Deepest node nesting walked; deeper trees (or cycles) are an input error.
+constexpr int kMaxNodeDepth = 256;
+/// Triangles with less area than this (m^2) count as degenerate.
+constexpr double kMinTriangleAreaM2 = 1e-10;
+/// Area names that tag geometry without the "nav_area_" prefix.
+constexpr const char* kKnownAreaTags[] = {"water", "road", "grass", "mud", "door", "sand",
+                                          "snow", "ice", "lava", "ladder", "jump"};
+constexpr const char* kExcludePrefix = "nav_exclude";
+constexpr const char* kAreaPrefix = "nav_area_";
+
+std::string lowerCase(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool startsWith(std::string_view text, std::string_view prefix) {
+  return text.size() >= prefix.size() && text.substr(0, prefix.size()) == prefix;
+}
+
+/// The tag a name carries, if any.
+struct Tag {
+  bool exclude = false;   ///< geometry removed
+  std::string areaName;   ///< named area, empty = none
+};
+
+Tag tagFromName(std::string_view rawName) {
+  const std::string name = lowerCase(rawName);
+  Tag tag;
+  if (startsWith(name, kExcludePrefix)) {
+    tag.exclude = true;
+  } else if (startsWith(name, kAreaPrefix) && name.size() > std::string_view(kAreaPrefix).size()) {
+    tag.areaName = name.substr(std::string_view(kAreaPrefix).size());
+  } else {
+    for (const char* known : kKnownAreaTags) {
+      if (name == known) tag.areaName = name;
+    }
+  }
+  return tag;
+}
+
+/// Combines a node's own name and glTF extras (metadata) into its tag.
+Tag tagFromNode(const aiNode& node) {
+  Tag tag = tagFromName(node.mName.C_Str());
+  if (node.mMetaData == nullptr) return tag;
+  bool excludeFlag = false;
+  if (node.mMetaData->Get("nav_exclude", excludeFlag) && excludeFlag) tag.exclude = true;
+  int32_t excludeInt = 0;
+  if (node.mMetaData->Get("nav_exclude", excludeInt) && excludeInt != 0) tag.exclude = true;
+  aiString area;
+  if (node.mMetaData->Get("nav_area", area) && area.length > 0) {
+    const Tag fromExtras = tagFromName(area.C_Str());
+    tag.exclude = tag.exclude || fromExtras.exclude;
+    tag.areaName = fromExtras.areaName.empty() ? lowerCase(area.C_Str()) : fromExtras.areaName;
+  }
+  return tag;
+}
+
+/// One kept triangle before area ids are numbered.
+struct PendingTriangle {
+  Vec3 corners[3];
+  std::string areaName;  ///< empty = ground
+};
+
+/// Walks the scene graph, gathering world-space triangles and counting what it drops.
+class SceneWalker {
+ public:
+  SceneWalker(const aiScene& scene, ImportStats& stats) : scene_(scene), stats_(stats) {}
+
+  /// Walks from the root; false when the tree is deeper than kMaxNodeDepth or has a cycle.
+  bool walk() { return visit(*scene_.mRootNode, aiMatrix4x4(), Tag{}, 0); }
+  std::vector<PendingTriangle>& triangles() { return triangles_; }
+
+ private:
+  bool visit(const aiNode& node, const aiMatrix4x4& parentTransform, const Tag& inherited, int depth) {
+    if (depth > kMaxNodeDepth || !onPath_.insert(&node).second) return false;
+    const aiMatrix4x4 transform = parentTransform * node.mTransformation;
+    Tag tag = tagFromNode(node);
+    tag.exclude = tag.exclude || inherited.exclude;
+    if (tag.areaName.empty()) tag.areaName = inherited.areaName;
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      if (node.mMeshes[i] < scene_.mNumMeshes) addMesh(*scene_.mMeshes[node.mMeshes[i]], transform, tag);
+    }
+    bool ok = true;
+    for (unsigned i = 0; i < node.mNumChildren && ok; ++i) {
+      if (node.mChildren[i] != nullptr) ok = visit(*node.mChildren[i], transform, tag, depth + 1);
+    }
+    onPath_.erase(&node);
+    return ok;
+  }
+
+  Tag meshTag(const aiMesh& mesh, const Tag& nodeTag) const {
+    Tag tag = nodeTag;
+    const Tag fromMesh = tagFromName(mesh.mName.C_Str());
+    Tag fromMaterial;
+    if (mesh.mMaterialIndex < scene_.mNumMaterials) {
+      aiString materialName;
+      if (scene_.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_NAME, materialName) == AI_SUCCESS) {
+        fromMaterial = tagFromName(materialName.C_Str());
+      }
+    }
+    tag.exclude = tag.exclude || fromMesh.exclude || fromMaterial.exclude;
+    if (!fromMesh.areaName.empty()) tag.areaName = fromMesh.areaName;
+    if (!fromMaterial.areaName.empty()) tag.areaName = fromMaterial.areaName;
+    return tag;
+  }
+
+  void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform, const Tag& nodeTag) {
+    const Tag tag = meshTag(mesh, nodeTag);
+    // A mirroring transform flips the winding; swap two corners to keep ccw = outward.
+    const bool mirrored = transform.Determinant() < 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      ++stats_.trianglesRead;
+      if (tag.exclude) {
+        ++stats_.excluded;
+        continue;
+      }
+      PendingTriangle tri;
+      bool valid = true;
+      for (int k = 0; k < 3; ++k) {
+        const unsigned index = face.mIndices[mirrored ? 2 - k : k];
+        if (index >= mesh.mNumVertices) {
+          valid = false;
+          break;
+        }
+        const aiVector3D p = transform * mesh.mVertices[index];
+        tri.corners[k] = {p.x, p.y, p.z};
+      }
+      if (!valid || !isFinite(tri)) {
+        ++stats_.droppedNonFinite;
+        continue;
+      }
+      if (triangleAreaM2(tri) < kMinTriangleAreaM2) {
+        ++stats_.droppedDegenerate;
+        continue;
+      }
+      tri.areaName = tag.areaName;
+      triangles_.push_back(std::move(tri));
+    }
+  }
+
+  static bool isFinite(const PendingTriangle& tri) {
+    for (const Vec3& p : tri.corners) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    }
+    return true;
+  }
+
+  static double triangleAreaM2(const PendingTriangle& tri) {
+    const double ax = tri.corners[1].x - tri.corners[0].x, ay = tri.corners[1].y - tri.corners[0].y,
+                 az = tri.corners[1].z - tri.corners[0].z;
+    const double bx = tri.corners[2].x - tri.corners[0].x, by = tri.corners[2].y - tri.corners[0].y,
+                 bz = tri.corners[2].z - tri.corners[0].z;
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+  }
+
+  const aiScene& scene_;
+  ImportStats& stats_;
+  std::vector<PendingTriangle> triangles_;
+  std::unordered_set<const aiNode*> onPath_;
+};
+
+struct Vec3Less {
+  bool operator()(const Vec3& a, const Vec3& b) const {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+  }
+};
+
+/// Numbers area names 2.. sorted by name and builds the indexed mesh (shared vertices welded).
+Result<InputMesh> buildMesh(const std::string& file, std::vector<PendingTriangle>& triangles) {
+  std::set<std::string> names;
+  for (const PendingTriangle& tri : triangles) {
+    if (!tri.areaName.empty()) names.insert(tri.areaName);
+  }
+  if (names.size() > static_cast<size_t>(kAreaCount - 2)) {
+    return makeError(ErrorKind::Limit, file + ": " + std::to_string(names.size()) +
+                                           " area tags, at most " + std::to_string(kAreaCount - 2));
+  }
+  InputMesh mesh;
+  std::map<std::string, uint8_t> areaIds;
+  for (const std::string& name : names) {
+    const auto id = static_cast<uint8_t>(2 + areaIds.size());
+    areaIds[name] = id;
+    mesh.areaNames.push_back(AreaName{id, name.substr(0, 31)});
+  }
+  std::map<Vec3, uint32_t, Vec3Less> vertexIds;
+  mesh.indices.reserve(triangles.size() * 3);
+  mesh.triAreas.reserve(triangles.size());
+  for (const PendingTriangle& tri : triangles) {
+    for (const Vec3& p : tri.corners) {
+      auto [it, inserted] = vertexIds.try_emplace(p, static_cast<uint32_t>(mesh.verts.size()));
+      if (inserted) {
+        mesh.verts.push_back(p);
+        mesh.bounds.expand(p);
+      }
+      mesh.indices.push_back(it->second);
+    }
+    mesh.triAreas.push_back(tri.areaName.empty() ? kAreaGround : areaIds[tri.areaName]);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return makeError(ErrorKind::InvalidInput, file + ": cannot read (no such file)");
+  if (std::filesystem::is_directory(path, ec)) return makeError(ErrorKind::InvalidInput, file + ": cannot read (is a directory)");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) return makeError(ErrorKind::InvalidInput, file + ": cannot read (empty file)");
+
+  Assimp::Importer importer;
+  // Points and lines are removed; faces triangulated; no pre-transform (we walk the nodes).
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    std::string reason = importer.GetErrorString();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    return makeError(ErrorKind::InvalidInput, file + ": cannot read (" + (reason.empty() ? "no scene" : reason) + ")");
+  }
+  ImportedLevel level;
+  SceneWalker walker(*scene, level.stats);
+  if (!walker.walk()) {
+    return makeError(ErrorKind::InvalidInput, file + ": cannot read (node tree deeper than " +
+                                                  std::to_string(kMaxNodeDepth) + " or cyclic)");
+  }
+  if (walker.triangles().empty()) {
+    const int64_t dropped = level.stats.droppedNonFinite + level.stats.droppedDegenerate + level.stats.excluded;
+    return makeError(ErrorKind::InvalidInput, file + ": no usable triangles (" + std::to_string(level.stats.trianglesRead) +
+                                                  " read, " + std::to_string(dropped) + " dropped)");
+  }
+  Result<InputMesh> mesh = buildMesh(file, walker.triangles());
+  if (!mesh.ok()) return mesh.error();
+  level.mesh = std::move(mesh).value();
+  return level;
+}
+
+}  // namespace nav::bake

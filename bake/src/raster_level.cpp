@@ -1,0 +1,261 @@
+/// @file raster_level.cpp
+/// RasterLevel: the level-wide, read-only raster state (one Embree device and scene over all
+/// input triangles, per-triangle slope facts, a uniform grid of triangles by XZ bucket) and the
+/// per-tile raster sequence: voxelize -> filters -> compact -> erode -> distance -> watershed.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "raster_pipeline.h"
+#include "raster_stages.h"
+#include "voxelize.h"
+
+namespace nav::bake {
+
+AgentCells agentCells(const BakeConfig& config) {
+  AgentCells cells;
+  cells.heightCells = static_cast<int32_t>(std::ceil(config.agentHeightM / config.cellHeightM));
+  cells.climbCells = static_cast<int32_t>(std::floor(config.agentClimbM / config.cellHeightM));
+  cells.radiusCells = static_cast<int32_t>(std::ceil(config.agentRadiusM / config.cellSizeM));
+  return cells;
+}
+
+namespace {
+
+/// Cells per side of one triangle-index bucket.
+constexpr int32_t kBucketCells = 32;
+
+double elapsedMs(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+class EmbreeRasterLevel final : public RasterLevel {
+ public:
+  EmbreeRasterLevel(const InputMesh& mesh, const BakeConfig& config) : mesh_(mesh), config_(config) {}
+  EmbreeRasterLevel(const EmbreeRasterLevel&) = delete;
+  EmbreeRasterLevel& operator=(const EmbreeRasterLevel&) = delete;
+  ~EmbreeRasterLevel() override {
+    if (scene_ != nullptr) rtcReleaseScene(scene_);
+    if (device_ != nullptr) rtcReleaseDevice(device_);
+  }
+
+  Status init() {
+    computeTriangleInfo();
+    buildBuckets();
+    return buildScene();
+  }
+
+  TileCellRect tileRect(int32_t tileX, int32_t tileZ) const override {
+    TileCellRect rect;
+    rect.tileX = tileX;
+    rect.tileZ = tileZ;
+    rect.widthCells = config_.tileSizeCells;
+    rect.depthCells = config_.tileSizeCells;
+    rect.minCellX = tileX * config_.tileSizeCells;
+    rect.minCellZ = tileZ * config_.tileSizeCells;
+    rect.borderCells = static_cast<int32_t>(std::ceil(config_.agentRadiusM / config_.cellSizeM)) + 3;
+    return rect;
+  }
+
+  std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const override {
+    const float cs = config_.cellSizeM;
+    const float minX = mesh_.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
+    const float minZ = mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
+    const float maxX = minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
+    const float maxZ = minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+    std::vector<uint32_t> found;
+    const int32_t bx0 = bucketOf(minX, mesh_.bounds.min.x, bucketsX_), bx1 = bucketOf(maxX, mesh_.bounds.min.x, bucketsX_);
+    const int32_t bz0 = bucketOf(minZ, mesh_.bounds.min.z, bucketsZ_), bz1 = bucketOf(maxZ, mesh_.bounds.min.z, bucketsZ_);
+    for (int32_t bz = bz0; bz <= bz1; ++bz) {
+      for (int32_t bx = bx0; bx <= bx1; ++bx) {
+        const size_t b = static_cast<size_t>(bx + bz * bucketsX_);
+        for (uint32_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k) {
+          const uint32_t t = bucketTriangles_[k];
+          const Aabb& box = triangleBoxes_[t];
+          if (box.max.x < minX || box.min.x > maxX || box.max.z < minZ || box.min.z > maxZ) continue;
+          found.push_back(t);
+        }
+      }
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    return found;
+  }
+
+  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const override {
+    const AgentCells agent = agentCells(config_);
+    auto start = std::chrono::steady_clock::now();
+    SolidHeightfield solid = emptyField(rect);
+    const std::vector<uint32_t> tileTriangles = trianglesInTile(rect);
+    VoxelizeInput input;
+    input.scene = scene_;
+    input.mesh = &mesh_;
+    input.triangles = triangleInfo_;
+    input.tileTriangles = tileTriangles;
+    input.rayOriginY = mesh_.bounds.max.y + 1.0f;
+    input.mergeClimbCells = agent.climbCells;
+    voxelizeTile(input, solid);
+    timings.voxelizeMs += elapsedMs(start);
+
+    start = std::chrono::steady_clock::now();
+    if (config_.filterLowHangingObstacles) filterLowHangingObstacles(solid, agent.climbCells);
+    if (config_.filterLedgeSpans) filterLedgeSpans(solid, agent.heightCells, agent.climbCells);
+    if (config_.filterLowHeightSpans) filterLowHeightSpans(solid, agent.heightCells);
+    timings.filterMs += elapsedMs(start);
+
+    start = std::chrono::steady_clock::now();
+    CompactHeightfield compact;
+    buildCompactHeightfield(solid, agent, compact);
+    timings.compactMs += elapsedMs(start);
+
+    start = std::chrono::steady_clock::now();
+    erodeWalkableArea(compact, agent.radiusCells);
+    timings.erodeMs += elapsedMs(start);
+
+    start = std::chrono::steady_clock::now();
+    buildDistanceField(compact);
+    timings.distanceMs += elapsedMs(start);
+
+    start = std::chrono::steady_clock::now();
+    buildWatershedRegions(compact, config_.regionMinSizeCells * config_.regionMinSizeCells,
+                          config_.regionMergeSizeCells * config_.regionMergeSizeCells);
+    timings.regionsMs += elapsedMs(start);
+    return compact;
+  }
+
+ private:
+  SolidHeightfield emptyField(const TileCellRect& rect) const {
+    SolidHeightfield field;
+    field.width = rect.widthCells + 2 * rect.borderCells;
+    field.depth = rect.depthCells + 2 * rect.borderCells;
+    field.borderCells = rect.borderCells;
+    field.cellSizeM = config_.cellSizeM;
+    field.cellHeightM = config_.cellHeightM;
+    field.origin = {mesh_.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * config_.cellSizeM,
+                    mesh_.bounds.min.y,
+                    mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * config_.cellSizeM};
+    return field;
+  }
+
+  void computeTriangleInfo() {
+    const float walkableNormalY = std::cos(config_.maxSlopeDeg * 3.14159265358979f / 180.0f);
+    triangleInfo_.resize(mesh_.triangleCount());
+    triangleBoxes_.resize(mesh_.triangleCount());
+    for (size_t t = 0; t < mesh_.triangleCount(); ++t) {
+      const Vec3& a = mesh_.verts[mesh_.indices[3 * t]];
+      const Vec3& b = mesh_.verts[mesh_.indices[3 * t + 1]];
+      const Vec3& c = mesh_.verts[mesh_.indices[3 * t + 2]];
+      const double ex = b.x - a.x, ey = b.y - a.y, ez = b.z - a.z;
+      const double fx = c.x - a.x, fy = c.y - a.y, fz = c.z - a.z;
+      const double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
+      const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
+      TriangleInfo& info = triangleInfo_[t];
+      info.normalY = length > 0 ? static_cast<float>(ny / length) : 0.0f;
+      info.walkable = info.normalY > walkableNormalY && mesh_.triAreas[t] != kAreaNull;
+      info.steep = !info.walkable;
+      Aabb& box = triangleBoxes_[t];
+      box.expand(a);
+      box.expand(b);
+      box.expand(c);
+    }
+  }
+
+  int32_t bucketOf(float worldCoord, float gridMin, int32_t bucketCount) const {
+    const float bucketM = static_cast<float>(kBucketCells) * config_.cellSizeM;
+    return std::clamp(static_cast<int32_t>(std::floor((worldCoord - gridMin) / bucketM)), 0, bucketCount - 1);
+  }
+
+  void buildBuckets() {
+    const float bucketM = static_cast<float>(kBucketCells) * config_.cellSizeM;
+    bucketsX_ = std::max(1, static_cast<int32_t>(std::ceil((mesh_.bounds.max.x - mesh_.bounds.min.x) / bucketM)) + 1);
+    bucketsZ_ = std::max(1, static_cast<int32_t>(std::ceil((mesh_.bounds.max.z - mesh_.bounds.min.z) / bucketM)) + 1);
+    const size_t bucketCount = static_cast<size_t>(bucketsX_) * static_cast<size_t>(bucketsZ_);
+    bucketStart_.assign(bucketCount + 1, 0);
+    // Two passes (count, then fill) keep the index in two flat arrays.
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<uint32_t> cursor(bucketStart_.begin(), bucketStart_.end() - 1);
+      for (size_t t = 0; t < triangleBoxes_.size(); ++t) {
+        const Aabb& box = triangleBoxes_[t];
+        const int32_t bx0 = bucketOf(box.min.x, mesh_.bounds.min.x, bucketsX_), bx1 = bucketOf(box.max.x, mesh_.bounds.min.x, bucketsX_);
+        const int32_t bz0 = bucketOf(box.min.z, mesh_.bounds.min.z, bucketsZ_), bz1 = bucketOf(box.max.z, mesh_.bounds.min.z, bucketsZ_);
+        for (int32_t bz = bz0; bz <= bz1; ++bz) {
+          for (int32_t bx = bx0; bx <= bx1; ++bx) {
+            const size_t b = static_cast<size_t>(bx + bz * bucketsX_);
+            if (pass == 0) {
+              ++bucketStart_[b + 1];
+            } else {
+              bucketTriangles_[cursor[b]++] = static_cast<uint32_t>(t);
+            }
+          }
+        }
+      }
+      if (pass == 0) {
+        for (size_t b = 0; b < bucketCount; ++b) bucketStart_[b + 1] += bucketStart_[b];
+        bucketTriangles_.resize(bucketStart_[bucketCount]);
+      }
+    }
+  }
+
+  Status buildScene() {
+    device_ = rtcNewDevice("threads=1");
+    if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh_.verts.size()));
+    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), mesh_.triangleCount()));
+    if (vertices == nullptr || indices == nullptr) {
+      rtcReleaseGeometry(geometry);
+      return makeError(ErrorKind::Internal, "embree: cannot allocate geometry buffers");
+    }
+    for (size_t v = 0; v < mesh_.verts.size(); ++v) {
+      vertices[3 * v] = mesh_.verts[v].x;
+      vertices[3 * v + 1] = mesh_.verts[v].y;
+      vertices[3 * v + 2] = mesh_.verts[v].z;
+    }
+    std::copy(mesh_.indices.begin(), mesh_.indices.end(), indices);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(scene_);
+    if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) return makeError(ErrorKind::Internal, "embree: scene build failed");
+    return {};
+  }
+
+  const InputMesh& mesh_;
+  BakeConfig config_;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::vector<TriangleInfo> triangleInfo_;
+  std::vector<Aabb> triangleBoxes_;
+  int32_t bucketsX_ = 1, bucketsZ_ = 1;
+  std::vector<uint32_t> bucketStart_;      ///< per bucket, offset into bucketTriangles_
+  std::vector<uint32_t> bucketTriangles_;  ///< triangle ids, bucket by bucket, ascending
+};
+
+}  // namespace
+
+Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config) {
+  if (mesh.triangleCount() == 0) return makeError(ErrorKind::InvalidInput, "no triangles to bake");
+  if (mesh.triAreas.size() != mesh.triangleCount()) {
+    return makeError(ErrorKind::InvalidInput, "mesh has " + std::to_string(mesh.triAreas.size()) + " area ids for " +
+                                                  std::to_string(mesh.triangleCount()) + " triangles");
+  }
+  for (const uint32_t index : mesh.indices) {
+    if (index >= mesh.verts.size()) return makeError(ErrorKind::InvalidInput, "mesh index out of range");
+  }
+  const Status valid = validate(config);
+  if (!valid.ok()) return valid.error();
+  auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);
+  const Status built = level->init();
+  if (!built.ok()) return built.error();
+  return std::unique_ptr<RasterLevel>(std::move(level));
+}
+
+}  // namespace nav::bake

@@ -1,0 +1,132 @@
+#pragma once
+/// @file raster_stages.h
+/// Internal to nav::bake: the solid heightfield and the raster stage functions that RasterLevel
+/// runs in order (voxelize -> span filters -> compact -> erode -> distance field -> watershed).
+/// Each stage lives in its own .cpp file.
+///
+/// Threading: every function here works only on the data passed in; concurrent calls on
+/// different heightfields are safe.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "compact_heightfield.h"
+#include "nav/bake/input_mesh.h"
+#include "nav/format/bake_config.h"
+#include "nav/format/geometry.h"
+
+namespace nav::bake {
+
+/// A solid interval of one column, in cell heights above the heightfield's base y:
+/// solid from minY (inclusive, bottom) to maxY (the top surface).
+struct SolidSpan {
+  int32_t minY = 0;         ///< bottom of the solid, cell heights
+  int32_t maxY = 0;         ///< top surface of the solid, cell heights (> minY)
+  uint8_t area = kAreaNull; ///< area id of the top surface (kAreaNull = not walkable)
+};
+
+/// Sorted, non-overlapping solid spans per cell of a tile (plus border), lowest first.
+struct SolidHeightfield {
+  int32_t width = 0;        ///< cells along x, border included
+  int32_t depth = 0;        ///< cells along z, border included
+  int32_t borderCells = 0;  ///< border width on each side, cells
+  float cellSizeM = 0;      ///< XZ cell size, metres
+  float cellHeightM = 0;    ///< vertical cell size, metres
+  Vec3 origin;              ///< world position of cell (0, 0)'s min corner; y is the base height
+  std::vector<uint32_t> columnStart;  ///< width*depth+1 offsets into spans, index cx + cz*width
+  std::vector<SolidSpan> spans;       ///< every column's spans, lowest first within a column
+
+  /// The spans of cell (cx, cz).
+  std::span<const SolidSpan> column(int32_t cx, int32_t cz) const {
+    const size_t c = static_cast<size_t>(cx + cz * width);
+    return {spans.data() + columnStart[c], spans.data() + columnStart[c + 1]};
+  }
+  /// The spans of cell (cx, cz), writable (areas only: the filters never move spans).
+  std::span<SolidSpan> column(int32_t cx, int32_t cz) {
+    const size_t c = static_cast<size_t>(cx + cz * width);
+    return {spans.data() + columnStart[c], spans.data() + columnStart[c + 1]};
+  }
+};
+
+/// Per-triangle facts the voxelizer needs, precomputed once per level.
+struct TriangleInfo {
+  float normalY = 0;        ///< y of the unit geometric normal (ccw = outward)
+  bool walkable = false;    ///< up-facing and no steeper than maxSlopeDeg
+  bool steep = false;       ///< steeper than maxSlopeDeg (walls, cliffs, overhangs): rasterized conservatively
+};
+
+/// Agent limits converted to cells, as Recast rounds them.
+struct AgentCells {
+  int32_t heightCells = 0;  ///< agent height, cell heights, rounded up
+  int32_t climbCells = 0;   ///< agent climb, cell heights, rounded down
+  int32_t radiusCells = 0;  ///< agent radius, cells, rounded up
+};
+
+/// Converts the agent parameters of `config` to cells.
+AgentCells agentCells(const BakeConfig& config);
+
+/// One surface crossing of a vertical ray, sorted by (distanceM, triangle).
+struct ColumnHit {
+  float distanceM = 0;    ///< distance below the ray origin, metres
+  uint32_t triangle = 0;  ///< input triangle index
+};
+
+/// Adds solid spans for the hits of one downward ray (sorted by distance) to `out` (unsorted).
+/// `originY` is the ray origin's height above the heightfield base, metres.
+void spansFromColumnHits(std::span<const ColumnHit> hits, float originY, const InputMesh& mesh,
+                         std::span<const TriangleInfo> triangles, float cellHeightM,
+                         std::vector<SolidSpan>& out);
+
+/// A solid span produced by conservatively rasterizing a steep triangle into one column.
+struct ColumnSpan {
+  uint32_t column = 0;  ///< cell index cx + cz*width
+  SolidSpan span;       ///< the triangle's y-range over the column, area kAreaNull
+};
+
+/// Clips each steep triangle of `triangleIds` to every cell column it overlaps (Recast's
+/// rasterizeTri idea) and appends one non-walkable span per overlapped column to `out`.
+void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
+                             std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
+                             std::vector<ColumnSpan>& out);
+
+/// Sorts `spans` by minY and merges overlapping or touching ones in place. When two merged
+/// tops are within `mergeClimbCells`, the top area is the larger id; else the higher top's.
+void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells);
+
+/// Low-hanging obstacles: a non-walkable span whose top is at most climbCells above a walkable
+/// span directly below it becomes walkable (curbs, stair edges).
+void filterLowHangingObstacles(SolidHeightfield& field, int32_t climbCells);
+/// Ledges: a walkable span next to a drop deeper than climbCells, or whose reachable
+/// neighbours differ by more than climbCells among themselves (steep slope), becomes unwalkable.
+void filterLedgeSpans(SolidHeightfield& field, int32_t heightCells, int32_t climbCells);
+/// Low height: a walkable span with less than heightCells free above it becomes unwalkable.
+void filterLowHeightSpans(SolidHeightfield& field, int32_t heightCells);
+
+/// Builds the compact heightfield (walkable spans, clearance, neighbour links) of `field`.
+/// Two spans are linked when their floors differ by at most climbCells and the shared free
+/// space is at least heightCells.
+void buildCompactHeightfield(const SolidHeightfield& field, const AgentCells& agent,
+                             CompactHeightfield& out);
+
+/// Removes walkable spans closer than radiusCells to a non-walkable boundary (Recast's
+/// distance-based erosion with a 2/3 chamfer metric).
+void erodeWalkableArea(CompactHeightfield& field, int32_t radiusCells);
+
+/// Two-pass chamfer distance transform over the compact spans (2 per straight step, 3 per
+/// diagonal, Recast's metric). `distances` holds 0 on boundary spans and a large value
+/// elsewhere on entry; on return each span holds its distance to the nearest boundary.
+void chamferDistances(const CompactHeightfield& field, std::vector<uint16_t>& distances);
+
+/// Fills field.distances (distance to the nearest boundary, in half-cells: 2 per straight
+/// step) and field.maxDistance; a boundary is a missing link or a link to another area.
+void buildDistanceField(CompactHeightfield& field);
+
+/// Partitions the walkable spans into watershed regions (field.regions, field.regionCount):
+/// tile-border spans get their own regions tagged kBorderRegionBit; regions smaller than
+/// minRegionAreaCells not touching the border are removed; those smaller than
+/// mergeRegionAreaCells are merged into a neighbour. Regions never join different areas.
+void buildWatershedRegions(CompactHeightfield& field, int32_t minRegionAreaCells,
+                           int32_t mergeRegionAreaCells);
+
+}  // namespace nav::bake

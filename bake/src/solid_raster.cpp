@@ -1,0 +1,129 @@
+/// @file solid_raster.cpp
+/// Conservative capture of non-walkable geometry and span merging. Each non-walkable triangle
+/// is clipped (Sutherland-Hodgman, closed half-planes) to every cell column its XZ box
+/// overlaps, the same idea as Recast's rasterizeTri; the clipped piece's y-range becomes a
+/// solid span. Closed half-planes keep a wall lying exactly on a cell edge in both cells, and a
+/// vertical triangle (zero XZ area) still clips to a segment, so thin and one-sided walls block.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "raster_stages.h"
+
+namespace nav::bake {
+namespace {
+
+/// A triangle clipped by four axis planes has at most 7 vertices.
+constexpr int kMaxClipVerts = 12;
+
+struct ClipPolygon {
+  std::array<Vec3, kMaxClipVerts> verts;
+  int count = 0;
+};
+
+/// Keeps the part of `in` with sign * (axis value - limit) >= 0; axis 0 = x, 2 = z.
+void clipToHalfPlane(const ClipPolygon& in, int axis, float limit, float sign, ClipPolygon& out) {
+  out.count = 0;
+  auto side = [&](const Vec3& p) { return sign * ((axis == 0 ? p.x : p.z) - limit); };
+  for (int i = 0; i < in.count; ++i) {
+    const Vec3& a = in.verts[i];
+    const Vec3& b = in.verts[(i + 1) % in.count];
+    const float da = side(a), db = side(b);
+    if (da >= 0) out.verts[out.count++] = a;
+    if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
+      const float t = da / (da - db);
+      out.verts[out.count++] = {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+    }
+    if (out.count > kMaxClipVerts - 2) break;  // cannot happen for a triangle; stay in bounds
+  }
+}
+
+void clipToSlab(const ClipPolygon& in, int axis, float low, float high, ClipPolygon& scratch, ClipPolygon& out) {
+  clipToHalfPlane(in, axis, low, 1.0f, scratch);
+  clipToHalfPlane(scratch, axis, high, -1.0f, out);
+}
+
+int32_t clampCell(float valueCells, int32_t count) {
+  return std::clamp(static_cast<int32_t>(std::floor(valueCells)), 0, count - 1);
+}
+
+/// Rasterizes one triangle (field-local coordinates: x, z from the field origin, y above base).
+void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& field, std::vector<ColumnSpan>& out) {
+  float minX = triangle.verts[0].x, maxX = minX, minZ = triangle.verts[0].z, maxZ = minZ;
+  for (int i = 1; i < 3; ++i) {
+    minX = std::min(minX, triangle.verts[i].x);
+    maxX = std::max(maxX, triangle.verts[i].x);
+    minZ = std::min(minZ, triangle.verts[i].z);
+    maxZ = std::max(maxZ, triangle.verts[i].z);
+  }
+  const float cs = field.cellSizeM;
+  const float fieldSizeX = cs * static_cast<float>(field.width), fieldSizeZ = cs * static_cast<float>(field.depth);
+  if (maxX < 0 || maxZ < 0 || minX > fieldSizeX || minZ > fieldSizeZ) return;
+  const int32_t x0 = clampCell(minX / cs, field.width), x1 = clampCell(maxX / cs, field.width);
+  const int32_t z0 = clampCell(minZ / cs, field.depth), z1 = clampCell(maxZ / cs, field.depth);
+  ClipPolygon row, cell, scratch;
+  for (int32_t cz = z0; cz <= z1; ++cz) {
+    clipToSlab(triangle, 2, static_cast<float>(cz) * cs, static_cast<float>(cz + 1) * cs, scratch, row);
+    if (row.count == 0) continue;
+    for (int32_t cx = x0; cx <= x1; ++cx) {
+      clipToSlab(row, 0, static_cast<float>(cx) * cs, static_cast<float>(cx + 1) * cs, scratch, cell);
+      if (cell.count == 0) continue;
+      float minY = cell.verts[0].y, maxY = minY;
+      for (int i = 1; i < cell.count; ++i) {
+        minY = std::min(minY, cell.verts[i].y);
+        maxY = std::max(maxY, cell.verts[i].y);
+      }
+      ColumnSpan piece;
+      piece.column = static_cast<uint32_t>(cx + cz * field.width);
+      piece.span.minY = static_cast<int32_t>(std::floor(minY / field.cellHeightM));
+      piece.span.maxY = std::max(static_cast<int32_t>(std::ceil(maxY / field.cellHeightM)), piece.span.minY + 1);
+      piece.span.area = kAreaNull;
+      out.push_back(piece);
+    }
+  }
+}
+
+}  // namespace
+
+void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
+                             std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
+                             std::vector<ColumnSpan>& out) {
+  for (const uint32_t t : triangleIds) {
+    if (!triangles[t].steep) continue;
+    ClipPolygon local;
+    local.count = 3;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = mesh.verts[mesh.indices[3 * t + k]];
+      local.verts[k] = {p.x - field.origin.x, p.y - field.origin.y, p.z - field.origin.z};
+    }
+    rasterizeTriangle(local, field, out);
+  }
+}
+
+void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
+  if (spans.size() < 2) return;
+  std::sort(spans.begin(), spans.end(), [](const SolidSpan& a, const SolidSpan& b) {
+    if (a.minY != b.minY) return a.minY < b.minY;
+    if (a.maxY != b.maxY) return a.maxY < b.maxY;
+    return a.area < b.area;
+  });
+  size_t kept = 0;
+  for (size_t i = 1; i < spans.size(); ++i) {
+    SolidSpan& current = spans[kept];
+    const SolidSpan& next = spans[i];
+    if (next.minY > current.maxY) {
+      spans[++kept] = next;
+      continue;
+    }
+    if (std::abs(next.maxY - current.maxY) <= mergeClimbCells) {
+      current.area = std::max(current.area, next.area);
+    } else if (next.maxY > current.maxY) {
+      current.area = next.area;
+    }
+    current.maxY = std::max(current.maxY, next.maxY);
+  }
+  spans.resize(kept + 1);
+}
+
+}  // namespace nav::bake

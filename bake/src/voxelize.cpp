@@ -1,0 +1,146 @@
+/// @file voxelize.cpp
+/// Voxelization of one tile with Embree rays. Each cell casts one vertical ray down through its
+/// centre; an intersection filter records every surface crossing and rejects it, so a single
+/// traversal yields the whole column. Hits are sorted by (distance, triangle) so the result never
+/// depends on Embree's BVH or the thread count. Solid spans follow Recast's heightfield idea:
+/// an up-facing hit is the top of a solid that extends down to the next down-facing hit (a
+/// closed volume) or is one cell height thick (a one-sided surface). Vertical rays cannot see
+/// walls, so non-walkable triangles are also rasterized conservatively (solid_raster.cpp) and
+/// merged into the same columns.
+
+#include "voxelize.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace nav::bake {
+namespace {
+
+/// An Embree intersect context that carries the hit list of the ray being traced.
+struct HitCollectingContext {
+  RTCIntersectContext embree;        ///< must come first: Embree passes a pointer to it
+  std::vector<ColumnHit>* hits = nullptr;  ///< where the filter records hits
+};
+
+/// Embree intersection filter: records each hit and rejects it so traversal continues.
+void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
+  auto* context = reinterpret_cast<HitCollectingContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
+    const unsigned triangle = RTCHitN_primID(args->hit, args->N, i);
+    context->hits->push_back(ColumnHit{distanceM, triangle});
+    args->valid[i] = 0;
+  }
+}
+
+bool hitLess(const ColumnHit& a, const ColumnHit& b) {
+  if (a.distanceM != b.distanceM) return a.distanceM < b.distanceM;
+  return a.triangle < b.triangle;
+}
+
+/// Every hit of a downward ray from (x, originY, z), sorted by (distance, triangle).
+void castColumnRay(RTCScene scene, float x, float z, float originY, HitCollectingContext& context) {
+  context.hits->clear();
+  RTCRayHit rayHit{};
+  rayHit.ray.org_x = x;
+  rayHit.ray.org_y = originY;
+  rayHit.ray.org_z = z;
+  rayHit.ray.dir_x = 0;
+  rayHit.ray.dir_y = -1;
+  rayHit.ray.dir_z = 0;
+  rayHit.ray.tnear = 0;
+  rayHit.ray.tfar = std::numeric_limits<float>::infinity();
+  rayHit.ray.mask = 0xffffffffu;
+  rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &context.embree, &rayHit);
+  std::sort(context.hits->begin(), context.hits->end(), hitLess);
+}
+
+int32_t floorCells(float heightM, float cellHeightM) {
+  return static_cast<int32_t>(std::floor(heightM / cellHeightM));
+}
+
+int32_t ceilCells(float heightM, float cellHeightM) {
+  return static_cast<int32_t>(std::ceil(heightM / cellHeightM));
+}
+
+/// Scratch memory reused across tiles by one thread.
+struct VoxelizeScratch {
+  std::vector<ColumnHit> hits;
+  std::vector<SolidSpan> columnSpans;
+  std::vector<ColumnSpan> rasterSpans;
+};
+
+bool columnSpanLess(const ColumnSpan& a, const ColumnSpan& b) {
+  if (a.column != b.column) return a.column < b.column;
+  if (a.span.minY != b.span.minY) return a.span.minY < b.span.minY;
+  return a.span.maxY < b.span.maxY;
+}
+
+}  // namespace
+
+void spansFromColumnHits(std::span<const ColumnHit> hits, float originY, const InputMesh& mesh,
+                         std::span<const TriangleInfo> triangles, float cellHeightM,
+                         std::vector<SolidSpan>& out) {
+  for (size_t i = 0; i < hits.size(); ++i) {
+    const TriangleInfo& info = triangles[hits[i].triangle];
+    const float surfaceY = originY - hits[i].distanceM;
+    float bottomY = surfaceY;
+    uint8_t area = kAreaNull;
+    if (info.normalY > 0) {
+      if (info.walkable) area = mesh.triAreas[hits[i].triangle];
+      // A closed volume: the solid reaches down to where the ray leaves it.
+      if (i + 1 < hits.size() && triangles[hits[i + 1].triangle].normalY < 0) {
+        ++i;
+        bottomY = originY - hits[i].distanceM;
+      }
+    }
+    SolidSpan span;
+    span.minY = floorCells(bottomY, cellHeightM);
+    span.maxY = std::max(ceilCells(surfaceY, cellHeightM), span.minY + 1);
+    span.area = area;
+    out.push_back(span);
+  }
+}
+
+void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
+  thread_local VoxelizeScratch scratch;
+  HitCollectingContext context;
+  rtcInitIntersectContext(&context.embree);
+  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.embree.filter = recordAndRejectHit;  // needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION
+  context.hits = &scratch.hits;
+
+  scratch.rasterSpans.clear();
+  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterSpans);
+  std::sort(scratch.rasterSpans.begin(), scratch.rasterSpans.end(), columnSpanLess);
+
+  const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
+  field.columnStart.assign(cellCount + 1, 0);
+  field.spans.clear();
+  const float originAboveBase = input.rayOriginY - field.origin.y;
+  size_t nextRaster = 0;
+  for (int32_t cz = 0; cz < field.depth; ++cz) {
+    for (int32_t cx = 0; cx < field.width; ++cx) {
+      const auto column = static_cast<uint32_t>(cx + cz * field.width);
+      const float x = field.origin.x + (static_cast<float>(cx) + 0.5f) * field.cellSizeM;
+      const float z = field.origin.z + (static_cast<float>(cz) + 0.5f) * field.cellSizeM;
+      castColumnRay(input.scene, x, z, input.rayOriginY, context);
+      scratch.columnSpans.clear();
+      spansFromColumnHits(scratch.hits, originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
+                          scratch.columnSpans);
+      for (; nextRaster < scratch.rasterSpans.size() && scratch.rasterSpans[nextRaster].column == column; ++nextRaster) {
+        scratch.columnSpans.push_back(scratch.rasterSpans[nextRaster].span);
+      }
+      mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
+      field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
+      field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());
+    }
+  }
+  field.columnStart[cellCount] = static_cast<uint32_t>(field.spans.size());
+}
+
+}  // namespace nav::bake

@@ -1,0 +1,30 @@
+#pragma once
+/// @file voxelize.h
+/// Internal to nav::bake: the Embree voxelizer of one tile (vertical rays per cell collecting
+/// every hit, plus conservative rasterization of non-walkable triangles).
+///
+/// Threading: voxelizeTile() only reads the committed Embree scene and the mesh; any number of
+/// threads may call it at once, each with its own output heightfield.
+
+#include <embree3/rtcore.h>
+
+#include <span>
+
+#include "raster_stages.h"
+
+namespace nav::bake {
+
+/// What the voxelizer reads; all of it is shared and read-only.
+struct VoxelizeInput {
+  RTCScene scene = nullptr;                    ///< committed scene over every input triangle
+  const InputMesh* mesh = nullptr;             ///< the input triangles (Embree primID = index)
+  std::span<const TriangleInfo> triangles;     ///< per-triangle facts
+  std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
+  float rayOriginY = 0;                        ///< world height the rays start from (above everything)
+  int32_t mergeClimbCells = 0;                 ///< span merge threshold for areas (agent climb)
+};
+
+/// Fills `field` (dimensions, origin and cell sizes already set) with merged solid spans.
+void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field);
+
+}  // namespace nav::bake

@@ -1,0 +1,6 @@
+# Raster half of the bake (import .. watershed regions), tagged [bake][raster].
+nav_add_test(nav_tests_bake_raster
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/raster_scenes.cpp
+  LIBS nav::bake)
+target_include_directories(nav_tests_bake_raster PRIVATE ${PROJECT_SOURCE_DIR}/bake/src)

@@ -1,0 +1,225 @@
+/// @file raster_scenes.cpp
+/// The raster half on analytic scenes (default paper config: 0.1 m cells, agent 2 m tall,
+/// 0.5 m radius, 0.5 m climb, 30 degree slope): walkable where expected and nowhere else.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <thread>
+
+#include "raster_scene.h"
+
+using nav::Vec3;
+using nav::test::rasterize;
+using nav::test::SceneBuilder;
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+/// A 20 x 10 m ground with a ramp of `angleDeg` rising along +x from x = 6 over 4 m of run,
+/// then a landing up to x = 16.
+nav::bake::InputMesh rampScene(float angleDeg) {
+  const float top = 4.0f * std::tan(angleDeg * kPi / 180.0f);
+  SceneBuilder scene;
+  scene.floor(0, 0, 6, 10, 0);
+  scene.quad({6, 0, 0}, {6, 0, 10}, {10, top, 10}, {10, top, 0}, {0, 1, 0});
+  scene.box({10, -0.2f, 0}, {16, top, 10});
+  return scene.mesh();
+}
+
+/// A floor 0 .. 5 m and a 6 m wide step box of height `stepM` beside it.
+nav::bake::InputMesh stepScene(float stepM) {
+  SceneBuilder scene;
+  scene.floor(0, 0, 5, 10, 0);
+  scene.box({5, -0.2f, 0}, {11, stepM, 10});
+  return scene.mesh();
+}
+
+}  // namespace
+
+TEST_CASE("a flat floor is walkable inside and eroded at its edges", "[bake][raster]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 10, 10, 0);
+  const auto r = rasterize(scene.mesh());
+  REQUIRE(r.level);
+  CHECK(r.walkable(5, 0, 5));
+  CHECK(r.walkable(1.0f, 0, 5));
+  CHECK_FALSE(r.walkable(0.3f, 0, 5));  // within the agent radius of the drop at the edge
+  CHECK_FALSE(r.walkable(-1, 0, 5));    // outside the floor
+  const auto span = r.walkableSpanAt(5, 0, 5);
+  REQUIRE(span);
+  CHECK(r.field.spans[*span].clearance >= r.field.walkableHeightCells);
+}
+
+TEST_CASE("a 25 degree ramp is walkable and a 35 degree one is not", "[bake][raster][slope]") {
+  const auto gentleMesh = rampScene(25);
+  const auto gentle = rasterize(gentleMesh);
+  const float gentleMidY = 2.0f * std::tan(25 * kPi / 180);
+  CHECK(gentle.walkable(8, gentleMidY, 5));
+  CHECK(gentle.connected({3, 0, 5}, {13, 4 * std::tan(25 * kPi / 180), 5}));
+
+  const auto steepMesh = rampScene(35);
+  const auto steep = rasterize(steepMesh);
+  const float steepMidY = 2.0f * std::tan(35 * kPi / 180);
+  CHECK_FALSE(steep.walkable(8, steepMidY, 5));
+  CHECK(steep.walkable(3, 0, 5));
+  CHECK(steep.walkable(13, 4 * std::tan(35 * kPi / 180), 5));
+  CHECK_FALSE(steep.connected({3, 0, 5}, {13, 4 * std::tan(35 * kPi / 180), 5}));
+}
+
+TEST_CASE("a 0.4 m step is climbable and a 0.7 m step is not", "[bake][raster][climb]") {
+  const auto lowMesh = stepScene(0.4f);
+  const auto low = rasterize(lowMesh);
+  CHECK(low.walkable(2.5f, 0, 5));
+  CHECK(low.walkable(8, 0.4f, 5));
+  CHECK(low.connected({2.5f, 0, 5}, {8, 0.4f, 5}));
+
+  const auto highMesh = stepScene(0.7f);
+  const auto high = rasterize(highMesh);
+  CHECK(high.walkable(2.5f, 0, 5));
+  CHECK(high.walkable(8, 0.7f, 5));
+  CHECK_FALSE(high.connected({2.5f, 0, 5}, {8, 0.7f, 5}));
+}
+
+TEST_CASE("a 5 cm wall and a one-sided wall quad both block", "[bake][raster][walls]") {
+  const Vec3 west{2.5f, 0, 5}, east{7.5f, 0, 5};
+  SceneBuilder open;
+  open.floor(0, 0, 10, 10, 0);
+  const auto openField = rasterize(open.mesh());
+  REQUIRE(openField.connected(west, east));  // control: without a wall the sides join
+
+  SceneBuilder thin;
+  thin.floor(0, 0, 10, 10, 0);
+  thin.box({5.0125f, 0, -0.5f}, {5.0625f, 2.0f, 10.5f});
+  const auto thinField = rasterize(thin.mesh());
+  CHECK(thinField.walkable(west.x, 0, west.z));
+  CHECK(thinField.walkable(east.x, 0, east.z));
+  CHECK_FALSE(thinField.connected(west, east));
+
+  SceneBuilder quad;
+  quad.floor(0, 0, 10, 10, 0);
+  quad.quad({5.03f, 0, -0.5f}, {5.03f, 2.0f, -0.5f}, {5.03f, 2.0f, 10.5f}, {5.03f, 0, 10.5f}, {-1, 0, 0});
+  const auto quadField = rasterize(quad.mesh());
+  CHECK(quadField.walkable(west.x, 0, west.z));
+  CHECK(quadField.walkable(east.x, 0, east.z));
+  CHECK_FALSE(quadField.connected(west, east));
+}
+
+TEST_CASE("a 1.5 m ceiling blocks and a 2.4 m ceiling does not", "[bake][raster][clearance]") {
+  SceneBuilder low;
+  low.floor(0, 0, 10, 10, 0).ceiling(3, 3, 7, 7, 1.5f);
+  const auto lowField = rasterize(low.mesh());
+  CHECK_FALSE(lowField.walkable(5, 0, 5));
+  CHECK(lowField.walkable(1.5f, 0, 5));
+
+  SceneBuilder high;
+  high.floor(0, 0, 10, 10, 0).ceiling(3, 3, 7, 7, 2.4f);
+  const auto highField = rasterize(high.mesh());
+  const auto span = highField.walkableSpanAt(5, 0, 5);
+  REQUIRE(span);
+  CHECK(highField.field.spans[*span].clearance >= 20);
+  CHECK(highField.field.spans[*span].clearance <= 24);
+}
+
+TEST_CASE("a hole in the floor is not walkable and is eroded around", "[bake][raster][hole]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 4, 10, 0).floor(6, 0, 10, 10, 0).floor(4, 0, 6, 4, 0).floor(4, 6, 6, 10, 0);
+  const auto r = rasterize(scene.mesh());
+  CHECK_FALSE(r.walkable(5, 0, 5));
+  CHECK_FALSE(r.walkable(3.8f, 0, 5));  // 0.2 m from the hole's edge
+  CHECK(r.walkable(2.5f, 0, 5));
+  CHECK(r.connected({2.5f, 0, 5}, {7.5f, 0, 5}));  // around the hole
+}
+
+TEST_CASE("erosion by a 0.5 m radius removes 5 cells next to a wall", "[bake][raster][erode]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 10, 10, 0).box({5.05f, 0, -0.5f}, {5.5f, 2.5f, 10.5f});
+  const auto r = rasterize(scene.mesh());
+  // The wall face (x = 5.05) lies inside cell [5.0, 5.1), which is solid. Walk west from the
+  // next cell along z = 5 and count the eroded cells before the first walkable one.
+  CHECK_FALSE(r.walkable(5.05f, 0, 5));
+  int eroded = 0;
+  for (int i = 0; i < 20 && !r.walkable(4.95f - 0.1f * static_cast<float>(i), 0, 5); ++i) ++eroded;
+  CHECK(eroded == 5);
+}
+
+TEST_CASE("a floor cut by a wall gives separate regions on each side", "[bake][raster][regions]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 20, 10, 0).box({10.0f, 0, -0.5f}, {10.2f, 2.5f, 10.5f});
+  const auto r = rasterize(scene.mesh());
+  const uint16_t west = r.regionAt(5, 0, 5), east = r.regionAt(15, 0, 5);
+  CHECK(west != nav::bake::kNoRegion);
+  CHECK(east != nav::bake::kNoRegion);
+  CHECK(west != east);
+  CHECK(r.field.regionCount >= 2);
+  CHECK(r.field.maxDistance > 0);
+}
+
+TEST_CASE("regions never join two areas", "[bake][raster][regions][areas]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 10, 10, 0).floor(10, 0, 20, 10, 0, 2);  // ground | area 2
+  const auto r = rasterize(scene.mesh());
+  const auto ground = r.walkableSpanAt(5, 0, 5), water = r.walkableSpanAt(15, 0, 5);
+  REQUIRE(ground);
+  REQUIRE(water);
+  CHECK(r.field.areas[*ground] == nav::kAreaGround);
+  CHECK(r.field.areas[*water] == 2);
+  CHECK(r.field.regions[*ground] != r.field.regions[*water]);
+  for (size_t s = 0; s < r.field.spans.size(); ++s) {
+    if (r.field.regions[s] == r.field.regions[*water]) CHECK(r.field.areas[s] == 2);
+  }
+}
+
+TEST_CASE("the same tile rasterizes to identical arrays, on any thread", "[bake][raster][determinism]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 30, 30, 0).box({10, 0, 4}, {11, 2.5f, 26}).box({15, -0.2f, 15}, {25, 0.4f, 25});
+  scene.quad({20, 0, 0}, {20, 0, 10}, {28, 3, 10}, {28, 3, 0}, {0, 1, 0});
+  nav::BakeConfig config;
+  config.tileSizeCells = 128;
+  auto level = nav::bake::RasterLevel::create(scene.mesh(), config);
+  REQUIRE(level.ok());
+  const auto& raster = *level.value();
+  nav::bake::RasterTimings timings;
+  const auto rect = raster.tileRect(1, 1);
+  auto first = raster.rasterizeTile(rect, timings);
+  nav::bake::CompactHeightfield threaded;
+  std::thread worker([&] {
+    nav::bake::RasterTimings own;
+    auto again = raster.rasterizeTile(rect, own);
+    if (again.ok()) threaded = std::move(again).value();
+  });
+  worker.join();
+  REQUIRE(first.ok());
+  const auto& a = first.value();
+  CHECK(a.spans.size() > 1000);
+  CHECK(a.regionCount > 0);
+  CHECK(a.spans.size() == threaded.spans.size());
+  bool sameSpans = a.spans.size() == threaded.spans.size();
+  for (size_t i = 0; sameSpans && i < a.spans.size(); ++i) {
+    sameSpans = a.spans[i].floorY == threaded.spans[i].floorY && a.spans[i].clearance == threaded.spans[i].clearance &&
+                a.spans[i].neighbourLayer == threaded.spans[i].neighbourLayer;
+  }
+  CHECK(sameSpans);
+  CHECK(a.areas == threaded.areas);
+  CHECK(a.distances == threaded.distances);
+  CHECK(a.regions == threaded.regions);
+  CHECK(a.regionCount == threaded.regionCount);
+}
+
+TEST_CASE("tile rects and the triangle index follow the global grid", "[bake][raster][tiles]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 10, 10, 0).floor(20, 20, 30, 30, 0);
+  nav::BakeConfig config;
+  config.tileSizeCells = 64;  // 6.4 m tiles
+  auto level = nav::bake::RasterLevel::create(scene.mesh(), config);
+  REQUIRE(level.ok());
+  const auto rect = level.value()->tileRect(2, 3);
+  CHECK(rect.minCellX == 128);
+  CHECK(rect.minCellZ == 192);
+  CHECK(rect.widthCells == 64);
+  CHECK(rect.borderCells == 8);  // ceil(0.5 / 0.1) + 3
+  CHECK(level.value()->trianglesInTile(level.value()->tileRect(0, 0)) == std::vector<uint32_t>{0, 1});
+  CHECK(level.value()->trianglesInTile(level.value()->tileRect(4, 4)) == std::vector<uint32_t>{2, 3});
+  CHECK(level.value()->trianglesInTile(level.value()->tileRect(2, 0)).empty());
+}
