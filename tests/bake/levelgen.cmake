@@ -7,6 +7,7 @@ if(TARGET nav_levelgen)
       ${CMAKE_CURRENT_LIST_DIR}/levelgen_support.cpp
       ${CMAKE_CURRENT_LIST_DIR}/levelgen_files.cpp
       ${CMAKE_CURRENT_LIST_DIR}/levelgen_assimp.cpp
+      ${CMAKE_CURRENT_LIST_DIR}/levelgen_layout.cpp
     LIBS nav_levelgen assimp::assimp)
   target_compile_definitions(nav_tests_levelgen PRIVATE NAV_LEVELGEN_EXE="$<TARGET_FILE:navbake_levelgen>")
   add_dependencies(nav_tests_levelgen navbake_levelgen)

@@ -19,11 +19,18 @@ namespace {
 
 using nav::test::levelgen::readBytes;
 
+/// `path` in double quotes, for a shell command line.
+std::string quoted(const std::filesystem::path& path) {
+  std::string text = "\"";
+  text += path.string();
+  text += '"';
+  return text;
+}
+
 /// Runs the generator with `arguments`; returns its exit code and puts its stderr in `errorText`.
 int runLevelgen(const std::string& arguments, const std::filesystem::path& scratch, std::string& errorText) {
   const std::filesystem::path errorFile = scratch / "stderr.txt";
-  const std::string command = std::string("\"") + NAV_LEVELGEN_EXE + "\" " + arguments + " 2> \"" +
-                              errorFile.string() + "\" > /dev/null";
+  const std::string command = quoted(NAV_LEVELGEN_EXE) + " " + arguments + " 2> " + quoted(errorFile) + " > /dev/null";
   const int status = std::system(command.c_str());
   const std::vector<uint8_t> bytes = readBytes(errorFile);
   errorText.assign(bytes.begin(), bytes.end());
@@ -81,7 +88,7 @@ TEST_CASE("levelgen: the 1 km terrain stays within 500k triangles and its square
 TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bake][samples][levelgen][cli]") {
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_terrain");
   std::string errorText;
-  REQUIRE(runLevelgen("terrain --size-m 200 -o \"" + (scratch / "t.glb").string() + "\"", scratch, errorText) == 0);
+  REQUIRE(runLevelgen("terrain --size-m 200 -o " + quoted(scratch / "t.glb"), scratch, errorText) == 0);
   CHECK(errorText.empty());
   CHECK_FALSE(std::filesystem::exists(scratch / "t.glb.tmp"));
   std::string error;
@@ -93,14 +100,14 @@ TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bak
 TEST_CASE("levelgen: all --out-dir writes both committed levels", "[bake][samples][levelgen][cli]") {
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_all");
   std::string errorText;
-  REQUIRE(runLevelgen("all --out-dir \"" + scratch.string() + "\"", scratch, errorText) == 0);
+  REQUIRE(runLevelgen("all --out-dir " + quoted(scratch), scratch, errorText) == 0);
   CHECK(readBytes(scratch / "courtyard.glb") == readBytes(nav::test::samplePath("courtyard.glb")));
   CHECK(readBytes(scratch / "maze.glb") == readBytes(nav::test::samplePath("maze.glb")));
 }
 
 TEST_CASE("levelgen: bad usage exits 2 with one line and writes nothing", "[bake][samples][levelgen][cli]") {
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_usage");
-  const std::string out = "\"" + (scratch / "x.glb").string() + "\"";
+  const std::string out = quoted(scratch / "x.glb");
   const std::string cases[] = {"",
                                "castle -o " + out,
                                "courtyard",
@@ -125,7 +132,7 @@ TEST_CASE("levelgen: an unwritable output exits 1 naming the file", "[bake][samp
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_unwritable");
   const std::filesystem::path target = scratch / "no-such-folder" / "c.glb";
   std::string errorText;
-  CHECK(runLevelgen("courtyard -o \"" + target.string() + "\"", scratch, errorText) == 1);
+  CHECK(runLevelgen("courtyard -o " + quoted(target), scratch, errorText) == 1);
   CHECK(errorText.find(target.string()) != std::string::npos);
   CHECK(std::count(errorText.begin(), errorText.end(), '\n') == 1);
 }
