@@ -9,4 +9,11 @@ namespace nav::cli {
 // Each function adds its subcommand to `app` and returns it with its runner. Add new ones
 // here and in main.cpp.
 
+/// `navinspect info FILE.nav [--json]`: tiles, polygons, vertices, area, config (cmd_info.cpp).
+Subcommand addInfo(CLI::App& app);
+/// `navinspect diff A.nav B.nav [--json] [--svg FILE]`: tiles added/removed/changed (cmd_diff.cpp).
+Subcommand addDiff(CLI::App& app);
+/// `navinspect export FILE.nav -o mesh.obj|.gltf|.glb`: the navmesh as a mesh (cmd_export.cpp).
+Subcommand addExport(CLI::App& app);
+
 }  // namespace nav::cli
