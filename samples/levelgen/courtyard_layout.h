@@ -8,8 +8,9 @@
 /// point against the geometry). The map with every feature is in docs/samples.md.
 ///
 /// Every point's y is the height of the surface the point lies on. Points described as "no
-/// polygon" lie where a baked navmesh must have nothing at that height. Points sit at least
-/// 1 m from any eroded edge (agent radius 0.5 m), except where a comment says otherwise.
+/// polygon" lie where a baked navmesh must have nothing at that height. Walkable points sit at
+/// least 0.75 m inside what is left after a 0.5 m agent radius erodes walls and ledges, except
+/// the tunnel middles (the centre line of a 2 m passage, 1 m wide once eroded).
 ///
 /// Threading: constants only; safe everywhere.
 

@@ -129,7 +129,7 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::vector<
   temporary += ".tmp";
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return makeError(ErrorKind::Io, path.string() + ": cannot create the output file");
+    if (!file) return makeError(ErrorKind::Io, path.string() + ": cannot create the output file (does its folder exist and is it writable?)");
     file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     file.flush();
     if (!file) {

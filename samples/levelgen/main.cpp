@@ -1,7 +1,8 @@
 /// @file main.cpp
 /// navbake_levelgen: writes the sample levels.
 ///   navbake_levelgen courtyard|maze|terrain -o FILE.glb [--size-m M] [--seed N]
-///   navbake_levelgen all --out-dir DIR      (courtyard.glb and maze.glb, the committed pair)
+///   navbake_levelgen all --out-dir DIR      (courtyard.glb and maze.glb, the committed pair;
+///                                            DIR is created when missing)
 /// Exit codes: 0 success, 2 bad usage, 1 the output could not be written.
 
 #include <cstdio>
@@ -24,7 +25,7 @@ constexpr const char* kUsage =
     "  courtyard   the two-storey test level (samples/levels/courtyard.glb)\n"
     "  maze        the 21 x 21 maze of 2 m cells (samples/levels/maze.glb)\n"
     "  terrain     a heightmap with buildings, --size-m on a side (default 1000)\n"
-    "  all         courtyard.glb and maze.glb into --out-dir\n"
+    "  all         courtyard.glb and maze.glb into --out-dir (created when missing)\n"
     "  -o FILE     output .glb (written to FILE.tmp, then renamed)\n"
     "  --size-m M  terrain edge in metres, 10 .. 20000\n"
     "  --seed N    seed of the maze or terrain (default: the committed one)\n";
@@ -111,6 +112,13 @@ int main(int argc, char** argv) {
   const Options options = parseArguments(std::vector<std::string>(argv + 1, argv + argc));
   bool ok = true;
   if (options.level == "all") {
+    std::error_code error;
+    std::filesystem::create_directories(options.outDir, error);
+    if (error) {
+      std::fprintf(stderr, "navbake_levelgen: %s: cannot create the folder: %s\n", options.outDir.string().c_str(),
+                   error.message().c_str());
+      return 1;
+    }
     ok = write(nav::samples::buildCourtyard(), options.outDir / "courtyard.glb") &&
          write(nav::samples::buildMaze(nav::samples::maze::kSeed), options.outDir / "maze.glb");
   } else if (options.level == "courtyard") {

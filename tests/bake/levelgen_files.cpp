@@ -100,9 +100,10 @@ TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bak
 TEST_CASE("levelgen: all --out-dir writes both committed levels", "[bake][samples][levelgen][cli]") {
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_all");
   std::string errorText;
-  REQUIRE(runLevelgen("all --out-dir " + quoted(scratch), scratch, errorText) == 0);
-  CHECK(readBytes(scratch / "courtyard.glb") == readBytes(nav::test::samplePath("courtyard.glb")));
-  CHECK(readBytes(scratch / "maze.glb") == readBytes(nav::test::samplePath("maze.glb")));
+  const std::filesystem::path outDir = scratch / "new-folder";  // created by the tool
+  REQUIRE(runLevelgen("all --out-dir " + quoted(outDir), scratch, errorText) == 0);
+  CHECK(readBytes(outDir / "courtyard.glb") == readBytes(nav::test::samplePath("courtyard.glb")));
+  CHECK(readBytes(outDir / "maze.glb") == readBytes(nav::test::samplePath("maze.glb")));
 }
 
 TEST_CASE("levelgen: bad usage exits 2 with one line and writes nothing", "[bake][samples][levelgen][cli]") {
