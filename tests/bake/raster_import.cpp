@@ -1,0 +1,241 @@
+/// @file raster_import.cpp
+/// importLevel(): area tags from node / mesh names and glTF extras, node transforms, dropped
+/// triangles counted, and one-line errors for unreadable input. The glTF files are written by
+/// the test itself (a tiny glTF 2.0 writer with an embedded base64 buffer).
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "nav/bake/import.h"
+#include "test_paths.h"
+
+namespace {
+
+struct TestTriangle {
+  float corners[9];
+};
+
+/// One glTF node: a name, an optional mesh, a translation, a scale, extras, children.
+struct TestNode {
+  std::string name;
+  std::vector<TestTriangle> triangles;  ///< empty = no mesh
+  float translation[3] = {0, 0, 0};
+  float scale[3] = {1, 1, 1};
+  std::string extras = {};              ///< JSON object text, or empty
+  std::vector<int> children = {};
+};
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t chunk = static_cast<uint32_t>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) chunk |= static_cast<uint32_t>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) chunk |= bytes[i + 2];
+    out += table[(chunk >> 18) & 63];
+    out += table[(chunk >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(chunk >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[chunk & 63] : '=';
+  }
+  return out;
+}
+
+std::string floats(const float* v, int n) {
+  std::string out = "[";
+  for (int i = 0; i < n; ++i) out += (i ? "," : "") + std::to_string(v[i]);
+  return out + "]";
+}
+
+/// Writes a glTF 2.0 file whose scene roots are the nodes no other node lists as a child.
+void writeGltf(const std::filesystem::path& path, const std::vector<TestNode>& nodes) {
+  std::vector<uint8_t> buffer;
+  std::string meshes, accessors, views, nodeJson;
+  int meshCount = 0;
+  std::vector<bool> isChild(nodes.size(), false);
+  for (const TestNode& node : nodes) {
+    for (int c : node.children) isChild[static_cast<size_t>(c)] = true;
+  }
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    const TestNode& node = nodes[n];
+    std::string json = "{\"name\":\"" + node.name + "\",\"translation\":" + floats(node.translation, 3) +
+                       ",\"scale\":" + floats(node.scale, 3);
+    if (!node.extras.empty()) json += ",\"extras\":" + node.extras;
+    if (!node.children.empty()) {
+      json += ",\"children\":[";
+      for (size_t c = 0; c < node.children.size(); ++c) json += (c ? "," : "") + std::to_string(node.children[c]);
+      json += "]";
+    }
+    if (!node.triangles.empty()) {
+      const size_t offset = buffer.size();
+      float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+      for (const TestTriangle& t : node.triangles) {
+        for (int k = 0; k < 9; ++k) {
+          if (std::isfinite(t.corners[k])) {
+            lo[k % 3] = std::min(lo[k % 3], t.corners[k]);
+            hi[k % 3] = std::max(hi[k % 3], t.corners[k]);
+          }
+          uint8_t raw[4];
+          std::memcpy(raw, &t.corners[k], 4);
+          buffer.insert(buffer.end(), raw, raw + 4);
+        }
+      }
+      const size_t vertexCount = node.triangles.size() * 3;
+      const int view = meshCount;
+      views += std::string(views.empty() ? "" : ",") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+               ",\"byteLength\":" + std::to_string(vertexCount * 12) + "}";
+      accessors += std::string(accessors.empty() ? "" : ",") + "{\"bufferView\":" + std::to_string(view) +
+                   ",\"componentType\":5126,\"count\":" + std::to_string(vertexCount) +
+                   ",\"type\":\"VEC3\",\"min\":" + floats(lo, 3) + ",\"max\":" + floats(hi, 3) + "}";
+      meshes += std::string(meshes.empty() ? "" : ",") + "{\"name\":\"mesh_" + node.name +
+                "\",\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(view) + "}}]}";
+      json += ",\"mesh\":" + std::to_string(meshCount++);
+    }
+    nodeJson += std::string(nodeJson.empty() ? "" : ",") + json + "}";
+  }
+  std::string roots;
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    if (!isChild[n]) roots += std::string(roots.empty() ? "" : ",") + std::to_string(n);
+  }
+  std::ofstream out(path);
+  out << "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[" << roots << "]}],\"nodes\":["
+      << nodeJson << "],\"meshes\":[" << meshes << "],\"accessors\":[" << accessors << "],\"bufferViews\":["
+      << views << "],\"buffers\":[{\"byteLength\":" << buffer.size()
+      << ",\"uri\":\"data:application/octet-stream;base64," << base64(buffer) << "\"}]}";
+}
+
+/// An up-facing 1 x 1 m square at the origin as two ccw triangles.
+std::vector<TestTriangle> unitSquare() {
+  return {TestTriangle{{0, 0, 0, 0, 0, 1, 1, 0, 1}}, TestTriangle{{0, 0, 0, 1, 0, 1, 1, 0, 0}}};
+}
+
+const nav::AreaName* findArea(const nav::bake::InputMesh& mesh, const std::string& name) {
+  for (const nav::AreaName& area : mesh.areaNames) {
+    if (area.name == name) return &area;
+  }
+  return nullptr;
+}
+
+/// Area id of the (only) triangles whose corners lie around world (x, z).
+int areaNear(const nav::bake::InputMesh& mesh, float x, float z) {
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const nav::Vec3& p = mesh.verts[mesh.indices[3 * t]];
+    if (std::fabs(p.x - x) <= 1.01f && std::fabs(p.z - z) <= 1.01f) return mesh.triAreas[t];
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("import: area tags, inheritance, exclusion and node transforms", "[bake][raster][import]") {
+  const auto dir = nav::test::scratchDir("raster_import_tags");
+  std::vector<TestNode> nodes(9);
+  nodes[0] = {"Floor", unitSquare()};
+  nodes[1] = {"WATER", {}, {0, 0, 20}};  // tags its child; the child inherits
+  nodes[1].children = {2};
+  nodes[2] = {"pool_part", unitSquare(), {5, 0, 0}};
+  nodes[3] = {"nav_area_lava", unitSquare(), {0, 0, 40}};
+  nodes[4] = {"nav_exclude.001", {}, {0, 0, 60}};
+  nodes[4].children = {5};
+  nodes[5] = {"prop", unitSquare()};
+  nodes[6] = {"tagged_by_extras", unitSquare(), {0, 0, 80}};
+  nodes[6].extras = "{\"nav_area\":\"road\"}";
+  nodes[7] = {"excluded_by_extras", unitSquare(), {0, 0, 100}};
+  nodes[7].extras = "{\"nav_exclude\":true}";
+  nodes[8] = {"mirrored", unitSquare(), {0, 0, 120}, {-1, 1, 1}};
+  writeGltf(dir / "tags.gltf", nodes);
+
+  auto level = nav::bake::importLevel(dir / "tags.gltf");
+  REQUIRE(level.ok());
+  const auto& mesh = level.value().mesh;
+  const auto& stats = level.value().stats;
+  CHECK(stats.trianglesRead == 14);
+  CHECK(stats.excluded == 4);
+  CHECK(mesh.triangleCount() == 10);
+
+  // Named areas are numbered 2.. in name order.
+  REQUIRE(findArea(mesh, "lava"));
+  REQUIRE(findArea(mesh, "water"));
+  CHECK(findArea(mesh, "lava")->id == 2);
+  CHECK(areaNear(mesh, 0.5f, 0.5f) == nav::kAreaGround);
+  CHECK(areaNear(mesh, 5.5f, 20.5f) == findArea(mesh, "water")->id);  // child translated (5, 0, 20)
+  CHECK(areaNear(mesh, 0.5f, 40.5f) == 2);
+  CHECK(areaNear(mesh, 0.5f, 60.5f) == -1);   // under nav_exclude: gone
+  CHECK(areaNear(mesh, 0.5f, 100.5f) == -1);  // nav_exclude extra: gone
+  const auto* road = findArea(mesh, "road");
+  REQUIRE(road);  // glTF extras arrive as node metadata
+  CHECK(areaNear(mesh, 0.5f, 80.5f) == road->id);
+  CHECK(mesh.areaNames.size() == 3);
+
+  // The mirrored square keeps facing up: its winding was swapped with the handedness.
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const nav::Vec3 a = mesh.verts[mesh.indices[3 * t]], b = mesh.verts[mesh.indices[3 * t + 1]],
+                    c = mesh.verts[mesh.indices[3 * t + 2]];
+    const float ny = (b.z - a.z) * (c.x - a.x) - (b.x - a.x) * (c.z - a.z);
+    CHECK(ny > 0);
+  }
+  CHECK(mesh.bounds.min.x == Approx(-1.0f));
+  CHECK(mesh.bounds.max.z == Approx(121.0f));
+}
+
+TEST_CASE("import: NaN/Inf and zero-area triangles are dropped and counted", "[bake][raster][import]") {
+  const auto dir = nav::test::scratchDir("raster_import_dropped");
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  std::vector<TestNode> nodes(1);
+  nodes[0].name = "mixed";
+  nodes[0].triangles = unitSquare();
+  nodes[0].triangles.push_back(TestTriangle{{0, 0, 0, nan, 0, 1, 1, 0, 1}});
+  nodes[0].triangles.push_back(TestTriangle{{0, 0, 0, 0, inf, 1, 1, 0, 1}});
+  nodes[0].triangles.push_back(TestTriangle{{0, 0, 0, 1, 0, 1, 2, 0, 2}});  // collinear
+  writeGltf(dir / "dropped.gltf", nodes);
+  auto level = nav::bake::importLevel(dir / "dropped.gltf");
+  REQUIRE(level.ok());
+  CHECK(level.value().stats.trianglesRead == 5);
+  CHECK(level.value().stats.droppedNonFinite == 2);
+  CHECK(level.value().stats.droppedDegenerate == 1);
+  CHECK(level.value().mesh.triangleCount() == 2);
+  CHECK(level.value().mesh.verts.size() == 4);  // welded, and no vertex of a dropped triangle
+  CHECK(std::isfinite(level.value().mesh.bounds.max.x));
+}
+
+TEST_CASE("import: unreadable input gives one line naming the file", "[bake][raster][import][errors]") {
+  const auto dir = nav::test::scratchDir("raster_import_errors");
+  auto expectError = [](const std::filesystem::path& path, const std::string& fragment) {
+    auto result = nav::bake::importLevel(path);
+    REQUIRE_FALSE(result.ok());
+    const std::string& message = result.error().message;
+    CHECK(result.error().kind == nav::ErrorKind::InvalidInput);
+    CHECK(message.rfind(path.string() + ": ", 0) == 0);
+    CHECK(message.find(fragment) != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
+  };
+  expectError(dir / "missing.glb", "no such file");
+  expectError(dir, "is a directory");
+  std::ofstream(dir / "empty.glb").close();
+  expectError(dir / "empty.glb", "empty file");
+  std::ofstream(dir / "garbage.glb") << "this is not a model \x01\x02\x03 at all";
+  expectError(dir / "garbage.glb", "cannot read (");
+
+  std::vector<TestNode> nodes(1);
+  nodes[0].name = "flat";
+  nodes[0].triangles.push_back(TestTriangle{{0, 0, 0, 1, 0, 1, 2, 0, 2}});
+  writeGltf(dir / "degenerate.gltf", nodes);
+  expectError(dir / "degenerate.gltf", "no usable triangles (1 read, 1 dropped)");
+}
+
+TEST_CASE("import: the bundled courtyard level", "[bake][raster][import]") {
+  const auto path = nav::test::samplePath("courtyard.glb");
+  if (!std::filesystem::exists(path)) {
+    WARN("skipped: samples/levels/courtyard.glb not generated yet");
+    return;
+  }
+  auto level = nav::bake::importLevel(path);
+  REQUIRE(level.ok());
+  CHECK(level.value().mesh.triangleCount() > 100);
+  CHECK(level.value().mesh.bounds.min.y < 0.0f);
+}
