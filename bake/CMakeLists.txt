@@ -15,6 +15,12 @@ set(NAV_BAKE_RASTER_SOURCES
 )
 # Mesh half: contours .. tile blobs, the tile pipeline and the tiled parallel bake.
 set(NAV_BAKE_MESH_SOURCES
+  src/contours.cpp
+  src/poly_mesh.cpp
+  src/detail_mesh.cpp
+  src/tile_assembly.cpp
+  src/tile_pipeline.cpp
+  src/tiled_bake.cpp
 )
 
 # BakeConfig <-> JSON (--config files, stats), shared by navbake and navbench.

@@ -1,0 +1,278 @@
+/// @file tiled_bake.cpp
+/// bakeLevel(): lays the tile grid over the level, then a pool of workers pulls tile indices from
+/// an atomic counter and bakes (or, for an incremental bake, reuses) each tile. Results are stored
+/// by tile index, so the output order and bytes never depend on the thread count or on timing.
+/// A worker holds one tile's heightfield at a time, so memory is bounded by the tiles in flight.
+
+#include "tiled_bake.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "nav/format/hash.h"
+#include "tile_pipeline.h"
+
+namespace nav::bake {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Bumped whenever the mesh half's output for the same input changes.
+constexpr uint32_t kInputHashVersion = 1;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// What one grid cell of the tile grid produced.
+struct TileOutcome {
+  bool hasGeometry = false;               ///< some triangle reaches the tile
+  bool reused = false;                    ///< copied from the previous file
+  std::optional<EncodedTile> encoded;     ///< absent when the tile has no polygons
+  std::vector<std::string> warnings;      ///< from the stages
+  TileTimings timings;                    ///< per-stage times (baked tiles only)
+  double compressMs = 0;                  ///< compressTile time
+  std::optional<Error> error;             ///< a stage failed
+};
+
+void hashConfig(Hasher& h, const BakeConfig& c) {
+  h.value(c.cellSizeM);
+  h.value(c.cellHeightM);
+  h.value(c.agentHeightM);
+  h.value(c.agentRadiusM);
+  h.value(c.agentClimbM);
+  h.value(c.maxSlopeDeg);
+  h.value(c.maxEdgeLengthM);
+  h.value(c.maxEdgeErrorCells);
+  h.value(c.regionMinSizeCells);
+  h.value(c.regionMergeSizeCells);
+  h.value(c.maxVertsPerPoly);
+  h.value(c.detailSampleDistCells);
+  h.value(c.detailMaxErrorCellHeights);
+  h.value(c.tileSizeCells);
+  h.value(uint8_t(c.filterLowHangingObstacles));
+  h.value(uint8_t(c.filterLedgeSpans));
+  h.value(uint8_t(c.filterLowHeightSpans));
+  h.value(uint8_t(c.partition));
+}
+
+/// The previous file's tile at the same place, if its input hash and checksum still match.
+std::optional<EncodedTile> reusableTile(const NavFile* previous, bool configMatches, const TileCellRect& rect,
+                                        uint64_t inputHash) {
+  if (previous == nullptr || !configMatches) return std::nullopt;
+  const int64_t index = previous->findTile(rect.tileX, rect.tileZ, 0);
+  if (index < 0) return std::nullopt;
+  const TileRecord& record = previous->tiles[size_t(index)];
+  if (record.inputHash != inputHash) return std::nullopt;
+  const std::span<const uint8_t> blob = previous->compressedBlob(size_t(index));
+  if (hashBytes(blob) != record.blobChecksum) return std::nullopt;
+  EncodedTile tile;
+  tile.record = record;
+  tile.record.offset = 0;
+  tile.compressed.assign(blob.begin(), blob.end());
+  return tile;
+}
+
+/// Bakes or reuses grid tile (tileX, tileZ).
+TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                        const BakeOptions& options, bool configMatches, int32_t tileX, int32_t tileZ) {
+  TileOutcome out;
+  const TileCellRect rect = level.tileRect(tileX, tileZ);
+  const std::vector<uint32_t> triangles = level.trianglesInTile(rect);
+  if (triangles.empty()) return out;
+  out.hasGeometry = true;
+  const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles);
+  if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, rect, inputHash)) {
+    out.reused = true;
+    out.encoded = std::move(reused);
+    return out;
+  }
+  Result<BakedTile> baked = bakeTile(level, rect, config);
+  if (!baked.ok()) {
+    out.error = baked.error();
+    return out;
+  }
+  out.warnings = std::move(baked.value().warnings);
+  out.timings = baked.value().timings;
+  const TileData& tile = baked.value().tile;
+  if (tile.polys.empty()) return out;
+  if (Status valid = validateTile(tile); !valid.ok()) {
+    out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tileX) + ", " + std::to_string(tileZ) +
+                                                   ") failed validation: " + valid.error().message);
+    return out;
+  }
+  const auto start = Clock::now();
+  out.encoded = compressTile(tile, inputHash);
+  out.compressMs = millisecondsSince(start);
+  return out;
+}
+
+int workerCount(const BakeOptions& options, size_t tileCount) {
+  int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+  threads = std::max(threads, 1);
+  return int(std::min<size_t>(size_t(threads), std::max<size_t>(tileCount, 1)));
+}
+
+/// Runs processTile for every grid index on `threads` workers; results by index.
+std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                                    const BakeOptions& options, const TileGrid& grid, int threads) {
+  const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
+  const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
+  std::vector<TileOutcome> outcomes(tileCount);
+  std::atomic<size_t> nextTile{0};
+  std::atomic<bool> failed{false};
+  std::mutex progressMutex;
+  int32_t done = 0;
+  auto work = [&] {
+    for (size_t index = nextTile++; index < tileCount && !failed; index = nextTile++) {
+      const auto tileX = int32_t(index % size_t(grid.tilesX)), tileZ = int32_t(index / size_t(grid.tilesX));
+      outcomes[index] = processTile(level, mesh, config, options, configMatches, tileX, tileZ);
+      if (outcomes[index].error) failed = true;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progressMutex);
+        options.progress(++done, int32_t(tileCount));
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(work);
+  work();
+  for (std::thread& w : workers) w.join();
+  return outcomes;
+}
+
+void addTimings(std::map<std::string, double>& ms, const TileOutcome& o) {
+  const TileTimings& t = o.timings;
+  ms["voxelize"] += t.raster.voxelizeMs;
+  ms["filter"] += t.raster.filterMs;
+  ms["compact"] += t.raster.compactMs;
+  ms["erode"] += t.raster.erodeMs;
+  ms["distance"] += t.raster.distanceMs;
+  ms["regions"] += t.raster.regionsMs;
+  ms["contours"] += t.contoursMs;
+  ms["polygons"] += t.polygonsMs;
+  ms["detail"] += t.detailMs;
+  ms["assemble"] += t.assembleMs;
+  ms["compress"] += o.compressMs;
+}
+
+/// Fails fast (before any allocation scaled to the level) when the grid exceeds the file limit.
+Status checkGridLimit(const TileGrid& grid) {
+  if (uint64_t(grid.tilesX) * uint64_t(grid.tilesZ) <= kMaxTilesPerFile) return {};
+  return makeError(ErrorKind::Limit, "the level needs " + std::to_string(grid.tilesX) + " x " +
+                                         std::to_string(grid.tilesZ) + " tiles, more than " +
+                                         std::to_string(kMaxTilesPerFile) +
+                                         " a .nav may hold; raise the cell size or the tile size");
+}
+
+}  // namespace
+
+TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
+  TileGrid grid;
+  grid.originX = mesh.bounds.min.x;
+  grid.originZ = mesh.bounds.min.z;
+  grid.tileSizeM = float(config.tileSizeCells) * config.cellSizeM;
+  auto tilesAlong = [&](float extentM) {
+    const double cells = std::max(1.0, std::ceil(double(extentM) / config.cellSizeM));
+    return int32_t(std::min(1e9, std::ceil(cells / config.tileSizeCells)));
+  };
+  grid.tilesX = tilesAlong(mesh.bounds.max.x - mesh.bounds.min.x);
+  grid.tilesZ = tilesAlong(mesh.bounds.max.z - mesh.bounds.min.z);
+  return grid;
+}
+
+uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
+                       std::span<const uint32_t> triangles) {
+  Hasher h;
+  h.value(kInputHashVersion);
+  hashConfig(h, config);
+  // The grid frame: heights are quantized from bounds.min.y, rays start above bounds.max.y.
+  h.value(mesh.bounds.min.x);
+  h.value(mesh.bounds.min.y);
+  h.value(mesh.bounds.min.z);
+  h.value(mesh.bounds.max.y);
+  for (int32_t v : {rect.tileX, rect.tileZ, rect.minCellX, rect.minCellZ, rect.widthCells, rect.depthCells,
+                    rect.borderCells}) {
+    h.value(v);
+  }
+  h.value(uint64_t(triangles.size()));
+  for (uint32_t t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = mesh.verts[mesh.indices[3 * size_t(t) + size_t(k)]];
+      h.value(v.x);
+      h.value(v.y);
+      h.value(v.z);
+    }
+    h.value(mesh.triAreas[t]);
+  }
+  return h.digest();
+}
+
+Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                             const BakeOptions& options) {
+  const auto start = Clock::now();
+  BakeResult result;
+  result.header.formatVersion = kNavFormatVersion;
+  result.header.config = config;
+  result.header.worldBounds = mesh.bounds;
+  result.header.grid = tileGridFor(mesh, config);
+  result.header.areas = mesh.areaNames;
+  const TileGrid& grid = result.header.grid;
+  if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
+  const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
+  const int threads = workerCount(options, tileCount);
+  std::vector<TileOutcome> outcomes = runWorkers(level, mesh, config, options, grid, threads);
+
+  BakeStats& stats = result.stats;
+  stats.threads = threads;
+  for (const char* key : {"voxelize", "filter", "compact", "erode", "distance", "regions", "contours", "polygons",
+                          "detail", "assemble", "compress"}) {
+    stats.timingsMs[key] = 0;
+  }
+  for (size_t index = 0; index < outcomes.size(); ++index) {
+    TileOutcome& o = outcomes[index];
+    if (o.error) return *o.error;
+    if (!o.hasGeometry) continue;
+    ++stats.tilesTotal;
+    if (o.reused) ++stats.tilesReused;
+    else ++stats.tilesBaked;
+    addTimings(stats.timingsMs, o);
+    const std::string where = "tile (" + std::to_string(index % size_t(grid.tilesX)) + ", " +
+                              std::to_string(index / size_t(grid.tilesX)) + "): ";
+    for (const std::string& w : o.warnings) stats.warnings.push_back(where + w);
+    if (!o.encoded) continue;
+    stats.polygons += o.encoded->record.polygonCount;
+    stats.walkableAreaM2 += o.encoded->record.walkableAreaM2;
+    result.tiles.push_back(std::move(*o.encoded));
+  }
+  // Grid order is (z, x) already; keep the documented (z, x, layer) sort explicit.
+  std::stable_sort(result.tiles.begin(), result.tiles.end(), [](const EncodedTile& a, const EncodedTile& b) {
+    if (a.record.z != b.record.z) return a.record.z < b.record.z;
+    if (a.record.x != b.record.x) return a.record.x < b.record.x;
+    return a.record.layer < b.record.layer;
+  });
+  stats.timingsMs["bake"] = millisecondsSince(start);
+  return result;
+}
+
+Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, const BakeOptions& options) {
+  const auto start = Clock::now();
+  if (Status valid = validate(config); !valid.ok()) return valid.error();
+  if (mesh.triangleCount() == 0) return makeError(ErrorKind::InvalidInput, "the level has no triangles to bake");
+  if (mesh.triAreas.size() != mesh.triangleCount()) {
+    return makeError(ErrorKind::InvalidInput, "the level's area list does not match its triangle count");
+  }
+  if (Status limit = checkGridLimit(tileGridFor(mesh, config)); !limit.ok()) return limit.error();
+  Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config);
+  if (!level.ok()) return level.error();
+  Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options);
+  if (result.ok()) result.value().stats.timingsMs["bake"] = millisecondsSince(start);
+  return result;
+}
+
+}  // namespace nav::bake

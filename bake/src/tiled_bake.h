@@ -1,0 +1,28 @@
+#pragma once
+/// @file tiled_bake.h
+/// Internal to nav::bake: the tiled, parallel bake over an existing RasterLevel (bakeLevel() creates
+/// the Embree one; tests may pass their own), and the per-tile input hash of incremental bakes.
+///
+/// Threading: bakeTiles() runs BakeOptions::threads workers against the (read-only) RasterLevel.
+
+#include <cstdint>
+#include <span>
+
+#include "nav/bake/bake.h"
+#include "raster_pipeline.h"
+
+namespace nav::bake {
+
+/// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
+TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
+
+/// Hash of everything a tile's bake depends on: the config, the level's grid frame, the tile's rect
+/// and the exact triangles (vertex coordinates and area) that reach the tile and its border.
+uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
+                       std::span<const uint32_t> triangles);
+
+/// bakeLevel() after RasterLevel::create: bakes (or reuses) every tile of the grid on `level`.
+Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                             const BakeOptions& options);
+
+}  // namespace nav::bake

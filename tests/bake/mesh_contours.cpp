@@ -1,0 +1,78 @@
+/// @file mesh_contours.cpp
+/// Contour stage: tracing, simplification, holes.
+
+#include <catch2/catch.hpp>
+
+#include "contours.h"
+#include "mesh_support.h"
+
+namespace {
+
+using nav::bake::buildContours;
+using nav::bake::ContourParams;
+using nav::bake::contourSignedArea2;
+
+TEST_CASE("contours of a square region are a square of four corners", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;
+  // A 12 x 12 walkable square inside the tile, nothing else.
+  spec.walkable = [](int32_t gx, int32_t gz) { return gx >= 10 && gx < 22 && gz >= 8 && gz < 20; };
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+  REQUIRE(set.contours.size() == 1);
+  const auto& verts = set.contours[0].verts;
+  REQUIRE(verts.size() == 4);
+  // Corners in heightfield cells: global cell + border.
+  const int32_t b = spec.borderCells;
+  std::vector<std::pair<int32_t, int32_t>> corners;
+  for (const auto& v : verts) corners.push_back({v.x - b, v.z - b});
+  std::sort(corners.begin(), corners.end());
+  CHECK(corners == std::vector<std::pair<int32_t, int32_t>>{{10, 8}, {10, 20}, {22, 8}, {22, 20}});
+  CHECK(contourSignedArea2(verts) == -2 * 12 * 12);  // counter-clockwise seen from above
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("long wall edges are split at maxEdgeLength", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;
+  spec.walkable = [](int32_t gx, int32_t gz) { return gx >= 4 && gx < 28 && gz >= 4 && gz < 28; };
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 8}, warnings);
+  REQUIRE(set.contours.size() == 1);
+  const auto& verts = set.contours[0].verts;
+  CHECK(verts.size() >= 12);  // 24-cell sides split until no piece is longer than 8 cells
+  for (size_t i = 0; i < verts.size(); ++i) {
+    const auto& a = verts[i];
+    const auto& c = verts[(i + 1) % verts.size()];
+    CHECK((c.x - a.x) * (c.x - a.x) + (c.z - a.z) * (c.z - a.z) <= 64);
+  }
+}
+
+TEST_CASE("a hole contour is bridged into its region's outline", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;
+  // The whole tile walkable except an 8 x 8 hole in the middle: one region with a hole.
+  spec.walkable = [](int32_t gx, int32_t gz) { return !(gx >= 12 && gx < 20 && gz >= 12 && gz < 20); };
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+  REQUIRE(set.contours.size() == 1);
+  CHECK(set.holesMerged == 1);
+  // Outline area minus hole area, as one polygon (the bridge adds no area).
+  CHECK(contourSignedArea2(set.contours[0].verts) == -2 * (32 * 32 - 8 * 8));
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("border regions get no contour and vertices on the tile line stay on it", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;  // a fully walkable tile: one interior region touching all four border strips
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+  REQUIRE(set.contours.size() == 1);
+  CHECK(set.contours[0].region == 1);
+  const int32_t lo = spec.borderCells, hi = spec.borderCells + spec.tileSizeCells;
+  for (const auto& v : set.contours[0].verts) {
+    CHECK((v.x == lo || v.x == hi || v.z == lo || v.z == hi));
+  }
+}
+
+}  // namespace
