@@ -92,6 +92,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     const std::vector<uint32_t> tileTriangles = trianglesInTile(rect);
     VoxelizeInput input;
     input.scene = scene_;
+    input.rayTriangles = rayTriangles_;
     input.mesh = &mesh_;
     input.triangles = triangleInfo_;
     input.tileTriangles = tileTriangles;
@@ -155,7 +156,9 @@ class EmbreeRasterLevel final : public RasterLevel {
       TriangleInfo& info = triangleInfo_[t];
       info.normalY = length > 0 ? static_cast<float>(ny / length) : 0.0f;
       info.walkable = info.normalY > walkableNormalY && mesh_.triAreas[t] != kAreaNull;
-      info.steep = !info.walkable;
+      // Walls, steep slopes and steep overhangs: vertical rays may miss them. Ceilings flatter
+      // than the slope limit face the rays squarely and are left to them.
+      info.steep = !info.walkable && info.normalY > -walkableNormalY;
       Aabb& box = triangleBoxes_[t];
       box.expand(a);
       box.expand(b);
@@ -205,11 +208,19 @@ class EmbreeRasterLevel final : public RasterLevel {
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    // Steep triangles are captured by the conservative raster; the rays only need the rest.
+    for (uint32_t t = 0; t < triangleInfo_.size(); ++t) {
+      if (!triangleInfo_[t].steep) rayTriangles_.push_back(t);
+    }
+    if (rayTriangles_.empty()) {
+      rtcCommitScene(scene_);
+      return {};
+    }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh_.verts.size()));
     auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), mesh_.triangleCount()));
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), rayTriangles_.size()));
     if (vertices == nullptr || indices == nullptr) {
       rtcReleaseGeometry(geometry);
       return makeError(ErrorKind::Internal, "embree: cannot allocate geometry buffers");
@@ -219,7 +230,9 @@ class EmbreeRasterLevel final : public RasterLevel {
       vertices[3 * v + 1] = mesh_.verts[v].y;
       vertices[3 * v + 2] = mesh_.verts[v].z;
     }
-    std::copy(mesh_.indices.begin(), mesh_.indices.end(), indices);
+    for (size_t p = 0; p < rayTriangles_.size(); ++p) {
+      std::copy_n(mesh_.indices.begin() + 3 * static_cast<std::ptrdiff_t>(rayTriangles_[p]), 3, indices + 3 * p);
+    }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene_, geometry);
     rtcReleaseGeometry(geometry);
@@ -233,6 +246,7 @@ class EmbreeRasterLevel final : public RasterLevel {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<TriangleInfo> triangleInfo_;
+  std::vector<uint32_t> rayTriangles_;     ///< Embree primID -> input triangle
   std::vector<Aabb> triangleBoxes_;
   int32_t bucketsX_ = 1, bucketsZ_ = 1;
   std::vector<uint32_t> bucketStart_;      ///< per bucket, offset into bucketTriangles_

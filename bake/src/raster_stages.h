@@ -53,7 +53,7 @@ struct SolidHeightfield {
 struct TriangleInfo {
   float normalY = 0;        ///< y of the unit geometric normal (ccw = outward)
   bool walkable = false;    ///< up-facing and no steeper than maxSlopeDeg
-  bool steep = false;       ///< steeper than maxSlopeDeg (walls, cliffs, overhangs): rasterized conservatively
+  bool steep = false;       ///< not walkable and not a flat ceiling (walls, cliffs, steep overhangs): rasterized conservatively
 };
 
 /// Agent limits converted to cells, as Recast rounds them.

@@ -22,26 +22,27 @@ struct ClipPolygon {
   int count = 0;
 };
 
-/// Keeps the part of `in` with sign * (axis value - limit) >= 0; axis 0 = x, 2 = z.
-void clipToHalfPlane(const ClipPolygon& in, int axis, float limit, float sign, ClipPolygon& out) {
-  out.count = 0;
-  auto side = [&](const Vec3& p) { return sign * ((axis == 0 ? p.x : p.z) - limit); };
+/// Splits `in` at coordinate `limit` along kAxis (0 = x, 2 = z) in one pass: `below` keeps
+/// coordinate <= limit, `above` keeps coordinate >= limit. Vertices exactly on the line go to
+/// both sides (closed half-planes), which keeps boundary-lying walls in both cells.
+template <int kAxis>
+void splitPolygon(const ClipPolygon& in, float limit, ClipPolygon& below, ClipPolygon& above) {
+  below.count = 0;
+  above.count = 0;
   for (int i = 0; i < in.count; ++i) {
     const Vec3& a = in.verts[i];
-    const Vec3& b = in.verts[(i + 1) % in.count];
-    const float da = side(a), db = side(b);
-    if (da >= 0) out.verts[out.count++] = a;
+    const Vec3& b = in.verts[i + 1 == in.count ? 0 : i + 1];
+    const float da = (kAxis == 0 ? a.x : a.z) - limit, db = (kAxis == 0 ? b.x : b.z) - limit;
+    if (da <= 0) below.verts[below.count++] = a;
+    if (da >= 0) above.verts[above.count++] = a;
     if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
       const float t = da / (da - db);
-      out.verts[out.count++] = {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+      const Vec3 cut{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+      below.verts[below.count++] = cut;
+      above.verts[above.count++] = cut;
     }
-    if (out.count > kMaxClipVerts - 2) break;  // cannot happen for a triangle; stay in bounds
+    if (below.count > kMaxClipVerts - 2 || above.count > kMaxClipVerts - 2) break;  // stay in bounds
   }
-}
-
-void clipToSlab(const ClipPolygon& in, int axis, float low, float high, ClipPolygon& scratch, ClipPolygon& out) {
-  clipToHalfPlane(in, axis, low, 1.0f, scratch);
-  clipToHalfPlane(scratch, axis, high, -1.0f, out);
 }
 
 int32_t clampCell(float valueCells, int32_t count) {
@@ -62,12 +63,17 @@ void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& fiel
   if (maxX < 0 || maxZ < 0 || minX > fieldSizeX || minZ > fieldSizeZ) return;
   const int32_t x0 = clampCell(minX / cs, field.width), x1 = clampCell(maxX / cs, field.width);
   const int32_t z0 = clampCell(minZ / cs, field.depth), z1 = clampCell(maxZ / cs, field.depth);
-  ClipPolygon row, cell, scratch;
-  for (int32_t cz = z0; cz <= z1; ++cz) {
-    clipToSlab(triangle, 2, static_cast<float>(cz) * cs, static_cast<float>(cz + 1) * cs, scratch, row);
+  // Peel one row (then one cell) off the remaining polygon at a time, as Recast does.
+  ClipPolygon rowsLeft, rowsNext, row, cellsLeft, cellsNext, cell, discard;
+  splitPolygon<2>(triangle, static_cast<float>(z0) * cs, discard, rowsLeft);
+  for (int32_t cz = z0; cz <= z1 && rowsLeft.count > 0; ++cz) {
+    splitPolygon<2>(rowsLeft, static_cast<float>(cz + 1) * cs, row, rowsNext);
+    std::swap(rowsLeft, rowsNext);
     if (row.count == 0) continue;
-    for (int32_t cx = x0; cx <= x1; ++cx) {
-      clipToSlab(row, 0, static_cast<float>(cx) * cs, static_cast<float>(cx + 1) * cs, scratch, cell);
+    splitPolygon<0>(row, static_cast<float>(x0) * cs, discard, cellsLeft);
+    for (int32_t cx = x0; cx <= x1 && cellsLeft.count > 0; ++cx) {
+      splitPolygon<0>(cellsLeft, static_cast<float>(cx + 1) * cs, cell, cellsNext);
+      std::swap(cellsLeft, cellsNext);
       if (cell.count == 0) continue;
       float minY = cell.verts[0].y, maxY = minY;
       for (int i = 1; i < cell.count; ++i) {

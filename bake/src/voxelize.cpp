@@ -22,6 +22,7 @@ namespace {
 struct HitCollectingContext {
   RTCIntersectContext embree;        ///< must come first: Embree passes a pointer to it
   std::vector<ColumnHit>* hits = nullptr;  ///< where the filter records hits
+  const uint32_t* rayTriangles = nullptr;  ///< Embree primID -> input triangle
 };
 
 /// Embree intersection filter: records each hit and rejects it so traversal continues.
@@ -30,7 +31,7 @@ void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
-    const unsigned triangle = RTCHitN_primID(args->hit, args->N, i);
+    const uint32_t triangle = context->rayTriangles[RTCHitN_primID(args->hit, args->N, i)];
     context->hits->push_back(ColumnHit{distanceM, triangle});
     args->valid[i] = 0;
   }
@@ -67,17 +68,53 @@ int32_t ceilCells(float heightM, float cellHeightM) {
   return static_cast<int32_t>(std::ceil(heightM / cellHeightM));
 }
 
+/// Marks the cells whose centre may lie under a ray triangle (by XZ box): only they cast rays.
+void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
+  mask.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), 0);
+  const float cs = field.cellSizeM;
+  for (const uint32_t t : input.tileTriangles) {
+    if (input.triangles[t].steep) continue;
+    float minX = 1e30f, maxX = -1e30f, minZ = 1e30f, maxZ = -1e30f;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = input.mesh->verts[input.mesh->indices[3 * t + k]];
+      minX = std::min(minX, p.x - field.origin.x);
+      maxX = std::max(maxX, p.x - field.origin.x);
+      minZ = std::min(minZ, p.z - field.origin.z);
+      maxZ = std::max(maxZ, p.z - field.origin.z);
+    }
+    // Cell centres (c + 0.5) * cs inside [min, max].
+    const auto x0 = std::max(0, static_cast<int32_t>(std::ceil(minX / cs - 0.5f)) - 1);
+    const auto x1 = std::min(field.width - 1, static_cast<int32_t>(std::floor(maxX / cs - 0.5f)) + 1);
+    const auto z0 = std::max(0, static_cast<int32_t>(std::ceil(minZ / cs - 0.5f)) - 1);
+    const auto z1 = std::min(field.depth - 1, static_cast<int32_t>(std::floor(maxZ / cs - 0.5f)) + 1);
+    for (int32_t cz = z0; cz <= z1; ++cz) {
+      std::fill(mask.begin() + cz * field.width + x0, mask.begin() + cz * field.width + std::max(x0, x1 + 1), uint8_t{1});
+    }
+  }
+}
+
 /// Scratch memory reused across tiles by one thread.
 struct VoxelizeScratch {
   std::vector<ColumnHit> hits;
   std::vector<SolidSpan> columnSpans;
   std::vector<ColumnSpan> rasterSpans;
+  std::vector<uint32_t> rasterColumnStart;
+  std::vector<SolidSpan> rasterByColumn;
+  std::vector<uint8_t> rayCells;
 };
 
-bool columnSpanLess(const ColumnSpan& a, const ColumnSpan& b) {
-  if (a.column != b.column) return a.column < b.column;
-  if (a.span.minY != b.span.minY) return a.span.minY < b.span.minY;
-  return a.span.maxY < b.span.maxY;
+/// Counting sort of the rasterized pieces by column into `sorted`; `columnStart` gets
+/// cellCount+1 offsets. Within a column, pieces keep their (deterministic) generation order.
+void bucketByColumn(const std::vector<ColumnSpan>& pieces, size_t cellCount, std::vector<uint32_t>& columnStart,
+                    std::vector<SolidSpan>& sorted) {
+  columnStart.assign(cellCount + 1, 0);
+  for (const ColumnSpan& piece : pieces) ++columnStart[piece.column + 1];
+  for (size_t c = 0; c < cellCount; ++c) columnStart[c + 1] += columnStart[c];
+  sorted.resize(pieces.size());
+  std::vector<uint32_t>& cursor = columnStart;  // advanced while scattering, restored below
+  for (const ColumnSpan& piece : pieces) sorted[cursor[piece.column]++] = piece.span;
+  for (size_t c = cellCount; c > 0; --c) columnStart[c] = columnStart[c - 1];
+  columnStart[0] = 0;
 }
 
 }  // namespace
@@ -113,28 +150,30 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.embree.filter = recordAndRejectHit;  // needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION
   context.hits = &scratch.hits;
-
-  scratch.rasterSpans.clear();
-  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterSpans);
-  std::sort(scratch.rasterSpans.begin(), scratch.rasterSpans.end(), columnSpanLess);
+  context.rayTriangles = input.rayTriangles.data();
 
   const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
+  scratch.rasterSpans.clear();
+  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterSpans);
+  bucketByColumn(scratch.rasterSpans, cellCount, scratch.rasterColumnStart, scratch.rasterByColumn);
+  markRayCells(input, field, scratch.rayCells);
+
   field.columnStart.assign(cellCount + 1, 0);
   field.spans.clear();
   const float originAboveBase = input.rayOriginY - field.origin.y;
-  size_t nextRaster = 0;
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
       const float x = field.origin.x + (static_cast<float>(cx) + 0.5f) * field.cellSizeM;
       const float z = field.origin.z + (static_cast<float>(cz) + 0.5f) * field.cellSizeM;
-      castColumnRay(input.scene, x, z, input.rayOriginY, context);
+      scratch.hits.clear();
+      if (scratch.rayCells[column] != 0) castColumnRay(input.scene, x, z, input.rayOriginY, context);
       scratch.columnSpans.clear();
       spansFromColumnHits(scratch.hits, originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
                           scratch.columnSpans);
-      for (; nextRaster < scratch.rasterSpans.size() && scratch.rasterSpans[nextRaster].column == column; ++nextRaster) {
-        scratch.columnSpans.push_back(scratch.rasterSpans[nextRaster].span);
-      }
+      scratch.columnSpans.insert(scratch.columnSpans.end(),
+                                 scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
+                                 scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
       mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
       field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
       field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());

@@ -16,8 +16,9 @@ namespace nav::bake {
 
 /// What the voxelizer reads; all of it is shared and read-only.
 struct VoxelizeInput {
-  RTCScene scene = nullptr;                    ///< committed scene over every input triangle
-  const InputMesh* mesh = nullptr;             ///< the input triangles (Embree primID = index)
+  RTCScene scene = nullptr;                    ///< committed scene over the ray triangles
+  std::span<const uint32_t> rayTriangles;      ///< Embree primID -> input triangle (every non-steep one)
+  const InputMesh* mesh = nullptr;             ///< the input triangles
   std::span<const TriangleInfo> triangles;     ///< per-triangle facts
   std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
   float rayOriginY = 0;                        ///< world height the rays start from (above everything)

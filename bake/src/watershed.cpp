@@ -58,14 +58,24 @@ class WatershedBuilder {
   }
 
   /// Floods the distance field level by level, then grows regions over what is left.
+  /// pending_ holds the unassigned spans uncovered so far (distance >= level), by span index.
   void flood() {
+    sortByDistance();
+    size_t uncovered = 0;
+    pending_.clear();
     int32_t level = (field_.maxDistance + 1) & ~1;
     while (level > 0) {
       level = level >= 2 ? level - 2 : 0;
-      growRegions(level, kExpandIterationsPerLevel);
+      const size_t oldCount = pending_.size();
+      while (uncovered < byDistance_.size() && field_.distances[byDistance_[uncovered]] >= level) {
+        pending_.push_back(byDistance_[uncovered++]);
+      }
+      std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(oldCount), pending_.end());
+      std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(oldCount), pending_.end());
+      growRegions(kExpandIterationsPerLevel);
       seedRegions(level);
     }
-    growRegions(0, 0);
+    growRegions(0);
   }
 
   uint16_t nextRegionId() const { return nextRegion_; }
@@ -92,13 +102,25 @@ class WatershedBuilder {
     return field_.regions[s] == kNoRegion && field_.areas[s] != kAreaNull && field_.distances[s] >= level;
   }
 
-  /// Grows existing (non-border) regions into unassigned spans at or above `level`, one ring a
-  /// pass (all passes read the previous state, so the order of spans never matters).
-  void growRegions(int32_t level, int maxIterations) {
-    pending_.clear();
+  /// Walkable spans without a region, by distance (highest first), then by index.
+  void sortByDistance() {
+    std::vector<uint32_t> count(static_cast<size_t>(field_.maxDistance) + 2, 0);
     for (uint32_t s = 0; s < field_.spans.size(); ++s) {
-      if (unassigned(s, level)) pending_.push_back(s);
+      if (unassigned(s, 0)) ++count[field_.maxDistance - field_.distances[s] + 1u];
     }
+    for (size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    byDistance_.resize(count.back());
+    for (uint32_t s = 0; s < field_.spans.size(); ++s) {
+      if (unassigned(s, 0)) byDistance_[count[field_.maxDistance - field_.distances[s]]++] = s;
+    }
+  }
+
+  /// Grows existing (non-border) regions into the pending spans, one ring a pass (every pass
+  /// reads the previous state, so the order of spans never matters). 0 iterations = no limit.
+  void growRegions(int maxIterations) {
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                  [&](uint32_t s) { return field_.regions[s] != kNoRegion; }),
+                   pending_.end());
     for (int iteration = 0; !pending_.empty(); ++iteration) {
       if (maxIterations > 0 && iteration >= maxIterations) break;
       updates_.clear();
@@ -142,8 +164,8 @@ class WatershedBuilder {
   }
 
   void seedRegions(int32_t level) {
-    for (uint32_t s = 0; s < field_.spans.size(); ++s) {
-      if (!unassigned(s, level) || nextRegion_ >= kMaxRegionId) continue;
+    for (const uint32_t s : pending_) {
+      if (field_.regions[s] != kNoRegion || nextRegion_ >= kMaxRegionId) continue;
       if (floodFrom(s, level, nextRegion_)) ++nextRegion_;
     }
   }
@@ -194,7 +216,8 @@ class WatershedBuilder {
   CompactHeightfield& field_;
   std::vector<int32_t> spanCell_;
   std::vector<uint16_t> growDistance_;  ///< steps from the flooded core, for growth priority
-  std::vector<uint32_t> pending_;
+  std::vector<uint32_t> byDistance_;  ///< unassigned walkable spans, highest distance first
+  std::vector<uint32_t> pending_;     ///< uncovered spans still without a region, by index
   std::vector<GrowUpdate> updates_;
   std::vector<uint32_t> stack_;
   uint16_t nextRegion_ = 1;
