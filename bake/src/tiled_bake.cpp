@@ -78,21 +78,34 @@ std::optional<EncodedTile> reusableTile(const NavFile* previous, bool configMatc
   return tile;
 }
 
-/// Bakes or reuses grid tile (tileX, tileZ).
-TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                        const BakeOptions& options, bool configMatches, int32_t tileX, int32_t tileZ) {
+/// What the planning pass learns about a grid tile before anything is baked.
+struct TilePlan {
+  TileCellRect rect;           ///< cells of the tile
+  size_t triangleCount = 0;    ///< triangles reaching the tile and its border (0 = nothing to bake)
+  uint64_t inputHash = 0;      ///< tileInputHash of those triangles
+};
+
+TilePlan planTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config, int32_t tileX,
+                  int32_t tileZ) {
+  TilePlan plan;
+  plan.rect = level.tileRect(tileX, tileZ);
+  const std::vector<uint32_t> triangles = level.trianglesInTile(plan.rect);
+  plan.triangleCount = triangles.size();
+  if (!triangles.empty()) plan.inputHash = tileInputHash(mesh, config, plan.rect, triangles);
+  return plan;
+}
+
+/// Bakes or reuses one planned tile that has geometry.
+TileOutcome processTile(const RasterLevel& level, const BakeConfig& config, const BakeOptions& options,
+                        bool configMatches, const TilePlan& plan) {
   TileOutcome out;
-  const TileCellRect rect = level.tileRect(tileX, tileZ);
-  const std::vector<uint32_t> triangles = level.trianglesInTile(rect);
-  if (triangles.empty()) return out;
   out.hasGeometry = true;
-  const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles);
-  if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, rect, inputHash)) {
+  if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, plan.rect, plan.inputHash)) {
     out.reused = true;
     out.encoded = std::move(reused);
     return out;
   }
-  Result<BakedTile> baked = bakeTile(level, rect, config);
+  Result<BakedTile> baked = bakeTile(level, plan.rect, config);
   if (!baked.ok()) {
     out.error = baked.error();
     return out;
@@ -102,12 +115,12 @@ TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const B
   const TileData& tile = baked.value().tile;
   if (tile.polys.empty()) return out;
   if (Status valid = validateTile(tile); !valid.ok()) {
-    out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tileX) + ", " + std::to_string(tileZ) +
+    out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
                                                    ") failed validation: " + valid.error().message);
     return out;
   }
   const auto start = Clock::now();
-  out.encoded = compressTile(tile, inputHash);
+  out.encoded = compressTile(tile, plan.inputHash);
   out.compressMs = millisecondsSince(start);
   return out;
 }
@@ -118,31 +131,51 @@ int workerCount(const BakeOptions& options, size_t tileCount) {
   return int(std::min<size_t>(size_t(threads), std::max<size_t>(tileCount, 1)));
 }
 
-/// Runs processTile for every grid index on `threads` workers; results by index.
-std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                                    const BakeOptions& options, const TileGrid& grid, int threads) {
-  const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
-  const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
-  std::vector<TileOutcome> outcomes(tileCount);
-  std::atomic<size_t> nextTile{0};
-  std::atomic<bool> failed{false};
-  std::mutex progressMutex;
-  int32_t done = 0;
+/// Calls job(k) for k in [0, count) on `threads` threads (the caller's included), each pulling the
+/// next k from a shared counter. Stops handing out work once `stop` is set.
+template <class Job>
+void parallelFor(size_t count, int threads, const std::atomic<bool>& stop, const Job& job) {
+  std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t index = nextTile++; index < tileCount && !failed; index = nextTile++) {
-      const auto tileX = int32_t(index % size_t(grid.tilesX)), tileZ = int32_t(index / size_t(grid.tilesX));
-      outcomes[index] = processTile(level, mesh, config, options, configMatches, tileX, tileZ);
-      if (outcomes[index].error) failed = true;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progressMutex);
-        options.progress(++done, int32_t(tileCount));
-      }
-    }
+    for (size_t k = next++; k < count && !stop; k = next++) job(k);
   };
   std::vector<std::thread> workers;
   for (int t = 1; t < threads; ++t) workers.emplace_back(work);
   work();
   for (std::thread& w : workers) w.join();
+}
+
+/// Plans every grid tile, then bakes the tiles with geometry, the most triangles first (so that
+/// a big tile does not start last and leave the other workers idle). Results by grid index.
+std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                                    const BakeOptions& options, const TileGrid& grid, int threads) {
+  const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
+  const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
+  std::atomic<bool> failed{false};
+  std::vector<TilePlan> plans(tileCount);
+  parallelFor(tileCount, threads, failed, [&](size_t index) {
+    plans[index] = planTile(level, mesh, config, int32_t(index % size_t(grid.tilesX)),
+                            int32_t(index / size_t(grid.tilesX)));
+  });
+  std::vector<size_t> order;
+  for (size_t index = 0; index < tileCount; ++index) {
+    if (plans[index].triangleCount > 0) order.push_back(index);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return plans[a].triangleCount > plans[b].triangleCount; });
+
+  std::vector<TileOutcome> outcomes(tileCount);
+  std::mutex progressMutex;
+  int32_t done = 0;
+  parallelFor(order.size(), threads, failed, [&](size_t k) {
+    const size_t index = order[k];
+    outcomes[index] = processTile(level, config, options, configMatches, plans[index]);
+    if (outcomes[index].error) failed = true;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(++done, int32_t(order.size()));
+    }
+  });
   return outcomes;
 }
 
