@@ -3,6 +3,8 @@ nav_add_test(nav_tests_bake_raster
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/raster_scenes.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_import.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/raster_courtyard.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_shared_levels.cpp
   LIBS nav::bake)
-target_include_directories(nav_tests_bake_raster PRIVATE ${PROJECT_SOURCE_DIR}/bake/src)
+target_include_directories(nav_tests_bake_raster PRIVATE
+  ${PROJECT_SOURCE_DIR}/bake/src ${PROJECT_SOURCE_DIR}/samples/levelgen)
