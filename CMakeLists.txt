@@ -48,5 +48,8 @@ if(NAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(NAV_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(NavInstall)

@@ -11,5 +11,6 @@ nav_add_test(nav_tests_format_corruption
     corruption_replay.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/seed_files.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/decode_all.cpp
+    ${PROJECT_SOURCE_DIR}/tests/fuzz/reseal.cpp
   LIBS nav::format)
 target_include_directories(nav_tests_format_corruption PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)

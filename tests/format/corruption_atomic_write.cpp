@@ -74,7 +74,7 @@ TEST_CASE("a writeFileAtomic killed at any moment leaves the old file or the new
   const auto writeTime = std::chrono::steady_clock::now() - started;
 
   std::mt19937 random(11);
-  int killedMidway = 0;
+  int killedBeforeRename = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const auto delay = std::chrono::duration_cast<std::chrono::microseconds>(
         writeTime * std::uniform_real_distribution<double>(0.0, 1.1)(random));
@@ -84,15 +84,19 @@ TEST_CASE("a writeFileAtomic killed at any moment leaves the old file or the new
     ::kill(writer, SIGKILL);
     const bool finished = reapFinishedOk(writer);
     INFO("trial " << trial << ", killed after " << delay.count() << " us, finished: " << finished);
-    if (finished) {
-      REQUIRE(contents(path) == newBytes);
+    // Compared as booleans: Catch2 would print 24 MB vectors on a failure.
+    const std::vector<uint8_t> now = contents(path);
+    const bool isOld = now == oldBytes;
+    const bool isNew = now == newBytes;
+    REQUIRE((isOld || isNew));  // a kill after the rename legitimately leaves the new file
+    if (finished) REQUIRE(isNew);
+    if (isNew) {
       REQUIRE(nav::writeFileAtomic(path, oldBytes).ok());
     } else {
-      REQUIRE(contents(path) == oldBytes);
-      ++killedMidway;
+      ++killedBeforeRename;
     }
   }
-  WARN(killedMidway << " of 10 writers were killed before they finished");
+  WARN(killedBeforeRename << " of 10 writers were killed before their rename");
 }
 
 TEST_CASE("removeStaleTemporaries removes dead writers' temporaries and keeps a live writer's", "[format][corruption][crash]") {

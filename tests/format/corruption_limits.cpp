@@ -11,7 +11,7 @@
 
 #include "corruption_support.h"
 #include "nav/format/container.h"
-#include "nav/format/hash.h"
+#include "reseal.h"
 
 namespace {
 
@@ -40,14 +40,7 @@ namespace {
 
 using nav::test::readU32;
 using nav::test::writeU32;
-using nav::test::writeU64;
 
-// Container layout (docs/format.md, "Container"): the header's size is the u32 at byte 8, its
-// last 12 bytes are the u32 tile count and the u64 header checksum; the table of 84-byte
-// records and its u64 checksum follow. In a record, rawBytes is the u32 at byte 72.
-constexpr size_t kHeaderSizeOffset = 8;
-constexpr size_t kTileRecordBytes = 84;
-constexpr size_t kRecordRawBytesOffset = 72;
 // Tile blob layout (docs/format.md, "Tile blob"): six u32 array counts from byte 44.
 constexpr size_t kTileCountsOffset = 44;
 constexpr int kTileCountFields = 6;
@@ -64,22 +57,14 @@ size_t largestAllocationDuring(Decode&& decode) {
   return g_largestAllocationBytes.load();
 }
 
-size_t headerBytes(const std::vector<uint8_t>& file) { return readU32(file, kHeaderSizeOffset); }
+size_t headerBytes(const std::vector<uint8_t>& file) { return readU32(file, nav::seed::kHeaderSizeOffset); }
+size_t tileCountOffset(const std::vector<uint8_t>& file) { return headerBytes(file) - nav::seed::kHeaderTileCountFromEnd; }
+size_t firstRawBytesOffset(const std::vector<uint8_t>& file) { return headerBytes(file) + nav::seed::kRecordRawBytesField; }
 
-/// Sets the header's tile count and re-seals the header checksum, so only the count check can stop it.
-std::vector<uint8_t> withTileCount(std::vector<uint8_t> file, uint32_t tileCount) {
-  const size_t header = headerBytes(file);
-  writeU32(file, header - 12, tileCount);
-  writeU64(file, header - 8, nav::hashBytes(std::span<const uint8_t>(file).first(header - 8)));
-  return file;
-}
-
-/// Sets the first record's rawBytes and re-seals the table checksum.
-std::vector<uint8_t> withFirstRawBytes(std::vector<uint8_t> file, uint32_t rawBytes) {
-  const size_t header = headerBytes(file);
-  const size_t tableBytes = readU32(file, header - 12) * kTileRecordBytes;
-  writeU32(file, header + kRecordRawBytesOffset, rawBytes);
-  writeU64(file, header + tableBytes, nav::hashBytes(std::span<const uint8_t>(file).subspan(header, tableBytes)));
+/// Sets the u32 at `offset` and reseals every checksum, so only the decoder's own checks can stop it.
+std::vector<uint8_t> forged(std::vector<uint8_t> file, size_t offset, uint32_t value) {
+  writeU32(file, offset, value);
+  nav::seed::resealNavChecksums(file);
   return file;
 }
 
@@ -87,19 +72,22 @@ bool isInputOrLimit(nav::ErrorKind kind) { return kind == nav::ErrorKind::Invali
 
 }  // namespace
 
-TEST_CASE("re-sealing a header keeps a .nav valid (the limit tests below rely on it)", "[format][corruption][limits]") {
+TEST_CASE("resealing keeps a .nav valid and lets a forged field reach validation", "[format][corruption][limits]") {
   const std::vector<uint8_t> good = nav::test::handMadeNavBytes();
-  const uint32_t tiles = readU32(good, headerBytes(good) - 12);
-  REQUIRE(tiles == 4);
-  REQUIRE(withTileCount(good, tiles) == good);
-  REQUIRE(nav::parseNavFile(withTileCount(good, tiles)).ok());
-  REQUIRE(nav::parseNavFile(withFirstRawBytes(good, readU32(good, headerBytes(good) + kRecordRawBytesOffset))).ok());
+  REQUIRE(readU32(good, tileCountOffset(good)) == 4);
+  REQUIRE(forged(good, tileCountOffset(good), 4) == good);
+  REQUIRE(forged(good, firstRawBytesOffset(good), readU32(good, firstRawBytesOffset(good))) == good);
+  // A negative tile-grid column count behind a valid checksum: the grid check, not the checksum, says no.
+  const size_t tilesXOffset = 4 + 4 + 4 + 60 + 24 + 12;  // magic, version, size, config, bounds, origin + tile size
+  nav::Result<nav::NavFile> file = nav::parseNavFile(forged(good, tilesXOffset, 0xffffffffu), "forged.nav");
+  REQUIRE_FALSE(file.ok());
+  CHECK(file.error().message.find("tile grid") != std::string::npos);
 }
 
 TEST_CASE("a .nav claiming 2^31 or a million tiles is rejected before its table is allocated", "[format][corruption][limits]") {
   const std::vector<uint8_t> good = nav::test::handMadeNavBytes();
   for (uint32_t claimed : {0x80000000u, 0xffffffffu, nav::kMaxTilesPerFile, nav::kMaxTilesPerFile + 1}) {
-    std::vector<uint8_t> bytes = withTileCount(good, claimed);
+    std::vector<uint8_t> bytes = forged(good, tileCountOffset(good), claimed);
     bool rejected = false;
     const size_t largest = largestAllocationDuring([&] {
       nav::Result<nav::NavFile> file = nav::parseNavFile(std::move(bytes), "huge.nav");
@@ -114,7 +102,7 @@ TEST_CASE("a .nav claiming 2^31 or a million tiles is rejected before its table 
 TEST_CASE("a tile record claiming a 4 GB or 255 MB raw size is rejected before decompression", "[format][corruption][limits]") {
   const std::vector<uint8_t> good = nav::test::handMadeNavBytes();
   for (uint32_t claimed : {0xffffffffu, nav::kMaxRawTileBytes + 1, nav::kMaxRawTileBytes - (1u << 20)}) {
-    std::vector<uint8_t> bytes = withFirstRawBytes(good, claimed);
+    std::vector<uint8_t> bytes = forged(good, firstRawBytesOffset(good), claimed);
     bool rejected = false;
     const size_t largest = largestAllocationDuring([&] {
       nav::Result<nav::NavFile> file = nav::parseNavFile(std::move(bytes), "huge.nav");

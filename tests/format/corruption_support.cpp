@@ -79,8 +79,5 @@ void writeU32(std::vector<uint8_t>& bytes, size_t offset, uint32_t value) {
   for (size_t i = 0; i < 4; ++i) bytes.at(offset + i) = static_cast<uint8_t>(value >> (8 * i));
 }
 
-void writeU64(std::vector<uint8_t>& bytes, size_t offset, uint64_t value) {
-  for (size_t i = 0; i < 8; ++i) bytes.at(offset + i) = static_cast<uint8_t>(value >> (8 * i));
-}
 
 }  // namespace nav::test

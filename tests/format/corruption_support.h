@@ -31,7 +31,5 @@ bool checkTileRejectedOrConsistent(const std::vector<uint8_t>& bytes, const std:
 uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset);
 /// Writes a little-endian u32 at `offset`.
 void writeU32(std::vector<uint8_t>& bytes, size_t offset, uint32_t value);
-/// Writes a little-endian u64 at `offset`.
-void writeU64(std::vector<uint8_t>& bytes, size_t offset, uint64_t value);
 
 }  // namespace nav::test
