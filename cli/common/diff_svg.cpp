@@ -193,8 +193,8 @@ std::string renderDiffSvg(const LoadedNav& before, const LoadedNav& after, const
     drawRect(svg, p, tileRect(grid, recordOf(before, after, e)),
              std::string("fill=\"") + styleOf(e.change).fill + "\" fill-opacity=\"0.35\"");
   }
-  drawGrid(svg, p, world, grid);
   for (const TileData& tile : after.tiles) drawPolygons(svg, p, tile, "fill=\"#9ecae1\" fill-opacity=\"0.7\" stroke=\"#3182bd\" stroke-width=\"0.8\"");
+  drawGrid(svg, p, world, grid);
   for (const TileDiffEntry& e : diff) {
     if (e.before && (e.change == TileChange::Changed || e.change == TileChange::Removed)) {
       drawPolygons(svg, p, before.tiles[*e.before], "fill=\"none\" stroke=\"#7b1fa2\" stroke-dasharray=\"4 2\" stroke-width=\"1.2\"");
