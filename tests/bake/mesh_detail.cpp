@@ -33,10 +33,7 @@ double worstHeightError(const nav::TileData& tile, const FieldSpec& spec) {
 }
 
 nav::BakeConfig detailConfig(const FieldSpec& spec) {
-  nav::BakeConfig config;
-  config.cellSizeM = spec.cellSizeM;
-  config.cellHeightM = spec.cellHeightM;
-  config.tileSizeCells = spec.tileSizeCells;
+  nav::BakeConfig config = nav::test::configFor(spec);
   config.maxEdgeLengthM = 0;
   config.detailSampleDistCells = 2;
   config.detailMaxErrorCellHeights = 1;

@@ -19,10 +19,7 @@ namespace {
 using nav::test::FieldSpec;
 
 nav::BakeConfig testConfig(const FieldSpec& spec) {
-  nav::BakeConfig config;
-  config.cellSizeM = spec.cellSizeM;
-  config.cellHeightM = spec.cellHeightM;
-  config.tileSizeCells = spec.tileSizeCells;
+  nav::BakeConfig config = nav::test::configFor(spec);
   config.maxEdgeLengthM = 3.0f;
   return config;
 }

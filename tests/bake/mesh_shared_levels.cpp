@@ -62,8 +62,9 @@ TEST_CASE("shared levels against the Recast reference (measurement)", "[.shared]
       const double refArea = reference["detour"]["walkable_area_xz_m2"];
       const double refPolys = reference["detour"]["polygons"];
       const double refMs = reference["detour"]["solo_bake_ms"];
-      std::cout << level << " threads=" << threads << " tiles=" << stats.tilesTotal << " polys=" << stats.polygons
-                << " (ref " << refPolys << ", x" << stats.polygons / refPolys << ") area=" << stats.walkableAreaM2
+      std::cout << level << " threads=" << threads << " tiles=" << stats.tilesTotal
+                << " written=" << result.value().tiles.size() << " polys=" << stats.polygons << " (ref " << refPolys
+                << ", x" << double(stats.polygons) / refPolys << ") area=" << stats.walkableAreaM2
                 << " (ref " << refArea << ", " << 100.0 * (stats.walkableAreaM2 / refArea - 1) << "%) bake_ms="
                 << stats.timingsMs.at("bake") << " (ref " << refMs << ", x" << stats.timingsMs.at("bake") / refMs
                 << ") warnings=" << stats.warnings.size() << " region_cell_area=" << cellArea << " ("

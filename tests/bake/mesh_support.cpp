@@ -53,6 +53,14 @@ void assignRegions(CompactHeightfield& chf) {
 
 }  // namespace
 
+BakeConfig configFor(const FieldSpec& spec) {
+  BakeConfig config;
+  config.cellSizeM = spec.cellSizeM;
+  config.cellHeightM = spec.cellHeightM;
+  config.tileSizeCells = spec.tileSizeCells;
+  return config;
+}
+
 bake::TileCellRect rectOf(const FieldSpec& spec) {
   bake::TileCellRect rect;
   rect.tileX = spec.tileX;

@@ -12,6 +12,7 @@
 
 #include "compact_heightfield.h"
 #include "nav/bake/input_mesh.h"
+#include "nav/format/bake_config.h"
 #include "nav/format/tile.h"
 #include "raster_pipeline.h"
 
@@ -32,6 +33,8 @@ struct FieldSpec {
   std::function<double(double x, double z)> heightM = [](double, double) { return 0.0; };
 };
 
+/// A BakeConfig whose cell sizes and tile size match `spec`.
+BakeConfig configFor(const FieldSpec& spec);
 /// The compact heightfield of spec's tile (one span per walkable cell, border included).
 bake::CompactHeightfield makeHeightfield(const FieldSpec& spec);
 /// The TileCellRect matching spec's tile.

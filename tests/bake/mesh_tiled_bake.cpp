@@ -81,15 +81,27 @@ TEST_CASE("bakeLevel output is byte-identical on 1 and 2 threads and across runs
   CHECK(b == c);
 }
 
+/// A full two-thread bake of the 30 m floor and its parsed file, the input of incremental bakes.
+struct Baseline {
+  nav::bake::InputMesh mesh = nav::test::makeFloorMesh(30.0f, 10);
+  nav::BakeConfig config = planeConfig();
+  nav::bake::BakeResult full;
+  nav::NavFile previous;
+  nav::bake::BakeOptions options;  ///< two threads, previous = the full bake
+
+  Baseline() {
+    options.threads = 2;
+    full = bakeOrFail(mesh, config, options);
+    auto parsed = nav::parseNavFile(fileBytes(full));
+    REQUIRE(parsed.ok());
+    previous = std::move(parsed).value();
+    options.previous = &previous;
+  }
+};
+
 TEST_CASE("an incremental bake of the same input reuses every tile, same bytes", "[bake][mesh][tiled][incremental]") {
-  const auto mesh = nav::test::makeFloorMesh(30.0f, 10);
-  const auto config = planeConfig();
-  nav::bake::BakeOptions options;
-  options.threads = 2;
-  const auto full = bakeOrFail(mesh, config, options);
-  auto previous = nav::parseNavFile(fileBytes(full));
-  REQUIRE(previous.ok());
-  options.previous = &previous.value();
+  Baseline base;
+  const auto& [mesh, config, full, previous, options] = base;
   const auto again = bakeOrFail(mesh, config, options);
   CHECK(again.stats.tilesReused == full.stats.tilesTotal);
   CHECK(again.stats.tilesBaked == 0);
@@ -104,13 +116,8 @@ TEST_CASE("an incremental bake of the same input reuses every tile, same bytes",
 }
 
 TEST_CASE("changing one triangle rebakes only the tiles it reaches", "[bake][mesh][tiled][incremental]") {
-  const auto mesh = nav::test::makeFloorMesh(30.0f, 10);
-  const auto config = planeConfig();
-  nav::bake::BakeOptions options;
-  options.threads = 2;
-  const auto full = bakeOrFail(mesh, config, options);
-  auto previous = nav::parseNavFile(fileBytes(full));
-  REQUIRE(previous.ok());
+  Baseline base;
+  const auto& [mesh, config, full, previous, options] = base;
 
   // Move one vertex of a triangle near the middle (quad 4, 4) a little within the floor plane.
   auto edited = mesh;
@@ -131,7 +138,6 @@ TEST_CASE("changing one triangle rebakes only the tiles it reaches", "[bake][mes
   REQUIRE(!reached.empty());
   REQUIRE(reached.size() < 16);
 
-  options.previous = &previous.value();
   const auto incremental = bakeOrFail(edited, config, options);
   CHECK(incremental.stats.tilesBaked == int32_t(reached.size()));
   CHECK(incremental.stats.tilesReused == 16 - int32_t(reached.size()));
