@@ -101,7 +101,37 @@ struct VoxelizeScratch {
   std::vector<uint32_t> rasterColumnStart;
   std::vector<SolidSpan> rasterByColumn;
   std::vector<uint8_t> rayCells;
+  std::vector<SolidSpan> centreSpans;        ///< spans of every cell's centre ray
+  std::vector<uint32_t> centreColumnStart;   ///< cellCount+1 offsets into centreSpans
 };
+
+/// Sub-sample positions (fractions of a cell) for cells at the edge of a floor: near the four
+/// corners, inset so that a floor ending exactly on a cell edge does not leak into the cell.
+constexpr float kEdgeSamples[4][2] = {{0.05f, 0.05f}, {0.95f, 0.05f}, {0.05f, 0.95f}, {0.95f, 0.95f}};
+
+/// True when a 4-neighbour's centre ray found a walkable floor that this cell's centre ray has
+/// no surface near (within climb): the floor's edge may cross this cell, so it is sub-sampled.
+bool atFloorEdge(const VoxelizeScratch& scratch, const SolidHeightfield& field, int32_t cx, int32_t cz,
+                 int32_t climbCells) {
+  const auto spansOf = [&](int32_t x, int32_t z) {
+    const size_t c = static_cast<size_t>(x + z * field.width);
+    return std::span<const SolidSpan>(scratch.centreSpans.data() + scratch.centreColumnStart[c],
+                                      scratch.centreSpans.data() + scratch.centreColumnStart[c + 1]);
+  };
+  const std::span<const SolidSpan> own = spansOf(cx, cz);
+  for (int dir = 0; dir < 4; ++dir) {
+    const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
+    if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) continue;
+    for (const SolidSpan& floor : spansOf(nx, nz)) {
+      if (floor.area == kAreaNull) continue;
+      const bool matched = std::any_of(own.begin(), own.end(), [&](const SolidSpan& mine) {
+        return std::abs(mine.maxY - floor.maxY) <= climbCells;
+      });
+      if (!matched) return true;
+    }
+  }
+  return false;
+}
 
 /// Counting sort of the rasterized pieces by column into `sorted`; `columnStart` gets
 /// cellCount+1 offsets. Within a column, pieces keep their (deterministic) generation order.
@@ -158,19 +188,37 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   bucketByColumn(scratch.rasterSpans, cellCount, scratch.rasterColumnStart, scratch.rasterByColumn);
   markRayCells(input, field, scratch.rayCells);
 
+  const float originAboveBase = input.rayOriginY - field.origin.y;
+  const auto castAt = [&](int32_t cx, int32_t cz, float fractionX, float fractionZ, std::vector<SolidSpan>& out) {
+    const float x = field.origin.x + (static_cast<float>(cx) + fractionX) * field.cellSizeM;
+    const float z = field.origin.z + (static_cast<float>(cz) + fractionZ) * field.cellSizeM;
+    castColumnRay(input.scene, x, z, input.rayOriginY, context);
+    spansFromColumnHits(scratch.hits, originAboveBase, *input.mesh, input.triangles, field.cellHeightM, out);
+  };
+
+  // Pass 1: one ray through every cell centre.
+  scratch.centreSpans.clear();
+  scratch.centreColumnStart.assign(cellCount + 1, 0);
+  for (int32_t cz = 0; cz < field.depth; ++cz) {
+    for (int32_t cx = 0; cx < field.width; ++cx) {
+      const auto column = static_cast<size_t>(cx + cz * field.width);
+      if (scratch.rayCells[column] != 0) castAt(cx, cz, 0.5f, 0.5f, scratch.centreSpans);
+      scratch.centreColumnStart[column + 1] = static_cast<uint32_t>(scratch.centreSpans.size());
+    }
+  }
+
+  // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
+  // conservative raster), add the rasterized steep pieces, merge each column.
   field.columnStart.assign(cellCount + 1, 0);
   field.spans.clear();
-  const float originAboveBase = input.rayOriginY - field.origin.y;
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      const float x = field.origin.x + (static_cast<float>(cx) + 0.5f) * field.cellSizeM;
-      const float z = field.origin.z + (static_cast<float>(cz) + 0.5f) * field.cellSizeM;
-      scratch.hits.clear();
-      if (scratch.rayCells[column] != 0) castColumnRay(input.scene, x, z, input.rayOriginY, context);
-      scratch.columnSpans.clear();
-      spansFromColumnHits(scratch.hits, originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
-                          scratch.columnSpans);
+      scratch.columnSpans.assign(scratch.centreSpans.begin() + scratch.centreColumnStart[column],
+                                 scratch.centreSpans.begin() + scratch.centreColumnStart[column + 1]);
+      if (scratch.rayCells[column] != 0 && atFloorEdge(scratch, field, cx, cz, input.mergeClimbCells)) {
+        for (const auto& sample : kEdgeSamples) castAt(cx, cz, sample[0], sample[1], scratch.columnSpans);
+      }
       scratch.columnSpans.insert(scratch.columnSpans.end(),
                                  scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
                                  scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
