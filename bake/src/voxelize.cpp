@@ -11,6 +11,7 @@
 #include "voxelize.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -18,21 +19,26 @@
 namespace nav::bake {
 namespace {
 
-/// An Embree intersect context that carries the hit list of the ray being traced.
+/// Rays traced together in one Embree packet (rtcIntersect8).
+constexpr int kPacketSize = 8;
+
+/// An Embree intersect context that carries the hit lists of the rays being traced.
 struct HitCollectingContext {
   RTCIntersectContext embree;        ///< must come first: Embree passes a pointer to it
-  std::vector<ColumnHit>* hits = nullptr;  ///< where the filter records hits
+  std::array<std::vector<ColumnHit>, kPacketSize>* laneHits = nullptr;  ///< per ray id
   const uint32_t* rayTriangles = nullptr;  ///< Embree primID -> input triangle
 };
 
-/// Embree intersection filter: records each hit and rejects it so traversal continues.
+/// Embree intersection filter: records each hit under its ray's id and rejects it so that
+/// traversal goes on to the next surface.
 void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
   auto* context = reinterpret_cast<HitCollectingContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
     const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
     const uint32_t triangle = context->rayTriangles[RTCHitN_primID(args->hit, args->N, i)];
-    context->hits->push_back(ColumnHit{distanceM, triangle});
+    (*context->laneHits)[lane].push_back(ColumnHit{distanceM, triangle});
     args->valid[i] = 0;
   }
 }
@@ -42,22 +48,36 @@ bool hitLess(const ColumnHit& a, const ColumnHit& b) {
   return a.triangle < b.triangle;
 }
 
-/// Every hit of a downward ray from (x, originY, z), sorted by (distance, triangle).
-void castColumnRay(RTCScene scene, float x, float z, float originY, HitCollectingContext& context) {
-  context.hits->clear();
-  RTCRayHit rayHit{};
-  rayHit.ray.org_x = x;
-  rayHit.ray.org_y = originY;
-  rayHit.ray.org_z = z;
-  rayHit.ray.dir_x = 0;
-  rayHit.ray.dir_y = -1;
-  rayHit.ray.dir_z = 0;
-  rayHit.ray.tnear = 0;
-  rayHit.ray.tfar = std::numeric_limits<float>::infinity();
-  rayHit.ray.mask = 0xffffffffu;
-  rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &context.embree, &rayHit);
-  std::sort(context.hits->begin(), context.hits->end(), hitLess);
+/// Up to kPacketSize downward rays, one per column.
+struct RayPacket {
+  int count = 0;                              ///< rays in use
+  std::array<uint32_t, kPacketSize> columns{};  ///< cell index of each ray
+  std::array<float, kPacketSize> x{};         ///< world x of each ray
+  std::array<float, kPacketSize> z{};         ///< world z of each ray
+};
+
+/// Traces the packet's rays from height originY straight down; each lane's hits end up in
+/// (*context.laneHits)[lane], sorted by (distance, triangle).
+void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitCollectingContext& context) {
+  alignas(32) int valid[kPacketSize];
+  RTCRayHit8 rays{};
+  for (int lane = 0; lane < kPacketSize; ++lane) {
+    (*context.laneHits)[lane].clear();
+    valid[lane] = lane < packet.count ? -1 : 0;
+    rays.ray.org_x[lane] = packet.x[lane];
+    rays.ray.org_y[lane] = originY;
+    rays.ray.org_z[lane] = packet.z[lane];
+    rays.ray.dir_y[lane] = -1;
+    rays.ray.tnear[lane] = 0;
+    rays.ray.tfar[lane] = std::numeric_limits<float>::infinity();
+    rays.ray.mask[lane] = 0xffffffffu;
+    rays.ray.id[lane] = static_cast<unsigned>(lane);
+    rays.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, scene, &context.embree, &rays);
+  for (int lane = 0; lane < packet.count; ++lane) {
+    std::sort((*context.laneHits)[lane].begin(), (*context.laneHits)[lane].end(), hitLess);
+  }
 }
 
 int32_t floorCells(float heightM, float cellHeightM) {
@@ -95,7 +115,7 @@ void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std
 
 /// Scratch memory reused across tiles by one thread.
 struct VoxelizeScratch {
-  std::vector<ColumnHit> hits;
+  std::array<std::vector<ColumnHit>, kPacketSize> laneHits;
   std::vector<SolidSpan> columnSpans;
   std::vector<ColumnSpan> rasterSpans;
   std::vector<uint32_t> rasterColumnStart;
@@ -179,7 +199,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   rtcInitIntersectContext(&context.embree);
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.embree.filter = recordAndRejectHit;  // needs RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION
-  context.hits = &scratch.hits;
+  context.laneHits = &scratch.laneHits;
   context.rayTriangles = input.rayTriangles.data();
 
   const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
@@ -189,23 +209,40 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   markRayCells(input, field, scratch.rayCells);
 
   const float originAboveBase = input.rayOriginY - field.origin.y;
-  const auto castAt = [&](int32_t cx, int32_t cz, float fractionX, float fractionZ, std::vector<SolidSpan>& out) {
-    const float x = field.origin.x + (static_cast<float>(cx) + fractionX) * field.cellSizeM;
-    const float z = field.origin.z + (static_cast<float>(cz) + fractionZ) * field.cellSizeM;
-    castColumnRay(input.scene, x, z, input.rayOriginY, context);
-    spansFromColumnHits(scratch.hits, originAboveBase, *input.mesh, input.triangles, field.cellHeightM, out);
+  RayPacket packet;
+  const auto addRay = [&](uint32_t column, float x, float z) {
+    packet.columns[packet.count] = column;
+    packet.x[packet.count] = x;
+    packet.z[packet.count] = z;
+    ++packet.count;
   };
+  const auto worldX = [&](int32_t cx, float fraction) { return field.origin.x + (static_cast<float>(cx) + fraction) * field.cellSizeM; };
+  const auto worldZ = [&](int32_t cz, float fraction) { return field.origin.z + (static_cast<float>(cz) + fraction) * field.cellSizeM; };
 
-  // Pass 1: one ray through every cell centre.
+  // Pass 1: one ray through every cell centre, eight cells of a row per packet. Packets run in
+  // column order, so the spans land in centreSpans column by column.
   scratch.centreSpans.clear();
   scratch.centreColumnStart.assign(cellCount + 1, 0);
+  const auto flushCentres = [&]() {
+    castPacket(input.scene, packet, input.rayOriginY, context);
+    for (int lane = 0; lane < packet.count; ++lane) {
+      const size_t before = scratch.centreSpans.size();
+      spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
+                          scratch.centreSpans);
+      scratch.centreColumnStart[packet.columns[lane] + 1] = static_cast<uint32_t>(scratch.centreSpans.size() - before);
+    }
+    packet.count = 0;
+  };
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
-      const auto column = static_cast<size_t>(cx + cz * field.width);
-      if (scratch.rayCells[column] != 0) castAt(cx, cz, 0.5f, 0.5f, scratch.centreSpans);
-      scratch.centreColumnStart[column + 1] = static_cast<uint32_t>(scratch.centreSpans.size());
+      const auto column = static_cast<uint32_t>(cx + cz * field.width);
+      if (scratch.rayCells[column] == 0) continue;
+      addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
+      if (packet.count == kPacketSize) flushCentres();
     }
   }
+  if (packet.count > 0) flushCentres();
+  for (size_t c = 0; c < cellCount; ++c) scratch.centreColumnStart[c + 1] += scratch.centreColumnStart[c];
 
   // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
   // conservative raster), add the rasterized steep pieces, merge each column.
@@ -217,7 +254,13 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
       scratch.columnSpans.assign(scratch.centreSpans.begin() + scratch.centreColumnStart[column],
                                  scratch.centreSpans.begin() + scratch.centreColumnStart[column + 1]);
       if (scratch.rayCells[column] != 0 && atFloorEdge(scratch, field, cx, cz, input.mergeClimbCells)) {
-        for (const auto& sample : kEdgeSamples) castAt(cx, cz, sample[0], sample[1], scratch.columnSpans);
+        for (const auto& sample : kEdgeSamples) addRay(column, worldX(cx, sample[0]), worldZ(cz, sample[1]));
+        castPacket(input.scene, packet, input.rayOriginY, context);
+        for (int lane = 0; lane < packet.count; ++lane) {
+          spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles,
+                              field.cellHeightM, scratch.columnSpans);
+        }
+        packet.count = 0;
       }
       scratch.columnSpans.insert(scratch.columnSpans.end(),
                                  scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
