@@ -215,6 +215,37 @@ TEST_CASE("adjacent tiles' portal edges coincide exactly", "[bake][mesh][portals
   CHECK(unionOf(portalSegments(a.tile, nav::TileSide::PosX).spans).size() == 2);
 }
 
+TEST_CASE("polygons of neighbouring regions meet without gaps", "[bake][mesh][polygons]") {
+  // Four quadrant regions with staircase borders, plus round holes: every wall edge must face a
+  // non-walkable cell, so no crack opens between regions, and every shared edge is linked.
+  FieldSpec spec = holedPlane();
+  spec.region = [](int32_t gx, int32_t gz) {
+    const int32_t split = 14 + (gz / 3) % 4;
+    return uint16_t(1 + (gx >= split ? 1 : 0) + (gz >= 18 - (gx / 4) % 3 ? 2 : 0));
+  };
+  const auto baked = bake(spec);
+  const nav::TileData& tile = baked.tile;
+  REQUIRE(nav::validateTile(tile).ok());
+  CHECK(tileArea(tile) == Approx(walkableCellArea(spec)).epsilon(0.03));
+  size_t wallEdges = 0;
+  for (const auto& p : tile.polys) {
+    for (int e = 0; e < p.vertCount; ++e) {
+      if (p.neighbours[e] != nav::kEdgeWall) continue;
+      ++wallEdges;
+      const nav::Vec3& a = tile.verts[p.verts[e]];
+      const nav::Vec3& b = tile.verts[p.verts[(e + 1) % p.vertCount]];
+      // Just outside the middle of the edge (to its right, seen from above).
+      const double mx = 0.5 * (a.x + b.x), mz = 0.5 * (a.z + b.z);
+      const double length = std::hypot(b.x - a.x, b.z - a.z);
+      const double ox = mx - 0.01 * (b.z - a.z) / length, oz = mz + 0.01 * (b.x - a.x) / length;
+      bool insideOther = false;
+      for (const auto& q : tile.polys) insideOther = insideOther || nav::test::polygonContains(tile, q, ox, oz);
+      CHECK_FALSE(insideOther);
+    }
+  }
+  CHECK(wallEdges > 0);
+}
+
 TEST_CASE("the BV tree holds every polygon once and each node bounds its subtree", "[bake][mesh][bvtree]") {
   const auto baked = bake(holedPlane());
   const nav::TileData& tile = baked.tile;

@@ -3,6 +3,7 @@
 
 #include "mesh_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -18,6 +19,22 @@ uint16_t borderRegionOf(const CompactHeightfield& chf, int32_t cx, int32_t cz) {
   if (cz < b) return bake::kBorderRegionBit | 3;
   if (cz >= chf.depth - b) return bake::kBorderRegionBit | 4;
   return 0;
+}
+
+/// Interior regions from spec.region (one span per cell, global cell = local - border + tile origin).
+void assignGivenRegions(CompactHeightfield& chf, const FieldSpec& spec) {
+  chf.regions.assign(chf.spans.size(), bake::kNoRegion);
+  const int32_t gx0 = spec.tileX * spec.tileSizeCells - spec.borderCells;
+  const int32_t gz0 = spec.tileZ * spec.tileSizeCells - spec.borderCells;
+  for (int32_t cz = 0; cz < chf.depth; ++cz) {
+    for (int32_t cx = 0; cx < chf.width; ++cx) {
+      const bake::CompactCell& cell = chf.cells[chf.cellIndex(cx, cz)];
+      if (cell.spanCount == 0) continue;
+      const uint16_t border = borderRegionOf(chf, cx, cz);
+      chf.regions[cell.firstSpan] = border != 0 ? border : spec.region(gx0 + cx, gz0 + cz);
+      chf.regionCount = std::max<uint16_t>(chf.regionCount, chf.regions[cell.firstSpan] & 0x7fff);
+    }
+  }
 }
 
 /// Interior regions: 4-connected flood fill over linked spans, ids in scan order.
@@ -113,7 +130,8 @@ CompactHeightfield makeHeightfield(const FieldSpec& spec) {
     }
   }
   chf.distances.assign(chf.spans.size(), 0);
-  assignRegions(chf);
+  if (spec.region) assignGivenRegions(chf, spec);
+  else assignRegions(chf);
   return chf;
 }
 
