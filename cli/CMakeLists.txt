@@ -5,6 +5,7 @@ add_library(nav_cli_common STATIC
   common/loaded_nav.cpp
   common/mesh_export.cpp
   common/nav_json.cpp
+  common/query_pairs.cpp
   common/tile_diff.cpp
 )
 target_include_directories(nav_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
@@ -25,6 +26,7 @@ add_executable(navinspect
   navinspect/cmd_diff.cpp
   navinspect/cmd_export.cpp
   navinspect/cmd_info.cpp
+  navinspect/cmd_query.cpp
 )
 target_link_libraries(navinspect PRIVATE nav_cli_common nav::runtime)
 nav_target_warnings(navinspect)
@@ -32,6 +34,8 @@ nav_target_warnings(navinspect)
 add_executable(navbench
   navbench/main.cpp
   navbench/bench_bake.cpp
+  navbench/bench_hotswap.cpp
+  navbench/bench_query.cpp
 )
 target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime)
 nav_target_warnings(navbench)

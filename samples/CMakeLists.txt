@@ -16,3 +16,6 @@ nav_target_warnings(nav_levelgen)
 add_executable(navbake_levelgen levelgen/main.cpp)
 target_link_libraries(navbake_levelgen PRIVATE nav_levelgen)
 nav_target_warnings(navbake_levelgen)
+
+# The runtime-only example a game programmer copies first (links nav::runtime alone).
+add_subdirectory(runtime_example)

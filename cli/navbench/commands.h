@@ -9,4 +9,9 @@ namespace nav::cli {
 // Each function adds its subcommand to `app` and returns it with its runner. Add new ones
 // here and in main.cpp.
 
+/// `navbench query FILE.nav --pairs PAIRS [--threads N] [--repeat R] [--json]`: query latency and throughput (bench_query.cpp).
+Subcommand addBenchQuery(CLI::App& app);
+/// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: queries while tiles swap (bench_hotswap.cpp).
+Subcommand addBenchHotswap(CLI::App& app);
+
 }  // namespace nav::cli

@@ -7,5 +7,7 @@ int main(int argc, char** argv) {
   CLI::App app{"navbench: navbake's benchmarks"};
   app.require_subcommand(1);
   std::vector<nav::cli::Subcommand> subcommands;
+  subcommands.push_back(nav::cli::addBenchQuery(app));
+  subcommands.push_back(nav::cli::addBenchHotswap(app));
   return nav::cli::runTool("navbench", app, argc, argv, subcommands);
 }

@@ -15,5 +15,7 @@ Subcommand addInfo(CLI::App& app);
 Subcommand addDiff(CLI::App& app);
 /// `navinspect export FILE.nav -o mesh.obj|.gltf|.glb`: the navmesh as a mesh (cmd_export.cpp).
 Subcommand addExport(CLI::App& app);
+/// `navinspect query FILE.nav --pairs PAIRS [--extents X,Y,Z] [--smooth Q] [--json]`: a path per pair (cmd_query.cpp).
+Subcommand addQueryCommand(CLI::App& app);
 
 }  // namespace nav::cli

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<nav::cli::Subcommand> subcommands;
   subcommands.push_back(nav::cli::addInfo(app));
+  subcommands.push_back(nav::cli::addQueryCommand(app));
   subcommands.push_back(nav::cli::addDiff(app));
   subcommands.push_back(nav::cli::addExport(app));
   return nav::cli::runTool("navinspect", app, argc, argv, subcommands);

@@ -187,7 +187,7 @@ std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> 
       // The curve would leave the mesh: keep the corner, then go on along the original segment.
       const PathPoint& corner = path[i + 1];
       out.push_back(corner);
-      ++counted.cornersKept;
+      counted.keptCorners.push_back(static_cast<uint32_t>(i + 1));
       const bool lastPiece = i + 1 == pieces.size();
       if (lastPiece) {
         out.push_back(path.back());
@@ -199,7 +199,7 @@ std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> 
   } catch (...) {  // std::bad_alloc: an empty path tells the caller (runPathRequest: OutOfMemory)
     return {};
   }
-  if (stats != nullptr) *stats = counted;
+  if (stats != nullptr) *stats = std::move(counted);
   return out;
 }
 

@@ -9,9 +9,6 @@
 namespace nav::runtime {
 namespace {
 
-/// Re-runs allowed when a tile swap lands between two steps of one request.
-constexpr int kMaxStaleRetries = 3;
-
 bool isFinite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 PathResponse failed(QueryStatus status, PathResponse response = {}) {
@@ -77,18 +74,6 @@ QueryStatus postProcess(NavQuery& query, const PathRequest& request, const Neare
   return QueryStatus::Ok;
 }
 
-/// True when every polygon the response names is valid in `snapshot` (false: a tile swap landed
-/// between two steps of the request).
-bool refsValidIn(const Snapshot& snapshot, const PathResponse& response) {
-  for (PolyRef ref : response.corridor) {
-    if (!snapshot.isValid(ref)) return false;
-  }
-  for (PolyRef ref : response.polys) {
-    if (!snapshot.isValid(ref)) return false;
-  }
-  return true;
-}
-
 PathResponse runOnce(NavQuery& query, const PathRequest& request) {
   PathResponse response;
   if (!isFinite(request.start) || !isFinite(request.end) || !isFinite(request.halfExtents)) {
@@ -112,26 +97,22 @@ PathResponse runOnce(NavQuery& query, const PathRequest& request) {
   }
   const QueryStatus post = postProcess(query, request, from, goal, response);
   if (post != QueryStatus::Ok) return failed(post, std::move(response));
-  if (!refsValidIn(*query.snapshot(), response)) return failed(QueryStatus::StaleRef, std::move(response));
   response.status = response.complete ? QueryStatus::Ok : QueryStatus::Partial;
-  response.meshVersion = query.snapshot()->version();
   return response;
 }
 
 }  // namespace
 
 PathResponse runPathRequest(NavQuery& query, const PathRequest& request) noexcept {
+  query.hold();  // every step sees the same snapshot, even while tiles are swapped
+  PathResponse response;
   try {
-    PathResponse response = runOnce(query, request);
-    for (int retry = 0; retry < kMaxStaleRetries && response.status == QueryStatus::StaleRef; ++retry) {
-      response = runOnce(query, request);
-    }
-    return response;
+    response = runOnce(query, request);
   } catch (...) {  // std::bad_alloc from a result vector
-    PathResponse response;
-    response.status = QueryStatus::OutOfMemory;
-    return response;
+    response = failed(QueryStatus::OutOfMemory);
   }
+  query.unhold();
+  return response;
 }
 
 }  // namespace nav::runtime

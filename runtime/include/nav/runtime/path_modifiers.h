@@ -65,10 +65,13 @@ std::vector<PathPoint> portalMidpointPath(NavQuery& query, std::span<const PolyR
 std::vector<PathPoint> simplifyByRaycast(NavQuery& query, std::span<const PathPoint> path,
                                          const QueryFilter& filter) noexcept;
 
-/// Statistics of one smoothing pass (for tests and tools).
+/// Statistics of one smoothing pass (for tests and tools). After a funnel, corners touch the mesh
+/// boundary and a piece rounding one would cut into the wall, so those corners are kept; pieces
+/// are used where a corner has room around it (portal midpoints, simplified paths).
 struct SmoothStats {
   uint32_t piecesSmoothed = 0;  ///< Bezier pieces that stayed on the mesh and were used
-  uint32_t cornersKept = 0;     ///< pieces that would leave the mesh: their corner was kept
+  std::vector<uint32_t> keptCorners;  ///< indices into the input path of the corners kept because
+                                      ///< their piece would leave the mesh
 };
 
 /// Rounds every corner of `path` with a quadratic Bezier piece (C1 where pieces join) sampled at

@@ -51,11 +51,11 @@ struct PathResponse {
   std::vector<PolyRef> corridor;  ///< the A* corridor, start polygon to last polygon
   uint32_t nodesTouched = 0;      ///< A* nodes touched
   double lengthM = 0;             ///< 3D length of points, metres
-  uint64_t meshVersion = 0;       ///< NavMesh snapshot version the search ran on
+  uint64_t meshVersion = 0;       ///< version of the NavMesh snapshot the request ran on
 };
 
-/// Runs `request` on `query`. When a tile swap lands between the request's steps (a step reports
-/// StaleRef), the request is re-run on the newer snapshot, a few times at most.
+/// Runs `request` on `query`. Every step runs on the snapshot current when the request starts
+/// (NavQuery::hold), so a tile swap meanwhile never mixes two meshes; the query is unheld after.
 PathResponse runPathRequest(NavQuery& query, const PathRequest& request) noexcept;
 
 }  // namespace nav::runtime
