@@ -46,31 +46,26 @@ int32_t pickSpanHeight(const CompactHeightfield& chf, int32_t cx, int32_t cz, ui
   return best;
 }
 
-/// Fills unset cells from set neighbours, ring by ring.
+/// Fills unset cells from the nearest set cell (breadth first from every set cell at once).
 void fillGaps(HeightPatch& patch, int32_t fallback) {
-  bool anySet = std::any_of(patch.heights.begin(), patch.heights.end(), [](int32_t h) { return h != kUnsetHeight; });
-  if (!anySet) {
+  std::vector<int32_t> queue;
+  for (int32_t i = 0; i < int32_t(patch.heights.size()); ++i) {
+    if (patch.heights[size_t(i)] != kUnsetHeight) queue.push_back(i);
+  }
+  if (queue.empty()) {
     std::fill(patch.heights.begin(), patch.heights.end(), fallback);
     return;
   }
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<int32_t> next = patch.heights;
-    for (int32_t z = 0; z < patch.depth; ++z) {
-      for (int32_t x = 0; x < patch.width; ++x) {
-        if (patch.heights[x + z * patch.width] != kUnsetHeight) continue;
-        for (int dir = 0; dir < 4; ++dir) {
-          const int32_t nx = x + kDirOffsetX[dir], nz = z + kDirOffsetZ[dir];
-          if (nx < 0 || nz < 0 || nx >= patch.width || nz >= patch.depth) continue;
-          const int32_t h = patch.heights[nx + nz * patch.width];
-          if (h == kUnsetHeight) continue;
-          next[x + z * patch.width] = h;
-          changed = true;
-          break;
-        }
-      }
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int32_t x = queue[head] % patch.width, z = queue[head] / patch.width;
+    for (int dir = 0; dir < 4; ++dir) {
+      const int32_t nx = x + kDirOffsetX[dir], nz = z + kDirOffsetZ[dir];
+      if (nx < 0 || nz < 0 || nx >= patch.width || nz >= patch.depth) continue;
+      int32_t& h = patch.heights[size_t(nx + nz * patch.width)];
+      if (h != kUnsetHeight) continue;
+      h = patch.heights[size_t(queue[head])];
+      queue.push_back(nx + nz * patch.width);
     }
-    patch.heights = std::move(next);
   }
 }
 

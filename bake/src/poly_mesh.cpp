@@ -285,6 +285,11 @@ PolyMesh buildPolyMesh(const ContourSet& contours, const CompactHeightfield& chf
                          std::to_string(triangles.size()) + " of " + std::to_string(polygon.size() - 2) +
                          " triangles");
     }
+    if (mesh.verts.size() + polygon.size() > kMaxTileVerts) {
+      warnings.push_back("region " + std::to_string(contour.region) + ": the tile's vertex limit (" +
+                         std::to_string(kMaxTileVerts) + ") is reached, contour dropped; lower the tile size");
+      continue;
+    }
     std::vector<uint16_t> welded;
     for (const MeshVertex& v : polygon) welded.push_back(welder.add(v));
     std::vector<WorkPoly> polys;
@@ -304,6 +309,11 @@ PolyMesh buildPolyMesh(const ContourSet& contours, const CompactHeightfield& chf
       out.region = contour.region;
       mesh.polys.push_back(out);
     }
+  }
+  if (mesh.polys.size() > kMaxTilePolys) {
+    warnings.push_back(std::to_string(mesh.polys.size() - kMaxTilePolys) + " polygons beyond the tile's limit (" +
+                       std::to_string(kMaxTilePolys) + ") dropped; lower the tile size");
+    mesh.polys.resize(kMaxTilePolys);
   }
   removeOutsideTile(mesh, chf, warnings);
   linkNeighbours(mesh);

@@ -298,3 +298,24 @@ TEST_CASE("ear clipping handles collinear vertices and reports failure instead o
 }
 
 }  // namespace
+
+namespace {
+
+TEST_CASE("a tile past the vertex limit drops contours with a warning, never wraps indices", "[bake][mesh][polygons]") {
+  // 2 x 2 walkable islands on a 3-cell pitch over a 510-cell tile: 170^2 regions of 4 vertices.
+  FieldSpec spec;
+  spec.tileSizeCells = 510;
+  spec.walkable = [](int32_t gx, int32_t gz) { return gx % 3 != 2 && gz % 3 != 2; };
+  nav::BakeConfig config = testConfig(spec);
+  config.detailSampleDistCells = 0;
+  const auto baked = bake(spec, config);
+  REQUIRE(nav::validateTile(baked.tile).ok());
+  CHECK(baked.tile.verts.size() <= nav::kMaxTileVerts);
+  CHECK(baked.tile.verts.size() > 60000);
+  const size_t dropped = std::count_if(baked.warnings.begin(), baked.warnings.end(), [](const std::string& w) {
+    return w.find("vertex limit") != std::string::npos;
+  });
+  CHECK(dropped == 170 * 170 - baked.tile.polys.size());
+}
+
+}  // namespace
