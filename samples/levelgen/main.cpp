@@ -34,7 +34,7 @@ struct Options {
   std::string level;
   std::filesystem::path output;
   std::filesystem::path outDir;
-  double sizeM = nav::samples::terrain::kDefaultSizeM;
+  std::optional<double> sizeM;
   std::optional<uint64_t> seed;
 };
 
@@ -90,6 +90,12 @@ Options parseArguments(const std::vector<std::string>& args) {
   if (options.level != "courtyard" && options.level != "maze" && options.level != "terrain" && options.level != "all") {
     usageError("unknown level '" + options.level + "': expected courtyard, maze, terrain or all");
   }
+  if (options.sizeM && options.level != "terrain") {
+    usageError("--size-m applies to terrain only");
+  }
+  if (options.seed && options.level != "maze" && options.level != "terrain") {
+    usageError("--seed applies to maze and terrain only");
+  }
   if (options.level == "all" ? options.outDir.empty() : options.output.empty()) {
     usageError(options.level == "all" ? "all needs --out-dir DIR" : options.level + " needs -o FILE.glb");
   }
@@ -106,28 +112,27 @@ bool write(const Scene& scene, const std::filesystem::path& path) {
   return true;
 }
 
+/// The scene for a single-level command (courtyard, maze or terrain).
+Scene buildLevel(const Options& options) {
+  using namespace nav::samples;
+  if (options.level == "courtyard") return buildCourtyard();
+  if (options.level == "maze") return buildMaze(options.seed.value_or(maze::kSeed));
+  return buildTerrain(options.sizeM.value_or(terrain::kDefaultSizeM), options.seed.value_or(terrain::kSeed));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Options options = parseArguments(std::vector<std::string>(argv + 1, argv + argc));
-  bool ok = true;
-  if (options.level == "all") {
-    std::error_code error;
-    std::filesystem::create_directories(options.outDir, error);
-    if (error) {
-      std::fprintf(stderr, "navbake_levelgen: %s: cannot create the folder: %s\n", options.outDir.string().c_str(),
-                   error.message().c_str());
-      return 1;
-    }
-    ok = write(nav::samples::buildCourtyard(), options.outDir / "courtyard.glb") &&
-         write(nav::samples::buildMaze(nav::samples::maze::kSeed), options.outDir / "maze.glb");
-  } else if (options.level == "courtyard") {
-    ok = write(nav::samples::buildCourtyard(), options.output);
-  } else if (options.level == "maze") {
-    ok = write(nav::samples::buildMaze(options.seed.value_or(nav::samples::maze::kSeed)), options.output);
-  } else {
-    ok = write(nav::samples::buildTerrain(options.sizeM, options.seed.value_or(nav::samples::terrain::kSeed)),
-               options.output);
+  if (options.level != "all") return write(buildLevel(options), options.output) ? 0 : 1;
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) {
+    std::fprintf(stderr, "navbake_levelgen: %s: cannot create the folder: %s\n", options.outDir.string().c_str(),
+                 error.message().c_str());
+    return 1;
   }
+  const bool ok = write(nav::samples::buildCourtyard(), options.outDir / "courtyard.glb") &&
+                  write(nav::samples::buildMaze(nav::samples::maze::kSeed), options.outDir / "maze.glb");
   return ok ? 0 : 1;
 }

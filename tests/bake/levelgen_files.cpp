@@ -116,6 +116,8 @@ TEST_CASE("levelgen: bad usage exits 2 with one line and writes nothing", "[bake
                                "maze --seed abc -o " + out,
                                "courtyard --bogus -o " + out,
                                "courtyard -o " + out + " extra",
+                               "courtyard --seed 3 -o " + out,
+                               "maze --size-m 50 -o " + out,
                                "all"};
   for (const std::string& arguments : cases) {
     INFO("arguments: " << arguments);

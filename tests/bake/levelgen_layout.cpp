@@ -218,11 +218,21 @@ TEST_CASE("levelgen: stairs rise 0.2 m a step from the ground to slab B", "[bake
 TEST_CASE("levelgen: step platforms and ramp landings stand at their heights", "[bake][samples][levelgen]") {
   CHECK(surfaceHeight(cy::kStep04Top) - surfaceHeight(cy::kStep04Beside) == Approx(cy::kStep04HeightM).margin(1e-4));
   CHECK(surfaceHeight(cy::kStep07Top) - surfaceHeight(cy::kStep07Beside) == Approx(cy::kStep07HeightM).margin(1e-4));
-  // Each landing is a tower: at 1 m height, its sides are walls all round except the ramp's end.
-  for (const Point3& top : {cy::kRamp15Top, cy::kRamp25Top, cy::kRamp35Top}) {
-    const Point3 outside{top.x, 0, top.z + cy::kRampWidthM};  // 1.5 m south of the landing's edge
-    const auto hit = lg::castRay(courtyard(), at(outside, 1.0), {0, 0, -1}, 3.0);
-    REQUIRE(hit.has_value());
-    CHECK(hit->distance == Approx(cy::kRampWidthM / 2).margin(1e-4));
+  // Each landing is a tower: seen from the north, south and east, at the foot and just under its
+  // top, its sides are full-height walls; only its west side meets the ramp.
+  const std::pair<Point3, const char*> landings[] = {
+      {cy::kRamp15Top, "landing_15deg"}, {cy::kRamp25Top, "landing_25deg"}, {cy::kRamp35Top, "landing_35deg"}};
+  const lg::V3 inwards[] = {{0, 0, 1}, {0, 0, -1}, {-1, 0, 0}};
+  for (const auto& [top, node] : landings) {
+    for (const lg::V3& direction : inwards) {
+      for (const double y : {0.1, cy::kUpperFloorY - 0.1}) {
+        INFO(node << " from direction (" << direction.x << ", " << direction.z << ") at y " << y);
+        const lg::V3 origin{top.x - 3.0 * direction.x, y, top.z - 3.0 * direction.z};
+        const auto hit = lg::castRay(courtyard(), origin, direction, 3.0);
+        REQUIRE(hit.has_value());
+        CHECK(hit->node == node);
+        CHECK(hit->distance == Approx(cy::kLandingLengthM / 2).margin(1e-4));
+      }
+    }
   }
 }
