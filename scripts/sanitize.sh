@@ -1,0 +1,194 @@
+#!/usr/bin/env bash
+# scripts/sanitize.sh: the sanitizer part of CI (issue 6). Self-contained and idempotent: it
+# configures and builds its own trees beside the source and installs nothing.
+#   build-asan/  every target with -DNAV_SANITIZE=address,undefined; the whole ctest suite runs
+#   build-tsan/  -DNAV_SANITIZE=thread; the test cases tagged [concurrency] run
+#   build-fuzz/  the libFuzzer targets (tests/fuzz) under ASan + UBSan, each for a bounded time
+# Exits non-zero when a build fails, a test fails, any sanitizer reports (also from child
+# processes such as navbake started by the CLI tests: reports go to log files that are checked),
+# or a fuzzer finds a crash. Prints every command it runs and a timing summary.
+#
+# Needs (Debian 12): clang libclang-rt-14-dev (libFuzzer and the clang sanitizer runtimes), plus
+# the project's own build dependencies. docs/robustness.md describes each step.
+#
+# Environment (all optional):
+#   NAV_SANITIZE_STEPS  which steps to run, default "asan tsan fuzz"
+#   NAV_FUZZ_SECONDS    seconds per fuzzer, default 60 (the fuzzers run side by side)
+#   NAV_JOBS            build and ctest parallelism, default 2
+#   NAV_CC, NAV_CXX     compilers, default clang / clang++ (gcc / g++ work for asan and tsan)
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+STEPS="${NAV_SANITIZE_STEPS:-asan tsan fuzz}"
+FUZZ_SECONDS="${NAV_FUZZ_SECONDS:-60}"
+JOBS="${NAV_JOBS:-2}"
+CC_BIN="${NAV_CC:-clang}"
+CXX_BIN="${NAV_CXX:-clang++}"
+# -O1 keeps sanitized code fast enough to test and quick to compile; -g1 gives line numbers.
+OPT_FLAGS="-O1 -g1"
+
+SUMMARY=()
+FAILED=0
+
+run() {
+  echo "+ $*" >&2
+  "$@"
+}
+
+note() { echo "sanitize.sh: $*" >&2; }
+
+# record STEP STATUS SECONDS: one summary line; a non-zero status marks the run failed.
+record() {
+  SUMMARY+=("$(printf '%-28s %-6s %5ss' "$1" "$([ "$2" -eq 0 ] && echo ok || echo FAILED)" "$3")")
+  if [ "$2" -ne 0 ]; then FAILED=1; fi
+}
+
+# timed STEP CMD...: runs a command, records its status and wall time, never aborts the script.
+timed() {
+  local step="$1" start status
+  shift
+  start=$(date +%s)
+  set +e
+  "$@"
+  status=$?
+  set -e
+  record "$step" "$status" "$(( $(date +%s) - start ))"
+  return 0
+}
+
+require_tool() {
+  if ! command -v "$1" > /dev/null 2>&1; then
+    note "$1 not found: install the Debian packages: $2"
+    exit 1
+  fi
+}
+
+# configure DIR SANITIZERS [extra cmake args...]
+configure() {
+  local dir="$1" sanitizers="$2"
+  shift 2
+  run cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER="$CC_BIN" -DCMAKE_CXX_COMPILER="$CXX_BIN" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" \
+    -DNAV_SANITIZE="$sanitizers" "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; return 1; }
+}
+
+# Sanitizer reports go to files under LOG_DIR (log_path), so that reports from child processes
+# are seen even when the test that started them passed. check_reports fails if any exist.
+sanitizer_env() {
+  local logs="$1"
+  rm -rf "$logs"
+  mkdir -p "$logs"
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0:log_path=$logs/asan"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:log_path=$logs/tsan"
+}
+
+check_reports() {
+  local logs="$1" found
+  found=$(find "$logs" -type f -size +0 | sort)
+  if [ -n "$found" ]; then
+    note "sanitizer reports in $logs:"
+    for f in $found; do
+      echo "----- $f" >&2
+      head -n 60 "$f" >&2
+    done
+    return 1
+  fi
+}
+
+step_asan() {
+  local dir="$ROOT/build-asan"
+  configure "$dir" "address,undefined" || return 1
+  run cmake --build "$dir" -j "$JOBS" || return 1
+  sanitizer_env "$dir/sanitizer-logs"
+  local status=0
+  run ctest --test-dir "$dir" -j "$JOBS" --output-on-failure --timeout 900 || status=1
+  check_reports "$dir/sanitizer-logs" || status=1
+  return $status
+}
+
+# The Catch2 executables of build-asan that hold [concurrency] test cases.
+concurrency_targets() {
+  local exe
+  for exe in "$ROOT"/build-asan/tests/*/nav_tests_*; do
+    [ -x "$exe" ] || continue
+    if ASAN_OPTIONS=detect_leaks=0 "$exe" "[concurrency]" --list-test-names-only 2> /dev/null | grep -q '[^[:space:]]'; then
+      basename "$exe"
+    fi
+  done
+}
+
+step_tsan() {
+  local dir="$ROOT/build-tsan" targets status=0 target exe
+  targets=$(concurrency_targets)
+  if [ -z "$targets" ]; then
+    note "no test case is tagged [concurrency] yet (looked in build-asan/tests): nothing to run under TSan"
+    return 0
+  fi
+  configure "$dir" "thread" || return 1
+  # shellcheck disable=SC2086
+  run cmake --build "$dir" -j "$JOBS" --target $targets || return 1
+  sanitizer_env "$dir/sanitizer-logs"
+  for target in $targets; do
+    exe=$(find "$dir/tests" -type f -name "$target" | head -n 1)
+    (cd "$ROOT" && run "$exe" "[concurrency]") || status=1
+  done
+  check_reports "$dir/sanitizer-logs" || status=1
+  return $status
+}
+
+# run_fuzzer NAME SEED_DIR...: NAME for FUZZ_SECONDS; the working corpus persists in build-fuzz/corpus.
+run_fuzzer() {
+  local name="$1" dir="$ROOT/build-fuzz"
+  shift
+  mkdir -p "$dir/corpus/$name" "$dir/artifacts"
+  run "$dir/tests/fuzz/$name" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name-" "$dir/corpus/$name" "$@" \
+    > "$dir/$name.log" 2>&1
+}
+
+step_fuzz() {
+  local dir="$ROOT/build-fuzz" status=0 navPid tilePid
+  configure "$dir" "address,undefined" -DNAV_BUILD_FUZZERS=ON -DNAV_BUILD_TESTS=OFF -DNAV_BUILD_TOOLS=OFF \
+    -DNAV_BUILD_SAMPLES=OFF -DNAV_BUILD_BAKE=OFF || return 1
+  run cmake --build "$dir" -j "$JOBS" --target fuzz_nav_file fuzz_tile nav_fuzz_corpus || return 1
+  rm -rf "$dir/seeds"
+  run "$dir/tests/fuzz/nav_fuzz_corpus" "$dir/seeds" || return 1
+  # Real files beside the hand-made ones: the golden v1 file of the format tests.
+  cp "$ROOT"/tests/format/golden/*.nav "$dir/seeds/nav/" 2> /dev/null || true
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  # Side by side: one core each.
+  run_fuzzer fuzz_nav_file "$dir/seeds/nav" & navPid=$!
+  run_fuzzer fuzz_tile "$dir/seeds/tile" & tilePid=$!
+  wait "$navPid" || { status=1; note "fuzz_nav_file failed:"; tail -n 60 "$dir/fuzz_nav_file.log" >&2; }
+  wait "$tilePid" || { status=1; note "fuzz_tile failed:"; tail -n 60 "$dir/fuzz_tile.log" >&2; }
+  grep -h -E "^Done|stat::number_of_executed_units|cov:.*DONE" "$dir/fuzz_nav_file.log" "$dir/fuzz_tile.log" >&2 || true
+  if [ "$status" -ne 0 ]; then
+    note "crashing inputs are in $dir/artifacts/: copy them to tests/fuzz/regressions/ (see its README.md)"
+  fi
+  return $status
+}
+
+require_tool cmake "cmake"
+require_tool ninja "ninja-build"
+require_tool "$CXX_BIN" "clang libclang-rt-14-dev"
+TOTAL_START=$(date +%s)
+for step in $STEPS; do
+  case "$step" in
+    asan) timed "asan+ubsan: build + ctest" step_asan ;;
+    tsan) timed "tsan: [concurrency] tests" step_tsan ;;
+    fuzz) timed "fuzz: 2 x ${FUZZ_SECONDS}s (asan+ubsan)" step_fuzz ;;
+    *) note "unknown step '$step' (steps: asan tsan fuzz)"; exit 2 ;;
+  esac
+done
+
+echo "sanitize.sh summary:"
+printf '  %s\n' "${SUMMARY[@]}"
+echo "  total $(( $(date +%s) - TOTAL_START ))s"
+if [ "$FAILED" -ne 0 ]; then
+  echo "sanitize.sh: FAILED"
+  exit 1
+fi
+echo "sanitize.sh: all clean"
