@@ -1,6 +1,10 @@
 # Sample programs and the sample-level generator. samples/levels/*.glb are committed outputs of
 # navbake_levelgen (regenerate: see docs/samples.md).
 
+if(NOT TARGET nlohmann_json::nlohmann_json)  # found already unless bake, tools and tests are all off
+  nav_require(nlohmann_json nlohmann-json3-dev)
+endif()
+
 # The level generator as a library (the tests rebuild the levels from it) and its command line.
 add_library(nav_levelgen STATIC
   levelgen/courtyard.cpp
