@@ -9,5 +9,6 @@ nav_add_test(nav_tests_bake_mesh
     ${CMAKE_CURRENT_LIST_DIR}/mesh_detail.cpp
     ${CMAKE_CURRENT_LIST_DIR}/mesh_tiled_bake.cpp
     ${CMAKE_CURRENT_LIST_DIR}/mesh_shared_levels.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/mesh_accuracy.cpp
   LIBS nav::bake nlohmann_json::nlohmann_json)
 target_include_directories(nav_tests_bake_mesh PRIVATE ${PROJECT_SOURCE_DIR}/bake/src ${CMAKE_CURRENT_LIST_DIR})
