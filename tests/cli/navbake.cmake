@@ -1,0 +1,13 @@
+# navbake's command line (tag [cli][navbake]): exit codes and one-line errors on bad input, the
+# output left untouched on failure, options and config precedence, stats, progress, incremental;
+# and the BakeConfig <-> JSON mapping it uses. Runs the built tool: <build>/cli/navbake.
+nav_add_test(nav_tests_cli_navbake
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/navbake_run.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/navbake_config_json.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/navbake_errors.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/navbake_options.cpp
+  LIBS nav::bake nav::format nlohmann_json::nlohmann_json)
+if(TARGET navbake)
+  add_dependencies(nav_tests_cli_navbake navbake)
+endif()
