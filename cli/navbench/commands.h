@@ -14,4 +14,7 @@ Subcommand addBenchQuery(CLI::App& app);
 /// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: queries while tiles swap (bench_hotswap.cpp).
 Subcommand addBenchHotswap(CLI::App& app);
 
+/// `navbench bake LEVEL ...`: median bake time and per-stage times (bench_bake.cpp).
+Subcommand addBenchBake(CLI::App& app);
+
 }  // namespace nav::cli

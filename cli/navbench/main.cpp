@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   std::vector<nav::cli::Subcommand> subcommands;
   subcommands.push_back(nav::cli::addBenchQuery(app));
   subcommands.push_back(nav::cli::addBenchHotswap(app));
+  subcommands.push_back(nav::cli::addBenchBake(app));
   return nav::cli::runTool("navbench", app, argc, argv, subcommands);
 }
