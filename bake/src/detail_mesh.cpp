@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "mesh_geometry.h"
 
@@ -115,6 +116,16 @@ struct Triangulation {
   std::vector<LocalPoint> points;
   std::vector<uint8_t> edgeMask;  ///< per point: bit e set when it lies on polygon edge e
   std::vector<std::array<int, 3>> tris;
+  std::vector<int> touched;  ///< triangles written since the caller last cleared it
+
+  void setTri(int index, std::array<int, 3> tri) {
+    tris[size_t(index)] = tri;
+    touched.push_back(index);
+  }
+  void addTri(std::array<int, 3> tri) {
+    touched.push_back(int(tris.size()));
+    tris.push_back(tri);
+  }
 };
 
 /// Index of the triangle holding edge b -> a (the twin of a -> b), and the third vertex, or -1.
@@ -157,8 +168,8 @@ void legalize(Triangulation& t, int p, std::vector<std::pair<int, int>> edges) {
       }
     }
     if (self < 0) continue;
-    t.tris[size_t(self)] = {u, q, p};
-    t.tris[size_t(twin)] = {q, v, p};
+    t.setTri(self, {u, q, p});
+    t.setTri(twin, {q, v, p});
     edges.push_back({u, q});
     edges.push_back({q, v});
   }
@@ -179,9 +190,9 @@ bool insertPoint(Triangulation& t, int p) {
     const int onEdges = int(std::abs(w[0]) <= kEps) + int(std::abs(w[1]) <= kEps) + int(std::abs(w[2]) <= kEps);
     if (onEdges >= 2) return false;  // on a vertex
     if (onEdges == 0) {
-      t.tris[i] = {tri[0], tri[1], p};
-      t.tris.push_back({tri[1], tri[2], p});
-      t.tris.push_back({tri[2], tri[0], p});
+      t.setTri(int(i), {tri[0], tri[1], p});
+      t.addTri({tri[1], tri[2], p});
+      t.addTri({tri[2], tri[0], p});
       legalize(t, p, {{tri[0], tri[1]}, {tri[1], tri[2]}, {tri[2], tri[0]}});
       return true;
     }
@@ -190,12 +201,12 @@ bool insertPoint(Triangulation& t, int p) {
     const int apex = tri[k], e0 = tri[(k + 1) % 3], e1 = tri[(k + 2) % 3];
     int other = -1;
     const int twin = findTwin(t, e0, e1, other);
-    t.tris[i] = {apex, e0, p};
-    t.tris.push_back({e1, apex, p});
+    t.setTri(int(i), {apex, e0, p});
+    t.addTri({e1, apex, p});
     std::vector<std::pair<int, int>> edges = {{apex, e0}, {e1, apex}};
     if (twin >= 0) {
-      t.tris[size_t(twin)] = {other, e1, p};
-      t.tris.push_back({e0, other, p});
+      t.setTri(twin, {other, e1, p});
+      t.addTri({e0, other, p});
       edges.push_back({other, e1});
       edges.push_back({e0, other});
     }
@@ -205,19 +216,46 @@ bool insertPoint(Triangulation& t, int p) {
   return false;
 }
 
-/// Interpolated height of the triangulation at (x, z), or NaN outside it.
-double surfaceHeight(const Triangulation& t, const LocalPoint& pt) {
-  for (const auto& tri : t.tris) {
-    const LocalPoint& a = t.points[size_t(tri[0])];
-    const LocalPoint& b = t.points[size_t(tri[1])];
-    const LocalPoint& c = t.points[size_t(tri[2])];
-    const double area = cross2(a, b, c);
-    if (area <= 0) continue;
-    const double wa = cross2(b, c, pt) / area, wb = cross2(c, a, pt) / area, wc = cross2(a, b, pt) / area;
-    if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) continue;
-    return wa * a.y + wb * b.y + wc * c.y;
+/// Interpolated height at (x, z) if triangle `index` contains the point.
+std::optional<double> heightInTriangle(const Triangulation& t, int index, const LocalPoint& pt) {
+  const auto& tri = t.tris[size_t(index)];
+  const LocalPoint& a = t.points[size_t(tri[0])];
+  const LocalPoint& b = t.points[size_t(tri[1])];
+  const LocalPoint& c = t.points[size_t(tri[2])];
+  const double area = cross2(a, b, c);
+  if (area <= 0) return std::nullopt;
+  const double wa = cross2(b, c, pt) / area, wb = cross2(c, a, pt) / area, wc = cross2(a, b, pt) / area;
+  if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) return std::nullopt;
+  return wa * a.y + wb * b.y + wc * c.y;
+}
+
+/// An interior sample: where it is, which triangle holds it and how far the surface is off there.
+struct Candidate {
+  LocalPoint point;
+  int tri = -1;         ///< containing triangle, -1 when outside the triangulation
+  double error = 0;     ///< |surface height - sampled height|
+  bool used = false;    ///< inserted (or tried)
+};
+
+/// Finds the candidate's triangle among `triangles` and updates its error.
+template <class Indices>
+void locate(const Triangulation& t, Candidate& c, const Indices& triangles) {
+  c.tri = -1;
+  c.error = 0;
+  for (int index : triangles) {
+    if (const std::optional<double> h = heightInTriangle(t, index, c.point)) {
+      c.tri = index;
+      c.error = std::abs(*h - c.point.y);
+      return;
+    }
   }
-  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// 0, 1, .. count-1, for locate() over every triangle.
+std::vector<int> allTriangles(const Triangulation& t) {
+  std::vector<int> all(t.tris.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  return all;
 }
 
 // --- hull -------------------------------------------------------------------------------------
@@ -303,7 +341,7 @@ void addInteriorSamples(Triangulation& t, const std::vector<LocalPoint>& polygon
     minX = std::min(minX, v.x); maxX = std::max(maxX, v.x);
     minZ = std::min(minZ, v.z); maxZ = std::max(maxZ, v.z);
   }
-  std::vector<LocalPoint> candidates;
+  std::vector<Candidate> candidates;
   const auto x0 = int64_t(std::floor(minX / sampleDistM)), x1 = int64_t(std::ceil(maxX / sampleDistM));
   const auto z0 = int64_t(std::floor(minZ / sampleDistM)), z1 = int64_t(std::ceil(maxZ / sampleDistM));
   for (int64_t gz = z0; gz <= z1; ++gz) {
@@ -311,26 +349,33 @@ void addInteriorSamples(Triangulation& t, const std::vector<LocalPoint>& polygon
       LocalPoint p{double(gx) * sampleDistM, 0, double(gz) * sampleDistM};
       if (!insideConvex(polygon, p) || distanceToPolygonEdges(polygon, p) < sampleDistM * 0.5) continue;
       p.y = sampleHeight(patch, chf, p.x, p.z);
-      candidates.push_back(p);
+      candidates.push_back({p});
     }
   }
-  std::vector<bool> used(candidates.size(), false);
+  const std::vector<int> all = allTriangles(t);
+  for (Candidate& c : candidates) locate(t, c, all);
+  std::vector<bool> changed;
   while (t.points.size() < kMaxDetailVerts) {
     double worst = maxErrorM;
-    size_t worstIndex = candidates.size();
-    for (size_t i = 0; i < candidates.size(); ++i) {
-      if (used[i]) continue;
-      const double h = surfaceHeight(t, candidates[i]);
-      const double error = std::isnan(h) ? 0 : std::abs(h - candidates[i].y);
-      if (error > worst) { worst = error; worstIndex = i; }
+    Candidate* pick = nullptr;
+    for (Candidate& c : candidates) {
+      if (!c.used && c.error > worst) { worst = c.error; pick = &c; }
     }
-    if (worstIndex == candidates.size()) return;
-    used[worstIndex] = true;
-    t.points.push_back(candidates[worstIndex]);
+    if (pick == nullptr) return;
+    pick->used = true;
+    t.points.push_back(pick->point);
     t.edgeMask.push_back(0);
+    t.touched.clear();
     if (!insertPoint(t, int(t.points.size()) - 1)) {
       t.points.pop_back();
       t.edgeMask.pop_back();
+      continue;
+    }
+    // Only candidates in rewritten triangles moved; they now lie in one of the rewritten ones.
+    changed.assign(t.tris.size(), false);
+    for (int index : t.touched) changed[size_t(index)] = true;
+    for (Candidate& c : candidates) {
+      if (!c.used && c.tri >= 0 && changed[size_t(c.tri)]) locate(t, c, t.touched);
     }
   }
 }
