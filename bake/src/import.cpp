@@ -248,7 +248,7 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
   // No aiProcess_JoinIdenticalVertices: its epsilon search snaps an Inf corner onto a finite
   // vertex, hiding bad input; buildMesh() welds exact duplicates after the checks instead.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     std::string reason = importer.GetErrorString();
     std::replace(reason.begin(), reason.end(), '\n', ' ');

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -46,10 +47,16 @@ std::string base64(const std::vector<uint8_t>& bytes) {
   return out;
 }
 
+/// Appends `item` to the comma-separated list `list`.
+void appendItem(std::string& list, const std::string& item) {
+  if (!list.empty()) list += ',';
+  list += item;
+}
+
 std::string floats(const float* v, int n) {
-  std::string out = "[";
-  for (int i = 0; i < n; ++i) out += (i ? "," : "") + std::to_string(v[i]);
-  return out + "]";
+  std::string items;
+  for (int i = 0; i < n; ++i) appendItem(items, std::to_string(v[i]));
+  return "[" + items + "]";
 }
 
 /// Writes a glTF 2.0 file whose scene roots are the nodes no other node lists as a child.
@@ -67,9 +74,9 @@ void writeGltf(const std::filesystem::path& path, const std::vector<TestNode>& n
                        ",\"scale\":" + floats(node.scale, 3);
     if (!node.extras.empty()) json += ",\"extras\":" + node.extras;
     if (!node.children.empty()) {
-      json += ",\"children\":[";
-      for (size_t c = 0; c < node.children.size(); ++c) json += (c ? "," : "") + std::to_string(node.children[c]);
-      json += "]";
+      std::string children;
+      for (const int c : node.children) appendItem(children, std::to_string(c));
+      json += ",\"children\":[" + children + "]";
     }
     if (!node.triangles.empty()) {
       const size_t offset = buffer.size();
@@ -87,20 +94,20 @@ void writeGltf(const std::filesystem::path& path, const std::vector<TestNode>& n
       }
       const size_t vertexCount = node.triangles.size() * 3;
       const int view = meshCount;
-      views += std::string(views.empty() ? "" : ",") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
-               ",\"byteLength\":" + std::to_string(vertexCount * 12) + "}";
-      accessors += std::string(accessors.empty() ? "" : ",") + "{\"bufferView\":" + std::to_string(view) +
-                   ",\"componentType\":5126,\"count\":" + std::to_string(vertexCount) +
-                   ",\"type\":\"VEC3\",\"min\":" + floats(lo, 3) + ",\"max\":" + floats(hi, 3) + "}";
-      meshes += std::string(meshes.empty() ? "" : ",") + "{\"name\":\"mesh_" + node.name +
-                "\",\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(view) + "}}]}";
+      appendItem(views, "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+                            ",\"byteLength\":" + std::to_string(vertexCount * 12) + "}");
+      appendItem(accessors, "{\"bufferView\":" + std::to_string(view) + ",\"componentType\":5126,\"count\":" +
+                                std::to_string(vertexCount) + ",\"type\":\"VEC3\",\"min\":" + floats(lo, 3) +
+                                ",\"max\":" + floats(hi, 3) + "}");
+      appendItem(meshes, "{\"name\":\"mesh_" + node.name + "\",\"primitives\":[{\"attributes\":{\"POSITION\":" +
+                             std::to_string(view) + "}}]}");
       json += ",\"mesh\":" + std::to_string(meshCount++);
     }
-    nodeJson += std::string(nodeJson.empty() ? "" : ",") + json + "}";
+    appendItem(nodeJson, json + "}");
   }
   std::string roots;
   for (size_t n = 0; n < nodes.size(); ++n) {
-    if (!isChild[n]) roots += std::string(roots.empty() ? "" : ",") + std::to_string(n);
+    if (!isChild[n]) appendItem(roots, std::to_string(n));
   }
   std::ofstream out(path);
   out << "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[" << roots << "]}],\"nodes\":["
@@ -238,4 +245,33 @@ TEST_CASE("import: the bundled courtyard level", "[bake][raster][import]") {
   REQUIRE(level.ok());
   CHECK(level.value().mesh.triangleCount() > 100);
   CHECK(level.value().mesh.bounds.min.y < 0.0f);
+}
+
+TEST_CASE("import: assimp's broken test models fail with one line or import cleanly", "[bake][raster][import][errors]") {
+  const std::filesystem::path models = "/usr/share/assimp/models";
+  if (!std::filesystem::exists(models / "invalid")) {
+    WARN("skipped: assimp-testmodels not installed");
+    return;
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(models / "invalid")) {
+    // OutOfMemory.off makes assimp allocate what its header claims: it fails cleanly, but only
+    // after ~30 s of paging, too slow for the suite.
+    if (entry.is_regular_file() && entry.path().extension() != ".txt" && entry.path().filename() != "OutOfMemory.off") {
+      files.push_back(entry.path());
+    }
+  }
+  files.push_back(models / "glTF2" / "RecursiveNodes" / "RecursiveNodes.gltf");
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    INFO(file.string());
+    auto result = nav::bake::importLevel(file);
+    if (result.ok()) {
+      CHECK(result.value().mesh.triangleCount() > 0);
+      CHECK(result.value().mesh.triAreas.size() == result.value().mesh.triangleCount());
+      continue;
+    }
+    CHECK(result.error().message.rfind(file.string() + ": ", 0) == 0);
+    CHECK(result.error().message.find('\n') == std::string::npos);
+  }
 }
