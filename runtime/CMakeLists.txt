@@ -1,7 +1,24 @@
 # nav::runtime: what a game links. Depends on nav::format (zstd) and threads only; no Embree,
 # no assimp, no CLI11, no JSON library. tests/runtime/link_check proves it.
 add_library(nav_runtime STATIC
+  src/bezier.cpp
+  src/find_path.cpp
+  src/mesh_access.cpp
+  src/nav_mesh.cpp
+  src/nav_mesh_load.cpp
+  src/nav_query.cpp
+  src/path_modifiers.cpp
+  src/path_request.cpp
+  src/poly_geometry.cpp
+  src/query_service.cpp
+  src/query_scratch.cpp
+  src/random_point.cpp
+  src/raycast.cpp
+  src/snapshot.cpp
+  src/snapshot_builder.cpp
   src/status.cpp
+  src/straight_path.cpp
+  src/tile_links.cpp
   src/version.cpp
 )
 add_library(nav::runtime ALIAS nav_runtime)

@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -30,6 +31,8 @@
 #include "nav/runtime/status.h"
 
 namespace nav::runtime {
+
+class SnapshotBuilder;
 
 /// How tiles are located and linked.
 struct NavMeshParams {
@@ -178,9 +181,8 @@ class NavMesh {
   Result<UpdateReport> updateFrom(const NavFile& newer) noexcept;
 
  private:
-  struct Change;
-  Status applyChanges(std::vector<Change>& changes);
-  void publish(std::shared_ptr<const Snapshot> next) noexcept;
+  // Runs `change` on a builder of the next snapshot under the writer lock; publishes on success.
+  Status edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept;
 
   NavMeshParams params_;
   std::mutex writerMutex_;               // serialises writers (held while building)

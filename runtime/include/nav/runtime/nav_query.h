@@ -170,6 +170,12 @@ class NavQuery {
   const std::shared_ptr<const Snapshot>& snapshot() const noexcept { return snapshot_; }
   /// Drops the pinned snapshot (so swapped-out tiles can be freed) until the next call.
   void release() noexcept;
+  /// Holds every later call on the current snapshot until unhold() (or release()), so that a
+  /// request of several calls sees one mesh even while tiles are swapped (added by r2 for
+  /// runPathRequest).
+  void hold() noexcept;
+  /// Lets calls move on to newer snapshots again.
+  void unhold() noexcept { held_ = false; }
 
  private:
   struct Scratch;
@@ -178,6 +184,7 @@ class NavQuery {
   const NavMesh* mesh_;
   std::shared_ptr<const Snapshot> snapshot_;
   std::unique_ptr<Scratch> scratch_;
+  bool held_ = false;  // hold(): acquire() keeps snapshot_
 };
 
 }  // namespace nav::runtime

@@ -1,0 +1,191 @@
+/// @file find_path.cpp
+/// A* over polygons (Hart, Nilsson, Raphael 1968). A node is a polygon entered at the midpoint of
+/// the portal the search crossed (the start node at the start point); an edge costs its 3D
+/// length times the area cost of the polygon it runs through, and the goal edge runs from the
+/// end polygon's entry point to the end point. The heuristic is the straight-line distance times
+/// the filter's cheapest area cost, so it never overestimates. Nodes are re-opened when a
+/// cheaper way reaches them (entry points differ per parent, as in Detour's dtNavMeshQuery).
+/// When the goal is unreachable (or the node budget runs out) the corridor ends at the visited
+/// polygon whose closest point lies nearest the goal.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+
+#include "mesh_access.h"
+#include "nav/runtime/nav_query.h"
+#include "query_scratch.h"
+
+namespace nav::runtime {
+
+namespace {
+
+/// The cheapest cost multiplier a filter can apply: scales the heuristic to stay admissible.
+float cheapestCost(const QueryFilter& filter) {
+  float cheapest = std::numeric_limits<float>::max();
+  for (int area = 0; area < kAreaCount; ++area) {
+    const uint64_t bit = 1ull << area;
+    const bool usable = (filter.includeAreaMask & bit) != 0 && (filter.excludeAreaMask & bit) == 0;
+    if (usable) cheapest = std::min(cheapest, filter.areaCost[area]);
+  }
+  return cheapest == std::numeric_limits<float>::max() ? 1.0f : cheapest;
+}
+
+bool costsValid(const QueryFilter& filter) {
+  for (const float cost : filter.areaCost) {
+    if (!(cost > 0) || !std::isfinite(cost)) return false;
+  }
+  return true;
+}
+
+/// What the search loop found.
+struct SearchOutcome {
+  uint32_t lastNode = 0;   // end node, or the node closest to the goal
+  bool reached = false;
+  bool budgetHit = false;
+};
+
+/// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends.
+uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
+  uint32_t best = 0;
+  float bestDistSq = std::numeric_limits<float>::max();
+  for (uint32_t i = 0; i < nodes.size(); ++i) {
+    bool overPoly = false;
+    const Vec3 d = geo::sub(closestPointOn(view(snapshot, nodes[i].ref), goal, overPoly), goal);
+    const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
+    if (distSq < bestDistSq) {
+      bestDistSq = distSq;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
+                              const QueryFilter& filter, std::span<PolyRef> corridor,
+                              const PathOptions& options) noexcept {
+  PathResult result;
+  if (!geo::finite(startPos) || !geo::finite(endPos) || !costsValid(filter)) return result;
+  if (!scratch_) {
+    result.status = QueryStatus::OutOfMemory;
+    return result;
+  }
+  const Snapshot& snapshot = acquire();
+  for (const PolyRef ref : {startRef, endRef}) {
+    if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
+      result.status = s;
+      return result;
+    }
+  }
+  if (!filter.passes(*view(snapshot, startRef).poly)) {
+    result.status = QueryStatus::NoPath;
+    return result;
+  }
+  Scratch& scratch = *scratch_;
+  SearchOutcome outcome;
+  try {
+    scratch.beginSearch(snapshot.polygonCount());
+    const float heuristicScale = cheapestCost(filter);
+    const uint32_t start = scratch.addNode(snapshot.denseIndexOf(startRef), startRef);
+    scratch.nodes[start].pos = startPos;
+    scratch.nodes[start].totalM = geo::dist(startPos, endPos) * heuristicScale;
+    scratch.push(start);
+    outcome.lastNode = start;
+    while (!scratch.openEmpty()) {
+      const uint32_t current = scratch.pop();
+      scratch.nodes[current].closed = true;
+      const PolyRef currentRef = scratch.nodes[current].ref;
+      if (currentRef == endRef) {
+        outcome.lastNode = current;
+        outcome.reached = true;
+        break;
+      }
+      const PolyView p = view(snapshot, currentRef);
+      const float currentCostMul = filter.costOf(p.poly->area);
+      forEachNeighbour(snapshot, currentRef, p, [&](PolyRef next, int, const Vec3& a, const Vec3& b) {
+        if (outcome.budgetHit) return;
+        const SearchNode& from = scratch.nodes[current];
+        if (from.parent != UINT32_MAX && scratch.nodes[from.parent].ref == next) return;
+        const PolyView n = view(snapshot, next);
+        if (!filter.passes(*n.poly)) return;
+        const Vec3 entry = geo::lerp(a, b, 0.5f);
+        float costM = from.costM + geo::dist(from.pos, entry) * currentCostMul;
+        float heuristicM = geo::dist(entry, endPos) * heuristicScale;
+        if (next == endRef) {
+          costM += geo::dist(entry, endPos) * filter.costOf(n.poly->area);
+          heuristicM = 0;
+        }
+        const uint32_t dense = snapshot.denseIndexOf(next);
+        uint32_t node = scratch.nodeOf(dense);
+        if (node == UINT32_MAX) {
+          if (options.maxNodes != 0 && scratch.nodes.size() >= options.maxNodes) {
+            outcome.budgetHit = true;
+            return;
+          }
+          node = scratch.addNode(dense, next);
+        } else if (costM >= scratch.nodes[node].costM) {
+          return;
+        }
+        SearchNode& target = scratch.nodes[node];
+        target.pos = entry;
+        target.costM = costM;
+        target.totalM = costM + heuristicM;
+        target.parent = current;
+        target.closed = false;
+        if (target.heapIndex == UINT32_MAX) {
+          scratch.push(node);
+        } else {
+          scratch.decreased(node);
+        }
+      });
+      if (outcome.budgetHit) break;
+    }
+    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
+    // Reconstruct: walk parents back from the last node, then emit from the start.
+    std::vector<uint32_t>& chain = scratch.work;
+    chain.clear();
+    for (uint32_t node = outcome.lastNode; node != UINT32_MAX && chain.size() <= scratch.nodes.size();
+         node = scratch.nodes[node].parent) {
+      chain.push_back(node);  // (the size guard is defensive: parents never form a cycle)
+    }
+    result.polysNeeded = chain.size();
+    result.polyCount = std::min(chain.size(), corridor.size());
+    for (size_t i = 0; i < result.polyCount; ++i) corridor[i] = scratch.nodes[chain[chain.size() - 1 - i]].ref;
+  } catch (const std::bad_alloc&) {
+    result.status = QueryStatus::OutOfMemory;
+    return result;
+  }
+  result.complete = outcome.reached;
+  result.budgetHit = outcome.budgetHit;
+  result.nodesTouched = static_cast<uint32_t>(scratch.nodes.size());
+  if (result.polyCount < result.polysNeeded) {
+    result.status = QueryStatus::BufferTooSmall;
+  } else {
+    result.status = outcome.reached ? QueryStatus::Ok : QueryStatus::Partial;
+  }
+  return result;
+}
+
+PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
+                              const QueryFilter& filter, std::vector<PolyRef>& corridor,
+                              const PathOptions& options) noexcept {
+  try {
+    if (corridor.size() < 256) corridor.resize(256);
+    PathResult result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(corridor), options);
+    if (result.status == QueryStatus::BufferTooSmall) {
+      corridor.resize(result.polysNeeded);
+      result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(corridor), options);
+    }
+    corridor.resize(result.polyCount);
+    return result;
+  } catch (const std::bad_alloc&) {
+    PathResult result;
+    result.status = QueryStatus::OutOfMemory;
+    return result;
+  }
+}
+
+}  // namespace nav::runtime

@@ -1,0 +1,111 @@
+/// @file nav_mesh.cpp
+/// NavMesh writers and the snapshot publish. A writer holds writerMutex_ while it builds the next
+/// snapshot (copy-on-write, see snapshot_builder.h); the publish is one pointer store under
+/// publishMutex_, which readers hold only to copy that pointer. Readers therefore never wait for
+/// a writer's work, and a tile lives as long as any snapshot holding it (shared_ptr ownership).
+
+#include "nav/runtime/nav_mesh.h"
+
+#include <new>
+#include <string>
+
+#include "snapshot_builder.h"
+#include "tile_links.h"
+
+namespace nav::runtime {
+
+namespace {
+
+std::string keyName(int32_t x, int32_t z, uint32_t layer) {
+  return "tile (" + std::to_string(x) + ", " + std::to_string(z) + ", layer " + std::to_string(layer) + ")";
+}
+
+Status tileError(const TileData& tile, const std::string& what) {
+  return makeError(ErrorKind::InvalidInput, keyName(tile.x, tile.z, tile.layer) + ": " + what);
+}
+
+}  // namespace
+
+NavMesh::NavMesh(const NavMeshParams& params) : params_(params) {
+  auto empty = std::make_shared<Snapshot>();
+  empty->params_ = params;
+  empty->version_ = 1;
+  current_ = std::move(empty);
+}
+
+NavMeshParams NavMesh::paramsFor(const NavHeader& header) noexcept {
+  NavMeshParams params;
+  params.grid = header.grid;
+  params.linkClimbM = header.config.agentClimbM;
+  params.linkToleranceM = std::max(0.05f, header.config.cellSizeM * 0.5f);
+  return params;
+}
+
+std::shared_ptr<const Snapshot> NavMesh::snapshot() const noexcept {
+  std::lock_guard lock(publishMutex_);
+  return current_;
+}
+
+uint64_t NavMesh::version() const noexcept { return version_.load(std::memory_order_acquire); }
+
+Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept {
+  try {
+    std::lock_guard writer(writerMutex_);
+    // Only writers replace current_, and we are the only writer: reading it needs no lock.
+    SnapshotBuilder builder(*current_, current_->version() + 1);
+    if (Status s = change(builder); !s.ok()) return s;
+    std::shared_ptr<const Snapshot> next = builder.finish();
+    const uint64_t version = next->version();
+    std::shared_ptr<const Snapshot> old;
+    {
+      std::lock_guard publish(publishMutex_);
+      old = std::move(current_);
+      current_ = std::move(next);
+      version_.store(version, std::memory_order_release);
+    }
+    // `old` is released here, outside the publish lock; tiles only it held are freed now,
+    // unless a reader still holds that snapshot (then the reader frees them later).
+    return {};
+  } catch (const std::bad_alloc&) {
+    return makeError(ErrorKind::Limit, "navmesh update: out of memory");
+  } catch (...) {
+    return makeError(ErrorKind::Internal, "navmesh update: unexpected failure");
+  }
+}
+
+Status NavMesh::addTile(TileData tile, uint64_t contentHash) noexcept {
+  try {
+    if (Status s = validateTile(tile); !s.ok()) return tileError(tile, s.error().message);
+    auto meshTile = makeMeshTile(std::move(tile), contentHash);
+    return edit([&](SnapshotBuilder& builder) -> Status {
+      const TileData& data = meshTile->data;
+      if (builder.has({data.x, data.z, data.layer})) return tileError(data, "already resident (use replaceTile)");
+      if (!builder.put(meshTile)) return tileError(data, "too many tiles resident");
+      return {};
+    });
+  } catch (const std::bad_alloc&) {
+    return makeError(ErrorKind::Limit, "addTile: out of memory");
+  }
+}
+
+Status NavMesh::replaceTile(TileData tile, uint64_t contentHash) noexcept {
+  try {
+    if (Status s = validateTile(tile); !s.ok()) return tileError(tile, s.error().message);
+    auto meshTile = makeMeshTile(std::move(tile), contentHash);
+    return edit([&](SnapshotBuilder& builder) -> Status {
+      if (!builder.put(meshTile)) return tileError(meshTile->data, "too many tiles resident");
+      return {};
+    });
+  } catch (const std::bad_alloc&) {
+    return makeError(ErrorKind::Limit, "replaceTile: out of memory");
+  }
+}
+
+Status NavMesh::removeTile(int32_t x, int32_t z, uint32_t layer) noexcept {
+  return edit([&](SnapshotBuilder& builder) -> Status {
+    if (!builder.remove({x, z, layer})) return makeError(ErrorKind::InvalidInput, keyName(x, z, layer) + ": not resident");
+    return {};
+  });
+}
+
+}  // namespace nav::runtime

@@ -1,0 +1,161 @@
+/// @file nav_query.cpp
+/// NavQuery: snapshot pinning, and the point queries - nearest polygon (through each tile's BV
+/// tree, a depth-first array with subtree-size escape indices as in Detour's dtBVNode), closest
+/// point on a polygon, surface height.
+
+#include "nav/runtime/nav_query.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+
+#include "mesh_access.h"
+#include "query_scratch.h"
+
+namespace nav::runtime {
+
+namespace {
+
+bool overlaps(const Aabb& a, const Vec3& min, const Vec3& max) {
+  return a.min.x <= max.x && a.max.x >= min.x && a.min.y <= max.y && a.max.y >= min.y && a.min.z <= max.z &&
+         a.max.z >= min.z;
+}
+
+Aabb polyBounds(const TileData& tile, const Poly& poly) {
+  Aabb box;
+  for (int i = 0; i < poly.vertCount; ++i) box.expand(tile.verts[poly.verts[i]]);
+  return box;
+}
+
+/// The best polygon so far of a nearest-polygon search.
+struct NearestSearch {
+  const Snapshot& snapshot;
+  const QueryFilter& filter;
+  Vec3 center, min, max;
+  NearestPoly best;
+  double bestDistSq = std::numeric_limits<double>::infinity();
+
+  void consider(uint32_t slot, uint32_t polyIndex) {
+    const detail::SlotEntry& entry = snapshot.slots()[slot];
+    const Poly& poly = entry.tile->data.polys[polyIndex];
+    if (!filter.passes(poly)) return;
+    const PolyView p{&entry.tile->data, &poly, slot, entry.salt, polyIndex};
+    bool overPoly = false;
+    const Vec3 point = closestPointOn(p, center, overPoly);
+    const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;
+    // Over a polygon, a height difference within the climb counts as on it (as Detour does).
+    const double aboveM = std::max(0.0, std::fabs(dy) - snapshot.params().linkClimbM);
+    const double distSq = overPoly ? aboveM * aboveM : dx * dx + dy * dy + dz * dz;
+    if (distSq >= bestDistSq) return;
+    bestDistSq = distSq;
+    best = NearestPoly{QueryStatus::Ok, encodePolyRef(entry.salt, slot, polyIndex), point, overPoly};
+  }
+
+  void searchTile(uint32_t slot) {
+    const TileData& tile = snapshot.slots()[slot].tile->data;
+    if (!overlaps(tile.bounds, min, max)) return;
+    if (tile.bvTree.empty()) {
+      for (uint32_t p = 0; p < tile.polys.size(); ++p) {
+        if (overlaps(polyBounds(tile, tile.polys[p]), min, max)) consider(slot, p);
+      }
+      return;
+    }
+    const size_t count = tile.bvTree.size();
+    for (size_t i = 0; i < count;) {
+      const BvNode& node = tile.bvTree[i];
+      const bool hit = overlaps(node.bounds, min, max);
+      if (node.index >= 0) {
+        if (hit) consider(slot, static_cast<uint32_t>(node.index));
+        ++i;
+      } else {
+        i += hit ? 1 : static_cast<size_t>(-static_cast<int64_t>(node.index));
+      }
+    }
+  }
+};
+
+/// Calls fn(slot) for every tile whose grid cell the box touches (or every tile, when the mesh
+/// has no grid or the box spans more cells than there are tiles).
+template <class Fn>
+void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, std::vector<uint32_t>& slots, Fn&& fn) {
+  const TileGrid& grid = snapshot.params().grid;
+  if (grid.tileSizeM > 0) {
+    const double x0 = std::floor((min.x - grid.originX) / grid.tileSizeM), x1 = std::floor((max.x - grid.originX) / grid.tileSizeM);
+    const double z0 = std::floor((min.z - grid.originZ) / grid.tileSizeM), z1 = std::floor((max.z - grid.originZ) / grid.tileSizeM);
+    if ((x1 - x0 + 1) * (z1 - z0 + 1) <= static_cast<double>(snapshot.tileCount())) {
+      for (auto z = static_cast<int32_t>(z0); z <= static_cast<int32_t>(z1); ++z) {
+        for (auto x = static_cast<int32_t>(x0); x <= static_cast<int32_t>(x1); ++x) {
+          slots.clear();
+          snapshot.slotsAt(x, z, slots);
+          for (const uint32_t slot : slots) fn(slot);
+        }
+      }
+      return;
+    }
+  }
+  for (const detail::TileIndexEntry& entry : snapshot.index()) fn(entry.slot);
+}
+
+}  // namespace
+
+NavQuery::NavQuery(const NavMesh& mesh) noexcept : mesh_(&mesh), scratch_(new (std::nothrow) Scratch) {}
+
+NavQuery::~NavQuery() = default;
+
+const Snapshot& NavQuery::acquire() noexcept {
+  const uint64_t version = mesh_->version();
+  if (!snapshot_ || (!held_ && snapshot_->version() != version)) snapshot_ = mesh_->snapshot();
+  return *snapshot_;
+}
+
+void NavQuery::release() noexcept {
+  snapshot_.reset();
+  held_ = false;
+}
+
+void NavQuery::hold() noexcept {
+  acquire();
+  held_ = true;
+}
+
+bool NavQuery::isValid(PolyRef ref) noexcept { return acquire().isValid(ref); }
+
+NearestPoly NavQuery::findNearestPoly(const Vec3& center, const Vec3& halfExtents, const QueryFilter& filter) noexcept {
+  if (!geo::finite(center) || !geo::finite(halfExtents) || halfExtents.x < 0 || halfExtents.y < 0 || halfExtents.z < 0) {
+    return NearestPoly{QueryStatus::InvalidInput, {}, {}, false};
+  }
+  if (!scratch_) return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};
+  const Snapshot& snapshot = acquire();
+  NearestSearch search{snapshot, filter, center, geo::sub(center, halfExtents), geo::madd(center, halfExtents, 1.0f), {}};
+  try {
+    forEachTileIn(snapshot, search.min, search.max, scratch_->work, [&](uint32_t slot) { search.searchTile(slot); });
+  } catch (const std::bad_alloc&) {
+    return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};
+  }
+  return search.best;
+}
+
+PolyPoint NavQuery::closestPointOnPoly(PolyRef ref, const Vec3& pos) noexcept {
+  if (!geo::finite(pos)) return PolyPoint{QueryStatus::InvalidInput, {}, false};
+  const Snapshot& snapshot = acquire();
+  if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) return PolyPoint{s, {}, false};
+  PolyPoint result{QueryStatus::Ok, {}, false};
+  result.point = closestPointOn(view(snapshot, ref), pos, result.overPoly);
+  return result;
+}
+
+PolyHeight NavQuery::getPolyHeight(PolyRef ref, const Vec3& pos) noexcept {
+  if (!geo::finite(pos)) return PolyHeight{QueryStatus::InvalidInput, 0};
+  const Snapshot& snapshot = acquire();
+  if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) return PolyHeight{s, 0};
+  const PolyView p = view(snapshot, ref);
+  Vec3 verts[geo::kMaxVerts];
+  const int count = geo::polyVerts(*p.tile, *p.poly, verts);
+  float heightM = 0;
+  if (!geo::pointInPolyXZ(verts, count, pos)) return PolyHeight{QueryStatus::NotFound, 0};
+  if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM)) heightM = heightOn(p, pos);
+  return PolyHeight{QueryStatus::Ok, heightM};
+}
+
+}  // namespace nav::runtime

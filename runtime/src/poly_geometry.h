@@ -1,0 +1,59 @@
+#pragma once
+/// @file poly_geometry.h
+/// Internal: 2D (XZ-plane) geometry on convex polygons and detail triangles, used by every query.
+/// All "2D" functions ignore y. Orientation is measured in the (x, z) frame:
+/// orient(a, b, c) > 0 when c lies to the left of a->b with x to the right and z up.
+
+#include <cmath>
+#include <cstdint>
+
+#include "nav/format/geometry.h"
+#include "nav/format/tile.h"
+
+namespace nav::runtime::geo {
+
+/// Most vertices a polygon has.
+inline constexpr int kMaxVerts = kMaxVertsPerPoly;
+
+/// a - b.
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+/// a + b * s.
+inline Vec3 madd(const Vec3& a, const Vec3& b, float s) { return {a.x + b.x * s, a.y + b.y * s, a.z + b.z * s}; }
+/// Linear interpolation a + (b - a) t.
+inline Vec3 lerp(const Vec3& a, const Vec3& b, float t) { return madd(a, sub(b, a), t); }
+/// 3D distance.
+inline float dist(const Vec3& a, const Vec3& b) {
+  const Vec3 d = sub(a, b);
+  return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+/// Squared XZ distance.
+inline float distSqXZ(const Vec3& a, const Vec3& b) {
+  const float dx = a.x - b.x, dz = a.z - b.z;
+  return dx * dx + dz * dz;
+}
+/// Twice the signed XZ area of triangle abc (> 0: c left of a->b).
+inline float orient(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return (b.x - a.x) * (c.z - a.z) - (b.z - a.z) * (c.x - a.x);
+}
+/// True when every coordinate is finite.
+inline bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+/// The vertices of `poly` copied out (returns the count).
+int polyVerts(const TileData& tile, const Poly& poly, Vec3 (&out)[kMaxVerts]);
+/// +1 when the polygon winds counter-clockwise in the (x, z) frame, -1 otherwise.
+float windingSign(const Vec3* verts, int count);
+/// Signed XZ area of a polygon (positive when counter-clockwise in the (x, z) frame).
+float signedAreaXZ(const Vec3* verts, int count);
+/// True when p lies inside or on the convex polygon in XZ (either winding).
+bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p);
+/// Closest point to p on segment a-b in XZ; `t` receives its parameter 0..1; y interpolated.
+Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t);
+/// Squared XZ distance from p to segment a-b.
+float distSqToSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p);
+/// Closest point to p on the polygon boundary in XZ (y interpolated along the edge).
+Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p);
+/// Height of the surface of polygon `polyIndex` at (x, z): detail triangles when present, else
+/// the polygon's own fan. False when (x, z) lies outside every triangle.
+bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM);
+
+}  // namespace nav::runtime::geo

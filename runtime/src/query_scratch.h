@@ -1,0 +1,56 @@
+#pragma once
+/// @file query_scratch.h
+/// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
+/// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
+/// min-heap on f with decrease-key), and reusable work vectors. Everything grows on demand and
+/// is kept between queries, so warm queries do not allocate.
+
+#include <cstdint>
+#include <vector>
+
+#include "nav/runtime/nav_query.h"
+
+namespace nav::runtime {
+
+/// One A* node: a polygon reached at `pos` (entry point on its portal).
+struct SearchNode {
+  PolyRef ref;                 ///< polygon
+  Vec3 pos;                    ///< where the search entered the polygon
+  float costM = 0;             ///< g: cost from the start
+  float totalM = 0;            ///< f = g + heuristic
+  uint32_t parent = UINT32_MAX;  ///< parent node index, UINT32_MAX for the start
+  uint32_t heapIndex = UINT32_MAX;  ///< position in the open heap, UINT32_MAX when not in it
+  bool closed = false;         ///< expanded
+};
+
+/// Per-query scratch: see the file comment.
+struct NavQuery::Scratch {
+  std::vector<SearchNode> nodes;
+  std::vector<uint32_t> heap;        // node indices
+  std::vector<uint32_t> polyStamp;   // by dense polygon index: search stamp of polyNode
+  std::vector<uint32_t> polyNode;    // by dense polygon index: node index when stamped
+  uint32_t stamp = 0;
+  std::vector<uint32_t> work;        // path reconstruction, BFS queues
+  std::vector<Vec3> portalLeft, portalRight;  // funnel portals
+
+  /// Starts a search over `polygonCount` polygons: empties the pool (O(1) amortised).
+  void beginSearch(uint32_t polygonCount);
+  /// Node of dense polygon `dense`, or UINT32_MAX.
+  uint32_t nodeOf(uint32_t dense) const {
+    return polyStamp[dense] == stamp ? polyNode[dense] : UINT32_MAX;
+  }
+  /// Creates the node of dense polygon `dense`.
+  uint32_t addNode(uint32_t dense, PolyRef ref);
+
+  /// Open list operations (min-heap on totalM).
+  void push(uint32_t node);
+  uint32_t pop();
+  void decreased(uint32_t node);
+  bool openEmpty() const { return heap.empty(); }
+
+ private:
+  void siftUp(size_t position);
+  void siftDown(size_t position);
+};
+
+}  // namespace nav::runtime

@@ -1,0 +1,126 @@
+/// @file raycast.cpp
+/// Raycast along the surface: walk the polygons the XZ segment start->end crosses. In each convex
+/// polygon the exit parameter comes from clipping the segment against the edges' half-planes
+/// (Cyrus and Beck, 1978); the walk continues into the neighbour that shares the exit point of
+/// the exit edge, and stops at a wall or at a polygon the filter rejects.
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+#include "mesh_access.h"
+#include "nav/runtime/nav_query.h"
+#include "query_scratch.h"
+
+namespace nav::runtime {
+
+namespace {
+
+/// Where the segment leaves a polygon.
+struct Exit {
+  float t = 1;     // segment parameter of the exit point (may be >= 1: the segment ends inside)
+  int edge = -1;   // exit edge, -1 when the segment ends inside
+  Vec3 outward;    // outward XZ normal of the exit edge, not normalised
+};
+
+/// Clips start + t * delta (t in [tEnter, 1]) against the polygon; returns the exit.
+Exit exitOf(const Vec3* verts, int count, const Vec3& start, const Vec3& delta, float tEnter) {
+  const float sign = geo::windingSign(verts, count);
+  Exit exit;
+  exit.t = 1;
+  for (int i = 0; i < count; ++i) {
+    const Vec3& a = verts[i];
+    const Vec3& b = verts[(i + 1) % count];
+    // Counter-clockwise in (x, z): the outward normal of a->b is (dz, -dx).
+    const Vec3 outward{(b.z - a.z) * sign, 0, -(b.x - a.x) * sign};
+    const float along = outward.x * delta.x + outward.z * delta.z;
+    if (along <= 0) continue;  // moving inwards or parallel: this edge cannot be the exit
+    const float t = (outward.x * (a.x - start.x) + outward.z * (a.z - start.z)) / along;
+    if (t < exit.t) {
+      exit.t = t;
+      exit.edge = i;
+      exit.outward = outward;
+    }
+  }
+  exit.t = std::max(exit.t, tEnter);
+  return exit;
+}
+
+}  // namespace
+
+RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,
+                                std::span<PolyRef> crossed) noexcept {
+  RaycastResult result;
+  if (!geo::finite(startPos) || !geo::finite(endPos)) return result;
+  const Snapshot& snapshot = acquire();
+  if (const QueryStatus s = snapshot.check(startRef); s != QueryStatus::Ok) {
+    result.status = s;
+    return result;
+  }
+  const Vec3 delta = geo::sub(endPos, startPos);
+  PolyRef current = startRef;
+  float t = 0;
+  const size_t stepLimit = static_cast<size_t>(snapshot.polygonCount()) + 2;
+  for (size_t step = 0; step < stepLimit; ++step) {
+    if (result.polysNeeded < crossed.size()) crossed[result.polysNeeded] = current;
+    ++result.polysNeeded;
+    const PolyView p = view(snapshot, current);
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(*p.tile, *p.poly, verts);
+    const Exit exit = exitOf(verts, count, startPos, delta, t);
+    result.lastPoly = current;
+    if (exit.edge < 0 || exit.t >= 1) {  // the segment ends in this polygon
+      t = 1;
+      break;
+    }
+    t = exit.t;
+    const Vec3 crossing = geo::madd(startPos, delta, t);
+    const Vec3& a = verts[exit.edge];
+    const Vec3& b = verts[(exit.edge + 1) % count];
+    float along = 0;
+    geo::closestOnSegmentXZ(a, b, crossing, along);
+    PolyRef next;
+    forEachNeighbour(snapshot, current, p, [&](PolyRef neighbour, int edge, const Vec3& sa, const Vec3& sb) {
+      if (next || edge != exit.edge) return;
+      float from = 0, to = 0;
+      geo::closestOnSegmentXZ(a, b, sa, from);
+      geo::closestOnSegmentXZ(a, b, sb, to);
+      constexpr float kSlack = 1e-4f;
+      if (along < std::min(from, to) - kSlack || along > std::max(from, to) + kSlack) return;
+      if (filter.passes(*view(snapshot, neighbour).poly)) next = neighbour;
+    });
+    if (!next) {  // a wall, or a polygon the filter rejects
+      result.hit = true;
+      const float length = std::sqrt(exit.outward.x * exit.outward.x + exit.outward.z * exit.outward.z);
+      result.hitNormal = length > 0 ? Vec3{-exit.outward.x / length, 0, -exit.outward.z / length} : Vec3{};
+      break;
+    }
+    current = next;
+  }
+  result.t = t;
+  result.hitPoint = geo::madd(startPos, delta, t);
+  result.hitPoint.y = heightOn(view(snapshot, result.lastPoly), result.hitPoint);
+  result.polyCount = std::min(result.polysNeeded, crossed.size());
+  result.status = result.polyCount < result.polysNeeded && !crossed.empty() ? QueryStatus::BufferTooSmall : QueryStatus::Ok;
+  return result;
+}
+
+RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,
+                                std::vector<PolyRef>& crossed) noexcept {
+  try {
+    if (crossed.size() < 64) crossed.resize(64);
+    RaycastResult result = raycast(startRef, startPos, endPos, filter, std::span<PolyRef>(crossed));
+    if (result.status == QueryStatus::BufferTooSmall) {
+      crossed.resize(result.polysNeeded);
+      result = raycast(startRef, startPos, endPos, filter, std::span<PolyRef>(crossed));
+    }
+    crossed.resize(result.polyCount);
+    return result;
+  } catch (const std::bad_alloc&) {
+    RaycastResult result;
+    result.status = QueryStatus::OutOfMemory;
+    return result;
+  }
+}
+
+}  // namespace nav::runtime
