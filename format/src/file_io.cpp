@@ -89,6 +89,7 @@ Result<std::vector<uint8_t>> readFileBytes(const fs::path& path) {
   fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) return makeError(ErrorKind::InvalidInput, path.string() + ": no such file");
   if (fs::is_directory(status)) return makeError(ErrorKind::InvalidInput, path.string() + ": is a directory, not a file");
+  if (!fs::is_regular_file(status)) return makeError(ErrorKind::InvalidInput, path.string() + ": not a regular file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return ioError(path, "cannot open", errno);
   std::streamoff size = in.tellg();

@@ -6,6 +6,7 @@ nav_add_test(nav_tests_cli_inspect
     ${CMAKE_CURRENT_LIST_DIR}/inspect_info_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/inspect_diff_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/inspect_export_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/inspect_baked_test.cpp
   LIBS nav_test_tiles nlohmann_json::nlohmann_json assimp::assimp)
 if(TARGET navinspect)
   add_dependencies(nav_tests_cli_inspect navinspect)

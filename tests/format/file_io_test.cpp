@@ -131,6 +131,9 @@ TEST_CASE("readFileBytes and readNavFile name the path for missing files and fol
   Result<NavFile> folder = readNavFile(dir);
   REQUIRE_FALSE(folder.ok());
   CHECK_THAT(folder.error().message, Catch::Contains("is a directory"));
+  Result<std::vector<uint8_t>> device = readFileBytes("/dev/zero");  // would never end if read
+  REQUIRE_FALSE(device.ok());
+  CHECK(device.error().message == "/dev/zero: not a regular file");
   std::ofstream(dir / "garbage.nav") << "this is not a navmesh";
   Result<NavFile> garbage = readNavFile(dir / "garbage.nav");
   REQUIRE_FALSE(garbage.ok());
