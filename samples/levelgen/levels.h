@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "gltf_writer.h"
+#include "splitmix64.h"
 
 namespace nav::samples {
 
@@ -20,21 +21,5 @@ Scene buildMaze(uint64_t seed);
 /// A sizeM x sizeM heightmap of gentle hills with scattered box buildings, at most
 /// terrain::kMaxGridCells^2 * 2 ground triangles (320k) plus the buildings.
 Scene buildTerrain(double sizeM, uint64_t seed);
-
-/// splitmix64 (Steele, Lea, Flood 2014): a tiny deterministic generator, identical everywhere.
-class SplitMix64 {
- public:
-  /// A generator whose sequence is fixed by `seed`.
-  explicit SplitMix64(uint64_t seed) : state_(seed) {}
-  /// The next 64 random bits.
-  uint64_t next();
-  /// A uniform integer in [0, bound) (bound > 0; the tiny modulo bias is irrelevant here).
-  uint32_t below(uint32_t bound) { return static_cast<uint32_t>(next() % bound); }
-  /// A uniform double in [0, 1).
-  double unit() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-
- private:
-  uint64_t state_;
-};
 
 }  // namespace nav::samples

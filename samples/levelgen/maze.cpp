@@ -10,15 +10,6 @@
 #include "levels.h"
 
 namespace nav::samples {
-
-uint64_t SplitMix64::next() {
-  state_ += 0x9E3779B97F4A7C15ull;
-  uint64_t z = state_;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 namespace {
 
 constexpr int kN = maze::kGridCells;

@@ -44,7 +44,7 @@ SceneNode heightmap(const Hills& hills, double sizeM) {
   return node;
 }
 
-/// The lowest terrain height under a rectangle, sampled on a 5 x 5 grid plus the hills' slack.
+/// A building base under a rectangle: 1 m below the lowest of 5 x 5 terrain samples.
 double lowestUnder(const Hills& hills, double x0, double z0, double x1, double z1) {
   double lowest = 1e9;
   for (int i = 0; i <= 4; ++i) {

@@ -57,6 +57,13 @@ TEST_CASE("levelgen: the committed levels stay under 2 MB together", "[bake][sam
   CHECK(total < 2u * 1024u * 1024u);
 }
 
+TEST_CASE("levelgen: splitmix64 gives the reference sequence", "[bake][samples][levelgen]") {
+  nav::samples::SplitMix64 random(1234567);  // the published test vector for this seed
+  CHECK(random.next() == 6457827717110365317ull);
+  CHECK(random.next() == 3203168211198807973ull);
+  CHECK(random.next() == 9817491932198370423ull);
+}
+
 TEST_CASE("levelgen: the maze seed decides the maze", "[bake][samples][levelgen]") {
   const auto first = nav::samples::encodeGlb(nav::samples::buildMaze(12345));
   CHECK(first == nav::samples::encodeGlb(nav::samples::buildMaze(12345)));
