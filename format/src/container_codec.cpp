@@ -218,10 +218,12 @@ struct HeaderLayout {
   uint32_t tileCount = 0;
 };
 
-Result<HeaderLayout> parseHeader(std::span<const uint8_t> file, const std::string& name) {
+// The first 12 bytes (magic, version, header size) and the header checksum; on success the
+// header's bytes can be believed. Returns the header size.
+Result<uint32_t> checkPrologue(std::span<const uint8_t> file, const std::string& name, uint32_t& version) {
   ByteReader in(file);
   uint8_t magic[4] = {in.u8(), in.u8(), in.u8(), in.u8()};
-  uint32_t version = in.u32();
+  version = in.u32();
   uint32_t headerBytes = in.u32();
   if (in.failed()) return badFile(name, "too small to be a .nav file (" + std::to_string(file.size()) + " bytes)");
   if (!std::equal(magic, magic + 4, kNavMagic)) return badFile(name, "not a .nav file (wrong magic)");
@@ -239,18 +241,36 @@ Result<HeaderLayout> parseHeader(std::span<const uint8_t> file, const std::strin
   const size_t checkedBytes = headerBytes - kChecksumBytes;
   ByteReader checksumReader(file.subspan(checkedBytes, kChecksumBytes));
   if (checksumReader.u64() != hashBytes(file.first(checkedBytes))) return badFile(name, "header checksum mismatch (corrupt file)");
+  return headerBytes;
+}
 
+// Problems of the parsed world bounds and grid; empty when fine.
+std::string placementProblem(const NavHeader& header) {
+  const TileGrid& g = header.grid;
+  if (!finite(header.worldBounds)) return "world bounds not finite";
+  if (!std::isfinite(g.originX) || !std::isfinite(g.originZ) || !std::isfinite(g.tileSizeM) || g.tileSizeM < 0 ||
+      g.tilesX < 0 || g.tilesZ < 0) {
+    return "tile grid origin, size or counts invalid";
+  }
+  return {};
+}
+
+Result<HeaderLayout> parseHeader(std::span<const uint8_t> file, const std::string& name) {
   HeaderLayout layout;
-  layout.header.formatVersion = version;
-  layout.headerBytes = headerBytes;
+  Result<uint32_t> headerBytes = checkPrologue(file, name, layout.header.formatVersion);
+  if (!headerBytes.ok()) return headerBytes.error();
+  layout.headerBytes = headerBytes.value();
+  ByteReader in(file.first(layout.headerBytes));
+  for (int i = 0; i < 12; ++i) in.u8();  // the prologue, already checked
   Result<BakeConfig> config = readConfig(in, name);
   if (!config.ok()) return config.error();
   layout.header.config = config.value();
   layout.header.worldBounds = in.aabb();
   layout.header.grid = readGrid(in);
   uint32_t areaCount = in.u32();
-  if (headerBytes != kFixedHeaderBytes + kAreaEntryBytes * uint64_t{areaCount}) {
-    return badFile(name, "header size " + std::to_string(headerBytes) + " does not match " + std::to_string(areaCount) + " area names");
+  if (layout.headerBytes != kFixedHeaderBytes + kAreaEntryBytes * uint64_t{areaCount}) {
+    return badFile(name, "header size " + std::to_string(layout.headerBytes) + " does not match " +
+                             std::to_string(areaCount) + " area names");
   }
   for (uint32_t i = 0; i < areaCount; ++i) {
     AreaName area;
@@ -260,12 +280,7 @@ Result<HeaderLayout> parseHeader(std::span<const uint8_t> file, const std::strin
   }
   layout.tileCount = in.u32();
   if (in.failed()) return badFile(name, "truncated header");
-  const TileGrid& g = layout.header.grid;
-  if (!finite(layout.header.worldBounds)) return badFile(name, "bad header: world bounds not finite");
-  if (!std::isfinite(g.originX) || !std::isfinite(g.originZ) || !std::isfinite(g.tileSizeM) || g.tileSizeM < 0 ||
-      g.tilesX < 0 || g.tilesZ < 0) {
-    return badFile(name, "bad header: tile grid");
-  }
+  if (std::string problem = placementProblem(layout.header); !problem.empty()) return badFile(name, "bad header: " + problem);
   if (std::string problem = areaTableProblem(layout.header.areas); !problem.empty()) return badFile(name, "bad header: " + problem);
   if (layout.tileCount > kMaxTilesPerFile) {
     return badFile(name, "claims " + std::to_string(layout.tileCount) + " tiles (limit " + std::to_string(kMaxTilesPerFile) + ")");
@@ -371,6 +386,7 @@ Result<NavFile> parseNavFile(std::vector<uint8_t> bytes, const std::string& name
 std::span<const uint8_t> NavFile::compressedBlob(size_t index) const {
   if (index >= tiles.size()) return {};
   const TileRecord& r = tiles[index];
+  if (r.offset > bytes.size() || r.compressedBytes > bytes.size() - r.offset) return {};  // a hand-built NavFile
   return std::span<const uint8_t>(bytes).subspan(r.offset, r.compressedBytes);
 }
 
