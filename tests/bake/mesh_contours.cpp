@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "contours.h"
 #include "mesh_support.h"
 
@@ -60,6 +62,45 @@ TEST_CASE("a hole contour is bridged into its region's outline", "[bake][mesh][c
   // Outline area minus hole area, as one polygon (the bridge adds no area).
   CHECK(contourSignedArea2(set.contours[0].verts) == -2 * (32 * 32 - 8 * 8));
   CHECK(warnings.empty());
+}
+
+TEST_CASE("several holes in one region are all bridged into its outline", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;
+  auto inHole = [](int32_t gx, int32_t gz) {
+    return (gx >= 6 && gx < 10 && gz >= 6 && gz < 12) || (gx >= 16 && gx < 20 && gz >= 14 && gz < 18) ||
+           (gx >= 8 && gx < 26 && gz >= 22 && gz < 25);
+  };
+  spec.walkable = [&](int32_t gx, int32_t gz) { return !inHole(gx, gz); };
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+  REQUIRE(set.contours.size() == 1);
+  CHECK(set.holesMerged == 3);
+  CHECK(contourSignedArea2(set.contours[0].verts) == -2 * (32 * 32 - 24 - 16 - 54));
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("contours keep the vertices where the area changes", "[bake][mesh][contours]") {
+  nav::test::FieldSpec spec;
+  // Ground on the left, area 2 ("water") on the right of a staircase line: two regions.
+  spec.area = [](int32_t gx, int32_t gz) { return uint8_t(gx >= 12 + gz / 4 ? 2 : nav::kAreaGround); };
+  const auto chf = nav::test::makeHeightfield(spec);
+  std::vector<std::string> warnings;
+  const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+  REQUIRE(set.contours.size() == 2);
+  CHECK(set.contours[0].area != set.contours[1].area);
+  // Both contours keep the two ends of the area border (where it meets the tile's edges), and
+  // each has an edge flagged as an area border.
+  const int32_t b = spec.borderCells;
+  for (const auto& c : set.contours) {
+    auto has = [&](int32_t x, int32_t z) {
+      return std::any_of(c.verts.begin(), c.verts.end(), [&](const auto& v) { return v.x == x + b && v.z == z + b; });
+    };
+    CHECK(has(12, 0));
+    CHECK(has(19, 32));
+    CHECK(std::any_of(c.verts.begin(), c.verts.end(),
+                      [](const auto& v) { return (v.flags & nav::bake::kContourAreaBorder) != 0; }));
+  }
 }
 
 TEST_CASE("border regions get no contour and vertices on the tile line stay on it", "[bake][mesh][contours]") {

@@ -246,6 +246,32 @@ TEST_CASE("polygons of neighbouring regions meet without gaps", "[bake][mesh][po
   CHECK(wallEdges > 0);
 }
 
+TEST_CASE("polygons carry their area and never straddle an area border", "[bake][mesh][polygons]") {
+  FieldSpec spec;
+  auto water = [](int32_t gx, int32_t gz) { return gx >= 12 + gz / 4; };
+  spec.area = [&](int32_t gx, int32_t gz) { return uint8_t(water(gx, gz) ? 2 : nav::kAreaGround); };
+  const auto baked = bake(spec);
+  REQUIRE(nav::validateTile(baked.tile).ok());
+  double waterArea = 0;
+  for (const auto& p : baked.tile.polys) {
+    // Every vertex of a polygon lies in cells of its own area or on their boundary: test the
+    // centroid's cell, which lies inside the polygon.
+    double cx = 0, cz = 0;
+    for (int i = 0; i < p.vertCount; ++i) {
+      cx += baked.tile.verts[p.verts[i]].x / p.vertCount;
+      cz += baked.tile.verts[p.verts[i]].z / p.vertCount;
+    }
+    const auto gx = int32_t(std::floor(cx / spec.cellSizeM)), gz = int32_t(std::floor(cz / spec.cellSizeM));
+    CHECK(p.area == (water(gx, gz) ? 2 : nav::kAreaGround));
+    if (p.area == 2) waterArea += nav::test::polygonAreaCcw(baked.tile, p);
+  }
+  int64_t waterCells = 0;
+  for (int32_t gz = 0; gz < spec.tileSizeCells; ++gz) {
+    for (int32_t gx = 0; gx < spec.tileSizeCells; ++gx) waterCells += water(gx, gz) ? 1 : 0;
+  }
+  CHECK(waterArea == Approx(double(waterCells) * spec.cellSizeM * spec.cellSizeM).epsilon(0.05));
+}
+
 TEST_CASE("the BV tree holds every polygon once and each node bounds its subtree", "[bake][mesh][bvtree]") {
   const auto baked = bake(holedPlane());
   const nav::TileData& tile = baked.tile;

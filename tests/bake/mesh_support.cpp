@@ -58,6 +58,7 @@ void assignRegions(CompactHeightfield& chf) {
           const int64_t n = chf.neighbourSpan(x, z, s, dir);
           const int32_t nx = x + bake::kDirOffsetX[dir], nz = z + bake::kDirOffsetZ[dir];
           if (n < 0 || borderRegionOf(chf, nx, nz) != 0 || chf.regions[n] != bake::kNoRegion) continue;
+          if (chf.areas[n] != chf.areas[s]) continue;
           chf.regions[n] = next;
           stack.push_back({nx, nz});
         }
@@ -111,7 +112,7 @@ CompactHeightfield makeHeightfield(const FieldSpec& spec) {
       span.floorY = int32_t(std::lround(spec.heightM(x, z) / spec.cellHeightM));
       span.clearance = 1000;
       chf.spans.push_back(span);
-      chf.areas.push_back(kAreaGround);
+      chf.areas.push_back(spec.area ? spec.area(gx0 + cx, gz0 + cz) : kAreaGround);
       cell.spanCount = 1;
     }
   }

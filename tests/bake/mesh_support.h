@@ -29,7 +29,10 @@ struct FieldSpec {
   int32_t tileZ = 0;           ///< tile row
   /// Whether global cell (gx, gz) holds a walkable floor.
   std::function<bool(int32_t gx, int32_t gz)> walkable = [](int32_t, int32_t) { return true; };
-  /// Interior region of walkable global cell (gx, gz) (> 0); empty = connected components.
+  /// Area id of walkable global cell (gx, gz); empty = kAreaGround everywhere.
+  std::function<uint8_t(int32_t gx, int32_t gz)> area;
+  /// Interior region of walkable global cell (gx, gz) (> 0); empty = connected components of
+  /// linked cells with the same area.
   std::function<uint16_t(int32_t gx, int32_t gz)> region;
   /// Floor height at world (x, z), metres.
   std::function<double(double x, double z)> heightM = [](double, double) { return 0.0; };
