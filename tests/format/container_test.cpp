@@ -250,3 +250,24 @@ TEST_CASE("forged counts, sizes and offsets are rejected before allocation", "[f
     CHECK_THAT(loadEverything(blob), Catch::Contains("blob checksum mismatch"));
   }
 }
+
+TEST_CASE("a full area table and negative tile coordinates round trip", "[format][container]") {
+  NavHeader header = test::makeTestHeader();
+  header.areas.clear();
+  for (int id = 2; id < kAreaCount; ++id) header.areas.push_back({static_cast<uint8_t>(id), "area_" + std::to_string(id)});
+  test::GridTileSpec spec;
+  spec.x = -4;
+  spec.z = -2147483647;
+  spec.layer = 4000000000u;
+  std::vector<uint8_t> bytes = test::makeNavBytes(header, {test::makeGridTile(spec)});
+  CHECK(headerBytes(bytes) == kFixedHeaderBytes + 62 * kAreaEntryBytes);
+  Result<NavFile> parsed = parseNavFile(bytes);
+  REQUIRE(parsed.ok());
+  CHECK(parsed.value().header == header);
+  CHECK(parsed.value().findTile(-4, -2147483647, 4000000000u) == 0);
+  REQUIRE(parsed.value().loadTile(0).ok());
+  CHECK(parsed.value().loadTile(0).value().z == -2147483647);
+
+  header.areas.push_back({2, "one too many"});
+  CHECK_FALSE(encodeNavFile(header, {}).ok());
+}
