@@ -27,9 +27,14 @@ std::string shellQuote(const std::string& text) {
 std::filesystem::path navinspectPath() { return binaryDir() / "cli" / "navinspect"; }
 
 ToolRun runNavinspect(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  return runTool(navinspectPath(), args, scratch);
+}
+
+ToolRun runTool(const std::filesystem::path& exe, const std::vector<std::string>& args,
+                const std::filesystem::path& scratch) {
   const std::filesystem::path outPath = scratch / "stdout.txt";
   const std::filesystem::path errPath = scratch / "stderr.txt";
-  std::string command = shellQuote(navinspectPath().string());
+  std::string command = shellQuote(exe.string());
   for (const std::string& arg : args) command.append(" ").append(shellQuote(arg));
   command.append(" >").append(shellQuote(outPath.string()));
   command.append(" 2>").append(shellQuote(errPath.string()));

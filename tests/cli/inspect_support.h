@@ -20,6 +20,9 @@ struct ToolRun {
 
 /// Path of the built navinspect.
 std::filesystem::path navinspectPath();
+/// Runs the program `exe` with `args` (each shell-quoted), capturing output in files under `scratch`.
+ToolRun runTool(const std::filesystem::path& exe, const std::vector<std::string>& args,
+                const std::filesystem::path& scratch);
 /// Runs navinspect with `args` (each shell-quoted), capturing output in files under `scratch`.
 ToolRun runNavinspect(const std::vector<std::string>& args, const std::filesystem::path& scratch);
 /// Writes a .nav of `tiles` (test header) to `path`.
