@@ -1,11 +1,15 @@
 /// @file terrain.cpp
 /// The large terrain for the bake's memory check: a heightmap of gentle hills (a sum of two
 /// seeded sine products, slopes under about 15 degrees) with box buildings scattered on a block
-/// grid. Not committed; tests and benchmarks generate it on demand.
+/// grid. Buildings stand on whole grid cells and the terrain is cut out under them, so no
+/// terrain surface is enclosed inside a building. Not committed; tests and benchmarks generate
+/// it on demand.
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "courtyard_layout.h"
 #include "levels.h"
@@ -24,19 +28,34 @@ struct Hills {
   }
 };
 
-SceneNode heightmap(const Hills& hills, double sizeM) {
-  const double step = std::max(terrain::kMinGridStepM, sizeM / terrain::kMaxGridCells);
-  const int cells = static_cast<int>(std::ceil(sizeM / step));
+/// The heightmap's square grid of cells; vertex (i, j) is at x = i * stepM, z = j * stepM
+/// (clamped to the terrain's edge).
+struct Grid {
+  double sizeM;  ///< terrain edge, metres
+  double stepM;  ///< cell edge, metres
+  int cells;     ///< cells per side
+
+  Vec3 vertex(const Hills& hills, int i, int j) const {
+    const double x = std::min(sizeM, i * stepM);
+    const double z = std::min(sizeM, j * stepM);
+    return {static_cast<float>(x), static_cast<float>(hills.heightAt(x, z)), static_cast<float>(z)};
+  }
+};
+
+/// A building's footprint in grid cells [i0, i1) x [j0, j1).
+struct Footprint {
+  int i0, j0, i1, j1;  ///< cell indices
+};
+
+/// Two triangles a cell, skipping the cells under buildings (so no terrain lies inside one).
+SceneNode heightmap(const Hills& hills, const Grid& grid, const std::vector<bool>& underBuilding) {
   SceneNode node;
   node.name = "terrain";
-  auto corner = [&](int i, int j) {
-    const double x = std::min(sizeM, i * step);
-    const double z = std::min(sizeM, j * step);
-    return Vec3{static_cast<float>(x), static_cast<float>(hills.heightAt(x, z)), static_cast<float>(z)};
-  };
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      const Vec3 a = corner(i, j), b = corner(i + 1, j), c = corner(i + 1, j + 1), d = corner(i, j + 1);
+  for (int j = 0; j < grid.cells; ++j) {
+    for (int i = 0; i < grid.cells; ++i) {
+      if (underBuilding[static_cast<size_t>(j) * grid.cells + i]) continue;
+      const Vec3 a = grid.vertex(hills, i, j), b = grid.vertex(hills, i + 1, j);
+      const Vec3 c = grid.vertex(hills, i + 1, j + 1), d = grid.vertex(hills, i, j + 1);
       addFacing(node.mesh, {a, b, c}, {0, 1, 0});
       addFacing(node.mesh, {a, c, d}, {0, 1, 0});
     }
@@ -44,33 +63,53 @@ SceneNode heightmap(const Hills& hills, double sizeM) {
   return node;
 }
 
-/// A building base under a rectangle: 1 m below the lowest of 5 x 5 terrain samples.
-double lowestUnder(const Hills& hills, double x0, double z0, double x1, double z1) {
-  double lowest = 1e9;
-  for (int i = 0; i <= 4; ++i) {
-    for (int j = 0; j <= 4; ++j) lowest = std::min(lowest, hills.heightAt(x0 + (x1 - x0) * i / 4, z0 + (z1 - z0) * j / 4));
+/// The lowest and highest terrain vertex on a footprint (the terrain is planar between vertices).
+std::pair<float, float> heightRange(const Hills& hills, const Grid& grid, const Footprint& f) {
+  float lowest = 1e9f;
+  float highest = -1e9f;
+  for (int j = f.j0; j <= f.j1; ++j) {
+    for (int i = f.i0; i <= f.i1; ++i) {
+      const float y = grid.vertex(hills, i, j).y;
+      lowest = std::min(lowest, y);
+      highest = std::max(highest, y);
+    }
   }
-  return lowest - 1.0;  // sink the base below the sampled minimum so no gap shows
+  return {lowest, highest};
 }
 
-SceneNode buildings(const Hills& hills, double sizeM, SplitMix64& random) {
+/// One building on about 40% of the 50 m blocks: 8..25 m footprints on the grid, 4..15 m tall.
+std::vector<Footprint> placeBuildings(const Grid& grid, SplitMix64& random) {
+  const int blockCells = std::max(4, static_cast<int>(std::lround(50.0 / grid.stepM)));
+  auto cellsFor = [&](double metres) {
+    return std::clamp(static_cast<int>(std::lround(metres / grid.stepM)), 1, blockCells - 2);
+  };
+  std::vector<Footprint> footprints;
+  for (int bz = 0; bz + blockCells <= grid.cells; bz += blockCells) {
+    for (int bx = 0; bx + blockCells <= grid.cells; bx += blockCells) {
+      if (random.unit() >= 0.4) continue;
+      const int width = cellsFor(8.0 + 17.0 * random.unit());
+      const int depth = cellsFor(8.0 + 17.0 * random.unit());
+      const int i0 = bx + 1 + static_cast<int>(random.below(static_cast<uint32_t>(blockCells - width - 1)));
+      const int j0 = bz + 1 + static_cast<int>(random.below(static_cast<uint32_t>(blockCells - depth - 1)));
+      footprints.push_back({i0, j0, i0 + width, j0 + depth});
+    }
+  }
+  return footprints;
+}
+
+/// Closed boxes on the footprints, their bases 1 m below the lowest terrain vertex so the
+/// walls close the hole cut in the terrain.
+SceneNode buildings(const Hills& hills, const Grid& grid, const std::vector<Footprint>& footprints,
+                    SplitMix64& random) {
   SceneNode node;
   node.name = "buildings";
-  constexpr double kBlockM = 50.0;
-  const int blocks = static_cast<int>(sizeM / kBlockM);
-  for (int bz = 0; bz < blocks; ++bz) {
-    for (int bx = 0; bx < blocks; ++bx) {
-      if (random.unit() >= 0.4) continue;  // about 40% of the blocks hold a building
-      const double width = 8.0 + 17.0 * random.unit();
-      const double depth = 8.0 + 17.0 * random.unit();
-      const double height = 4.0 + 11.0 * random.unit();
-      const double x0 = bx * kBlockM + (kBlockM - width) * random.unit();
-      const double z0 = bz * kBlockM + (kBlockM - depth) * random.unit();
-      const double base = lowestUnder(hills, x0, z0, x0 + width, z0 + depth);
-      const double top = hills.heightAt(x0 + width / 2, z0 + depth / 2) + height;
-      addBox(node.mesh, {{static_cast<float>(x0), static_cast<float>(base), static_cast<float>(z0)},
-                         {static_cast<float>(x0 + width), static_cast<float>(top), static_cast<float>(z0 + depth)}});
-    }
+  for (const Footprint& f : footprints) {
+    const Vec3 lo = grid.vertex(hills, f.i0, f.j0);
+    const Vec3 hi = grid.vertex(hills, f.i1, f.j1);
+    const auto [lowest, highest] = heightRange(hills, grid, f);
+    const float base = lowest - 1.0f;
+    const float top = highest + static_cast<float>(4.0 + 11.0 * random.unit());
+    addBox(node.mesh, {{lo.x, base, lo.z}, {hi.x, top, hi.z}});
   }
   return node;
 }
@@ -81,9 +120,18 @@ Scene buildTerrain(double sizeM, uint64_t seed) {
   SplitMix64 random(seed);
   Hills hills{};
   for (double& phase : hills.phase) phase = 2 * std::numbers::pi * random.unit();
+  const double stepM = std::max(terrain::kMinGridStepM, sizeM / terrain::kMaxGridCells);
+  const Grid grid{sizeM, stepM, static_cast<int>(std::ceil(sizeM / stepM))};
+  const std::vector<Footprint> footprints = placeBuildings(grid, random);
+  std::vector<bool> underBuilding(static_cast<size_t>(grid.cells) * grid.cells, false);
+  for (const Footprint& f : footprints) {
+    for (int j = f.j0; j < f.j1; ++j) {
+      for (int i = f.i0; i < f.i1; ++i) underBuilding[static_cast<size_t>(j) * grid.cells + i] = true;
+    }
+  }
   Scene scene;
-  scene.nodes.push_back(heightmap(hills, sizeM));
-  scene.nodes.push_back(buildings(hills, sizeM, random));
+  scene.nodes.push_back(heightmap(hills, grid, underBuilding));
+  scene.nodes.push_back(buildings(hills, grid, footprints, random));
   return scene;
 }
 

@@ -83,13 +83,46 @@ TEST_CASE("levelgen: the 1 km terrain stays within 500k triangles and its square
     }
   }
   CHECK(triangles <= 500000u);
-  CHECK(triangles >= 300000u);  // 400 x 400 cells of two triangles, plus buildings
+  CHECK(triangles >= 250000u);  // 400 x 400 cells of two triangles, less the cells under buildings
   CHECK(minX == 0.0f);
   CHECK(maxX == 1000.0f);
   CHECK(maxY - minY < 20.0f);  // gentle hills: at most 8 m either way
   REQUIRE(scene.nodes.size() == 2);
   CHECK(scene.nodes[1].name == "buildings");
   CHECK(nav::samples::triangleCount(scene.nodes[1].mesh) / 12 >= 100u);  // about 160 boxes
+}
+
+TEST_CASE("levelgen: no terrain surface is enclosed inside a building", "[bake][samples][levelgen]") {
+  using nav::samples::Vec3;
+  const nav::samples::Scene scene = nav::samples::buildTerrain(300.0, nav::samples::terrain::kSeed);
+  REQUIRE(scene.nodes.size() == 2);
+  const nav::samples::Mesh& ground = scene.nodes[0].mesh;
+  const nav::samples::Mesh& buildings = scene.nodes[1].mesh;
+  REQUIRE(buildings.positions.size() % 24 == 0);  // closed boxes of 24 flat-shaded vertices
+  REQUIRE(buildings.positions.size() >= 24u * 3u);
+  size_t enclosed = 0;
+  size_t uncoveredEdges = 0;
+  for (size_t box = 0; box < buildings.positions.size(); box += 24) {
+    Vec3 lo = buildings.positions[box], hi = lo;
+    for (size_t k = box; k < box + 24; ++k) {
+      const Vec3& p = buildings.positions[k];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    for (size_t t = 0; t < ground.indices.size(); t += 3) {
+      const Vec3& a = ground.positions[ground.indices[t]];
+      const Vec3& b = ground.positions[ground.indices[t + 1]];
+      const Vec3& c = ground.positions[ground.indices[t + 2]];
+      const float x = (a.x + b.x + c.x) / 3, z = (a.z + b.z + c.z) / 3;
+      if (x > lo.x && x < hi.x && z > lo.z && z < hi.z) ++enclosed;
+    }
+    for (const Vec3& p : ground.positions) {  // the walls reach below the cut terrain's rim
+      const bool onRim = p.x >= lo.x && p.x <= hi.x && p.z >= lo.z && p.z <= hi.z;
+      if (onRim && !(p.y > lo.y && p.y < hi.y - 4.0f)) ++uncoveredEdges;
+    }
+  }
+  CHECK(enclosed == 0);
+  CHECK(uncoveredEdges == 0);
 }
 
 TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bake][samples][levelgen][cli]") {
@@ -101,7 +134,12 @@ TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bak
   std::string error;
   const auto level = nav::test::levelgen::importWithAssimp(scratch / "t.glb", &error);
   REQUIRE(level.has_value());
-  CHECK(level->triangles.size() >= 80u * 80u * 2u);  // 2.5 m cells over 200 m
+  size_t expected = 0;
+  for (const auto& node : nav::samples::buildTerrain(200.0, nav::samples::terrain::kSeed).nodes) {
+    expected += nav::samples::triangleCount(node.mesh);
+  }
+  CHECK(level->triangles.size() == expected);
+  CHECK(expected > 80u * 80u);  // 2.5 m cells over 200 m, two triangles each, less the buildings' cells
 }
 
 TEST_CASE("levelgen: all --out-dir writes both committed levels", "[bake][samples][levelgen][cli]") {
