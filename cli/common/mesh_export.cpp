@@ -169,6 +169,10 @@ std::vector<uint8_t> writeGltf(const std::vector<TileMesh>& meshes, bool binary)
   gltf["bufferViews"] = nlohmann::json::array();
   std::vector<uint8_t> buffer;
   for (const TileMesh& mesh : meshes) addGltfTile(gltf, buffer, mesh);
+  if (gltf["nodes"].empty()) {  // glTF arrays, when present, must not be empty
+    gltf.erase("nodes");
+    gltf["scenes"][0].erase("nodes");
+  }
   if (gltf["meshes"].empty()) {
     for (const char* key : {"meshes", "accessors", "bufferViews"}) gltf.erase(key);
   } else {

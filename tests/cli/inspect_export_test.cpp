@@ -118,3 +118,26 @@ TEST_CASE("navinspect export rejects bad output names and corrupt input without 
   CHECK(test::lineCount(folder.err) == 1);
   CHECK(std::filesystem::is_directory(dir / "folder.obj"));
 }
+
+TEST_CASE("navinspect export and info handle empty tiles and files without tiles", "[cli][inspect][export]") {
+  auto dir = test::scratchDir("inspect_export_empty");
+  TileData empty;  // a tile that baked to nothing
+  empty.x = 3;
+  test::writeNav(dir / "one_empty.nav", {empty, test::makeGridTile({})});
+  test::writeNav(dir / "no_tiles.nav", {});
+  for (const char* mesh : {"a.gltf", "a.glb", "a.obj"}) {
+    INFO(mesh);
+    REQUIRE(test::runNavinspect({"export", (dir / "one_empty.nav").string(), "-o", (dir / mesh).string()}, dir).exitCode == 0);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile((dir / mesh).string(), 0);
+    REQUIRE(scene != nullptr);
+    CHECK(scene->mNumMeshes == 1);
+  }
+  REQUIRE(test::runNavinspect({"export", (dir / "no_tiles.nav").string(), "-o", (dir / "b.gltf").string()}, dir).exitCode == 0);
+  const std::string gltf = test::readText(dir / "b.gltf");
+  CHECK_THAT(gltf, Catch::Contains("\"version\": \"2.0\""));
+  CHECK(gltf.find("[]") == std::string::npos);  // glTF forbids empty arrays
+  test::ToolRun info = test::runNavinspect({"info", (dir / "no_tiles.nav").string()}, dir);
+  CHECK(info.exitCode == 0);
+  CHECK_THAT(info.out, Catch::Contains("tiles     0"));
+}
