@@ -227,6 +227,20 @@ TEST_CASE("forged counts, sizes and offsets are rejected before allocation", "[f
     resealChecksums(forged);
     CHECK_THAT(loadEverything(forged), Catch::Contains("tile (0,0,0) listed twice"));
   }
+  SECTION("a table entry that disagrees with its blob") {
+    std::vector<uint8_t> moved = bytes;
+    put<int32_t>(moved, recordOffset(moved, 1), 5);  // (1,0,0) claims to be (5,0,0)
+    resealChecksums(moved);
+    CHECK_THAT(loadEverything(moved), Catch::Contains("tile (5,0,0): blob is for another tile"));
+    std::vector<uint8_t> polygons = bytes;
+    put<uint32_t>(polygons, recordOffset(polygons, 2) + 52, 5);
+    resealChecksums(polygons);
+    CHECK_THAT(loadEverything(polygons), Catch::Contains("blob disagrees with its table entry"));
+    std::vector<uint8_t> content = bytes;
+    content[recordOffset(content, 0) + 36] ^= 1;
+    resealChecksums(content);
+    CHECK_THAT(loadEverything(content), Catch::Contains("content hash mismatch"));
+  }
   SECTION("trailing bytes") {
     std::vector<uint8_t> forged = bytes;
     forged.push_back(0);
