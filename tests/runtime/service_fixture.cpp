@@ -6,6 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "nav/format/container.h"
+
 namespace nav::test {
 
 bool GridLevel::walkable(int x, int z) const {
@@ -93,6 +95,22 @@ std::unique_ptr<runtime::NavMesh> buildGridMesh(const GridLevel& level) {
     }
   }
   return mesh;
+}
+
+bool writeGridNav(const GridLevel& level, const std::filesystem::path& path) {
+  NavHeader header;
+  header.grid = gridParams(level).grid;
+  std::vector<EncodedTile> tiles;
+  for (int tz = 0; tz < level.tilesZ(); ++tz) {
+    for (int tx = 0; tx < level.tilesX(); ++tx) {
+      const TileData tile = buildGridTile(level, tx, tz);
+      if (tile.polys.empty()) continue;
+      header.worldBounds.expand(tile.bounds);
+      tiles.push_back(compressTile(tile, 0));
+    }
+  }
+  Result<std::vector<uint8_t>> bytes = encodeNavFile(header, tiles);
+  return bytes.ok() && writeFileAtomic(path, bytes.value()).ok();
 }
 
 Vec3 cellCenter(const GridLevel& level, int x, int z) {

@@ -4,6 +4,7 @@
 /// ('.' walkable cell, '#' wall), one square polygon a walkable cell, cut into square tiles
 /// with portal edges between them. Row 0 of the drawing is z = 0; column 0 is x = 0.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ TileData buildGridTile(const GridLevel& level, int tx, int tz);
 runtime::NavMeshParams gridParams(const GridLevel& level);
 /// A mesh holding every tile of `level` that has a walkable cell.
 std::unique_ptr<runtime::NavMesh> buildGridMesh(const GridLevel& level);
+/// Writes every tile of `level` (with a walkable cell) as a .nav file; false when writing failed.
+bool writeGridNav(const GridLevel& level, const std::filesystem::path& path);
 /// The world position of the centre of cell (x, z), on the floor.
 Vec3 cellCenter(const GridLevel& level, int x, int z);
 
