@@ -8,22 +8,27 @@
 # processes such as navbake started by the CLI tests: reports go to log files that are checked),
 # or a fuzzer finds a crash. Prints every command it runs and a timing summary.
 #
-# Needs (Debian 12): clang libclang-rt-14-dev (libFuzzer and the clang sanitizer runtimes), plus
-# the project's own build dependencies. docs/robustness.md describes each step.
+# Needs (Debian 12): g++ (its libasan, libubsan, libtsan) for the ASan and TSan trees, clang and
+# libclang-rt-14-dev (libFuzzer) for the fuzz tree, plus the project's own build dependencies.
+# docs/robustness.md describes each step.
 #
 # Environment (all optional):
 #   NAV_SANITIZE_STEPS  which steps to run, default "asan tsan fuzz"
 #   NAV_FUZZ_SECONDS    seconds per fuzzer, default 60 (the fuzzers run side by side)
 #   NAV_JOBS            build and ctest parallelism, default 2
-#   NAV_CC, NAV_CXX     compilers, default clang / clang++ (gcc / g++ work for asan and tsan)
+#   NAV_CC, NAV_CXX     compilers of the asan and tsan trees, default gcc / g++ (the project's
+#                       compiler; clang 14 lacks C++20 lambda captures of structured bindings)
+#   NAV_FUZZ_CC, NAV_FUZZ_CXX  compilers of the fuzz tree, default clang / clang++ (must be clang)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 STEPS="${NAV_SANITIZE_STEPS:-asan tsan fuzz}"
 FUZZ_SECONDS="${NAV_FUZZ_SECONDS:-60}"
 JOBS="${NAV_JOBS:-2}"
-CC_BIN="${NAV_CC:-clang}"
-CXX_BIN="${NAV_CXX:-clang++}"
+CC_BIN="${NAV_CC:-gcc}"
+CXX_BIN="${NAV_CXX:-g++}"
+FUZZ_CC_BIN="${NAV_FUZZ_CC:-clang}"
+FUZZ_CXX_BIN="${NAV_FUZZ_CXX:-clang++}"
 # -O1 keeps sanitized code fast enough to test and quick to compile; -g1 gives line numbers.
 OPT_FLAGS="-O1 -g1"
 
@@ -63,12 +68,21 @@ require_tool() {
   fi
 }
 
-# configure DIR SANITIZERS [extra cmake args...]
+# configure DIR SANITIZERS CC CXX [extra cmake args...]
 configure() {
-  local dir="$1" sanitizers="$2"
-  shift 2
+  local dir="$1" sanitizers="$2" cc="$3" cxx="$4"
+  shift 4
+  # A tree configured with other compilers or sanitizers is started afresh (CMake cannot switch).
+  local stamp="$cc $cxx $sanitizers $*"
+  if [ -f "$dir/nav-sanitize.stamp" ] && [ "$(cat "$dir/nav-sanitize.stamp")" != "$stamp" ]; then
+    run rm -rf "$dir"
+  elif [ -d "$dir" ] && [ ! -f "$dir/nav-sanitize.stamp" ]; then
+    run rm -rf "$dir"
+  fi
+  mkdir -p "$dir"
+  echo "$stamp" > "$dir/nav-sanitize.stamp"
   run cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER="$CC_BIN" -DCMAKE_CXX_COMPILER="$CXX_BIN" \
+    -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" \
     -DNAV_SANITIZE="$sanitizers" "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; return 1; }
 }
@@ -99,7 +113,7 @@ check_reports() {
 
 step_asan() {
   local dir="$ROOT/build-asan"
-  configure "$dir" "address,undefined" || return 1
+  configure "$dir" "address,undefined" "$CC_BIN" "$CXX_BIN" || return 1
   run cmake --build "$dir" -j "$JOBS" || return 1
   sanitizer_env "$dir/sanitizer-logs"
   local status=0
@@ -110,10 +124,12 @@ step_asan() {
 
 # The Catch2 executables of build-asan that hold [concurrency] test cases.
 concurrency_targets() {
-  local exe
+  local exe names
   for exe in "$ROOT"/build-asan/tests/*/nav_tests_*; do
     [ -x "$exe" ] || continue
-    if ASAN_OPTIONS=detect_leaks=0 "$exe" "[concurrency]" --list-test-names-only 2> /dev/null | grep -q '[^[:space:]]'; then
+    # Catch2 2 exits with the number of tests it listed, so only the output counts.
+    names=$(ASAN_OPTIONS=detect_leaks=0 "$exe" "[concurrency]" --list-test-names-only 2> /dev/null || true)
+    if [ -n "$(printf '%s' "$names" | tr -d '[:space:]')" ]; then
       basename "$exe"
     fi
   done
@@ -121,12 +137,16 @@ concurrency_targets() {
 
 step_tsan() {
   local dir="$ROOT/build-tsan" targets status=0 target exe
+  if ! compgen -G "$ROOT/build-asan/tests/*/nav_tests_*" > /dev/null; then
+    note "build-asan has no test executables to look for [concurrency] tests in: run the asan step first"
+    return 1
+  fi
   targets=$(concurrency_targets)
   if [ -z "$targets" ]; then
     note "no test case is tagged [concurrency] yet (looked in build-asan/tests): nothing to run under TSan"
     return 0
   fi
-  configure "$dir" "thread" || return 1
+  configure "$dir" "thread" "$CC_BIN" "$CXX_BIN" || return 1
   # shellcheck disable=SC2086
   run cmake --build "$dir" -j "$JOBS" --target $targets || return 1
   sanitizer_env "$dir/sanitizer-logs"
@@ -150,13 +170,20 @@ run_fuzzer() {
 
 step_fuzz() {
   local dir="$ROOT/build-fuzz" status=0 navPid tilePid
-  configure "$dir" "address,undefined" -DNAV_BUILD_FUZZERS=ON -DNAV_BUILD_TESTS=OFF -DNAV_BUILD_TOOLS=OFF \
+  configure "$dir" "address,undefined" "$FUZZ_CC_BIN" "$FUZZ_CXX_BIN" -DNAV_BUILD_FUZZERS=ON -DNAV_BUILD_TESTS=OFF -DNAV_BUILD_TOOLS=OFF \
     -DNAV_BUILD_SAMPLES=OFF -DNAV_BUILD_BAKE=OFF || return 1
   run cmake --build "$dir" -j "$JOBS" --target fuzz_nav_file fuzz_tile nav_fuzz_corpus || return 1
   rm -rf "$dir/seeds"
   run "$dir/tests/fuzz/nav_fuzz_corpus" "$dir/seeds" || return 1
-  # Real files beside the hand-made ones: the golden v1 file of the format tests.
+  # Real files beside the hand-made ones: the golden v1 file of the format tests, and the sample
+  # levels baked by the ASan tree's navbake when that step ran first.
   cp "$ROOT"/tests/format/golden/*.nav "$dir/seeds/nav/" 2> /dev/null || true
+  if [ -x "$ROOT/build-asan/cli/navbake" ]; then
+    for level in "$ROOT"/samples/levels/*.glb; do
+      ASAN_OPTIONS=detect_leaks=0 run "$ROOT/build-asan/cli/navbake" "$level" -o "$dir/seeds/nav/$(basename "$level" .glb).nav" \
+        --preset recast-demo --quiet || note "could not bake $level as a seed (continuing)"
+    done
+  fi
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   # Side by side: one core each.
@@ -171,24 +198,28 @@ step_fuzz() {
   return $status
 }
 
-require_tool cmake "cmake"
-require_tool ninja "ninja-build"
-require_tool "$CXX_BIN" "clang libclang-rt-14-dev"
-TOTAL_START=$(date +%s)
-for step in $STEPS; do
-  case "$step" in
-    asan) timed "asan+ubsan: build + ctest" step_asan ;;
-    tsan) timed "tsan: [concurrency] tests" step_tsan ;;
-    fuzz) timed "fuzz: 2 x ${FUZZ_SECONDS}s (asan+ubsan)" step_fuzz ;;
-    *) note "unknown step '$step' (steps: asan tsan fuzz)"; exit 2 ;;
-  esac
-done
+# The body is a function so that bash has parsed the whole script before anything runs.
+main() {
+  require_tool cmake "cmake"
+  require_tool ninja "ninja-build"
+  local step start
+  start=$(date +%s)
+  for step in $STEPS; do
+    case "$step" in
+      asan) require_tool "$CXX_BIN" "g++"; timed "asan+ubsan: build + ctest" step_asan ;;
+      tsan) require_tool "$CXX_BIN" "g++"; timed "tsan: [concurrency] tests" step_tsan ;;
+      fuzz) require_tool "$FUZZ_CXX_BIN" "clang libclang-rt-14-dev"; timed "fuzz: 2 x ${FUZZ_SECONDS}s (asan+ubsan)" step_fuzz ;;
+      *) note "unknown step '$step' (steps: asan tsan fuzz)"; exit 2 ;;
+    esac
+  done
+  echo "sanitize.sh summary:"
+  printf '  %s\n' "${SUMMARY[@]}"
+  echo "  total $(( $(date +%s) - start ))s"
+  if [ "$FAILED" -ne 0 ]; then
+    echo "sanitize.sh: FAILED"
+    exit 1
+  fi
+  echo "sanitize.sh: all clean"
+}
 
-echo "sanitize.sh summary:"
-printf '  %s\n' "${SUMMARY[@]}"
-echo "  total $(( $(date +%s) - TOTAL_START ))s"
-if [ "$FAILED" -ne 0 ]; then
-  echo "sanitize.sh: FAILED"
-  exit 1
-fi
-echo "sanitize.sh: all clean"
+main "$@"

@@ -65,13 +65,14 @@ TEST_CASE("a writeFileAtomic killed at any moment leaves the old file or the new
   const fs::path dir = nav::test::scratchDir("corruption-atomic-write");
   const fs::path path = dir / "level.nav";
   const std::vector<uint8_t> oldBytes = randomBytes(1u << 20, 1);
-  const std::vector<uint8_t> newBytes = randomBytes(24u << 20, 2);
+  const std::vector<uint8_t> newBytes = randomBytes(8u << 20, 2);
   REQUIRE(nav::writeFileAtomic(path, oldBytes).ok());
 
   // How long one write takes here, to spread the kills over it (scales the delays, asserts nothing).
   const auto started = std::chrono::steady_clock::now();
   REQUIRE(reapFinishedOk(startWriter(dir / "probe.nav", newBytes)));
   const auto writeTime = std::chrono::steady_clock::now() - started;
+  fs::remove(dir / "probe.nav");
 
   std::mt19937 random(11);
   int killedBeforeRename = 0;
@@ -84,7 +85,7 @@ TEST_CASE("a writeFileAtomic killed at any moment leaves the old file or the new
     ::kill(writer, SIGKILL);
     const bool finished = reapFinishedOk(writer);
     INFO("trial " << trial << ", killed after " << delay.count() << " us, finished: " << finished);
-    // Compared as booleans: Catch2 would print 24 MB vectors on a failure.
+    // Compared as booleans: Catch2 would print 8 MB vectors on a failure.
     const std::vector<uint8_t> now = contents(path);
     const bool isOld = now == oldBytes;
     const bool isNew = now == newBytes;
