@@ -4,6 +4,8 @@
 /// boxes so that vertical rays see both their top and bottom faces; the one exception is the
 /// deliberately one-sided wall quad.
 
+#include <vector>
+
 #include "courtyard_layout.h"
 #include "levels.h"
 
@@ -30,10 +32,25 @@ SceneNode node(std::string name) {
   return result;
 }
 
+/// The footprint of a ramp and its landing together.
+RectXZ rampAndLandingRect(double runM, double minZ) {
+  return {cy::kRampFootX, minZ, cy::kRampFootX + runM + cy::kLandingLengthM, minZ + cy::kRampWidthM};
+}
+
+/// The ground slab, with holes where other solids reach down through it: the excluded platform
+/// and the pool (so they replace the ground), and the ramps, landings and stairs (so that no
+/// ground floor is left enclosed inside them, under a ceiling high enough to look walkable).
 SceneNode ground() {
   SceneNode result = node("ground");
   const Box slab = boxOver(cy::kGround, -cy::kGroundThicknessM, 0.0);
-  addSlabWithHoles(result.mesh, slab, {boxOver(cy::kExcludedRect, 0, 0), boxOver(cy::kWaterRect, 0, 0)});
+  std::vector<Box> holes;
+  for (const RectXZ& rect : {cy::kExcludedRect, cy::kWaterRect, cy::kStairsRect,
+                             rampAndLandingRect(cy::kRamp15RunM, cy::kRamp15MinZ),
+                             rampAndLandingRect(cy::kRamp25RunM, cy::kRamp25MinZ),
+                             rampAndLandingRect(cy::kRamp35RunM, cy::kRamp35MinZ)}) {
+    holes.push_back(boxOver(rect, 0, 0));
+  }
+  addSlabWithHoles(result.mesh, slab, holes);
   return result;
 }
 
@@ -120,9 +137,10 @@ void addRampWithLanding(Scene& scene, double runM, double minZ, const char* ramp
   const double maxZ = minZ + cy::kRampWidthM;
   const double topX = cy::kRampFootX + runM;
   SceneNode ramp = node(rampName);
-  addRampRisingX(ramp.mesh, boxOver({cy::kRampFootX, minZ, topX, maxZ}, 0.0, cy::kUpperFloorY));
+  const auto bottom = f(-cy::kGroundThicknessM);  // down through the hole in the ground
+  addRampRisingX(ramp.mesh, boxOver({cy::kRampFootX, minZ, topX, maxZ}, 0.0, cy::kUpperFloorY), bottom);
   SceneNode landing = node(landingName);
-  addBox(landing.mesh, boxOver({topX, minZ, topX + cy::kLandingLengthM, maxZ}, 0.0, cy::kUpperFloorY));
+  addBox(landing.mesh, boxOver({topX, minZ, topX + cy::kLandingLengthM, maxZ}, -cy::kGroundThicknessM, cy::kUpperFloorY));
   scene.nodes.push_back(std::move(ramp));
   scene.nodes.push_back(std::move(landing));
 }
@@ -135,7 +153,8 @@ SceneNode platform(const RectXZ& rect, double bottomY, double topY, const char* 
 
 SceneNode stairs() {
   SceneNode result = node("stairs");
-  addStairsRisingZ(result.mesh, boxOver(cy::kStairsRect, 0.0, cy::kUpperFloorY), cy::kStairSteps);
+  addStairsRisingZ(result.mesh, boxOver(cy::kStairsRect, 0.0, cy::kUpperFloorY), cy::kStairSteps,
+                   f(-cy::kGroundThicknessM));  // down through the hole in the ground
   return result;
 }
 

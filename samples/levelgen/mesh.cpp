@@ -49,26 +49,37 @@ void addBox(Mesh& mesh, const Box& box) {
   addFacing(mesh, {{lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}}, {0, 0, 1});
 }
 
-void addRampRisingX(Mesh& mesh, const Box& box) {
+void addRampRisingX(Mesh& mesh, const Box& box, float bottomY) {
   const Vec3 lo = box.min;
   const Vec3 hi = box.max;
   // The slope's outward normal: +z crossed with the rising direction points up and back (-x).
   const Vec3 slopeUp = cross({0, 0, 1}, sub({hi.x, hi.y, lo.z}, {lo.x, lo.y, lo.z}));
   addFacing(mesh, {{lo.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {lo.x, lo.y, hi.z}}, slopeUp);
-  addFacing(mesh, {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}}, {0, -1, 0});
-  addFacing(mesh, {{hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z}}, {1, 0, 0});
-  addFacing(mesh, {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}}, {0, 0, -1});
-  addFacing(mesh, {{lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}}, {0, 0, 1});
+  addFacing(mesh, {{lo.x, bottomY, lo.z}, {hi.x, bottomY, lo.z}, {hi.x, bottomY, hi.z}, {lo.x, bottomY, hi.z}},
+            {0, -1, 0});
+  addFacing(mesh, {{hi.x, bottomY, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, bottomY, hi.z}}, {1, 0, 0});
+  const bool hasFoot = bottomY < lo.y;  // a low front face under the foot of the slope
+  if (hasFoot) {
+    addFacing(mesh, {{lo.x, bottomY, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, bottomY, hi.z}}, {-1, 0, 0});
+  }
+  for (const float z : {lo.z, hi.z}) {  // the two side faces: triangles, or trapezoids with a foot
+    const Vec3 outward{0, 0, z == lo.z ? -1.0f : 1.0f};
+    if (hasFoot) {
+      addFacing(mesh, {{lo.x, bottomY, z}, {hi.x, bottomY, z}, {hi.x, hi.y, z}, {lo.x, lo.y, z}}, outward);
+    } else {
+      addFacing(mesh, {{lo.x, lo.y, z}, {hi.x, bottomY, z}, {hi.x, hi.y, z}}, outward);
+    }
+  }
 }
 
-void addStairsRisingZ(Mesh& mesh, const Box& box, int steps) {
+void addStairsRisingZ(Mesh& mesh, const Box& box, int steps, float bottomY) {
   const float treadM = (box.max.z - box.min.z) / static_cast<float>(steps);
   const float riserM = (box.max.y - box.min.y) / static_cast<float>(steps);
   for (int k = 1; k <= steps; ++k) {
     const float z0 = box.min.z + treadM * static_cast<float>(k - 1);
     const float z1 = k == steps ? box.max.z : box.min.z + treadM * static_cast<float>(k);
     const float top = k == steps ? box.max.y : box.min.y + riserM * static_cast<float>(k);
-    addBox(mesh, {{box.min.x, box.min.y, z0}, {box.max.x, top, z1}});
+    addBox(mesh, {{box.min.x, bottomY, z0}, {box.max.x, top, z1}});
   }
 }
 

@@ -38,13 +38,16 @@ void addFacing(Mesh& mesh, const std::vector<Vec3>& corners, Vec3 outward);
 /// Appends a closed box with six outward faces.
 void addBox(Mesh& mesh, const Box& box);
 
-/// Appends a closed wedge on the footprint of `box`: its walkable top rises along +x from
-/// box.min.y at x = box.min.x to box.max.y at x = box.max.x (a vertical face closes the high end).
-void addRampRisingX(Mesh& mesh, const Box& box);
+/// Appends a closed ramp solid on the footprint of `box`: its walkable top rises along +x from
+/// box.min.y at x = box.min.x to box.max.y at x = box.max.x; the solid reaches down to `bottomY`
+/// (<= box.min.y; below it when the ramp stands in a hole cut in the floor, so that no floor is
+/// enclosed under the slope).
+void addRampRisingX(Mesh& mesh, const Box& box, float bottomY);
 
-/// Appends `steps` solid step boxes filling `box`: step k (from 1) is box.max.y * k / steps high
-/// and the steps rise along +z, each one tread deep (box depth / steps).
-void addStairsRisingZ(Mesh& mesh, const Box& box, int steps);
+/// Appends `steps` solid step boxes on the footprint of `box`, rising along +z one tread
+/// (box depth / steps) at a time: step k (from 1) has its top at box.min.y + k * riser, riser =
+/// box height / steps. Every step reaches down to `bottomY` (<= box.min.y).
+void addStairsRisingZ(Mesh& mesh, const Box& box, int steps, float bottomY);
 
 /// Appends a slab (a set of closed boxes) covering `slab` minus the rectangles `holes` (only
 /// their x and z are used; they must lie inside the slab's footprint and not overlap).

@@ -109,12 +109,15 @@ TEST_CASE("levelgen: every solid is closed and wound outwards", "[bake][samples]
   }
   namespace cy = nav::samples::courtyard;
   const lg::Level& courtyard = level("courtyard.glb");
-  const double groundArea = 42.0 * 40.0 - 6.0 * 6.0 - 8.0 * 8.0;  // minus the exclude and water holes
+  // Minus the holes for the excluded platform, the pool, the stairs and each ramp with its landing.
+  const double rampHoles = 3.0 * (cy::kRamp15RunM + cy::kRamp25RunM + cy::kRamp35RunM + 3 * cy::kLandingLengthM);
+  const double groundArea = 42.0 * 40.0 - 6.0 * 6.0 - 8.0 * 8.0 - 3.0 * 4.5 - rampHoles;
   CHECK(signedVolume(courtyard, "ground") == Approx(groundArea * cy::kGroundThicknessM).epsilon(1e-5));
   CHECK(signedVolume(courtyard, "bridge") == Approx(8.0 * 3.0 * cy::kSlabThicknessM).epsilon(1e-5));
   CHECK(signedVolume(courtyard, "upper_slab_a") == Approx((14.0 * 12.0 - 16.0) * cy::kSlabThicknessM).epsilon(1e-5));
-  // A wedge: half the box it sits in.
-  CHECK(signedVolume(courtyard, "ramp_25deg") == Approx(cy::kRamp25RunM * 3.0 * 3.0 / 2).epsilon(1e-5));
+  // A wedge (half the box it sits in) on a 0.3 m foot block filling the hole in the ground.
+  const double wedge = cy::kRamp25RunM * 3.0 * 3.0 / 2;
+  CHECK(signedVolume(courtyard, "ramp_25deg") == Approx(wedge + cy::kRamp25RunM * 3.0 * cy::kGroundThicknessM).epsilon(1e-5));
 }
 
 TEST_CASE("levelgen: the one-sided wall is one quad facing the courtyard", "[bake][samples][levelgen]") {
