@@ -46,6 +46,39 @@ struct SearchOutcome {
   bool budgetHit = false;
 };
 
+/// Walks parents back from `last` and writes the corridor from the start (a prefix when the
+/// span is too small).
+void writeCorridor(const std::vector<SearchNode>& nodes, std::vector<uint32_t>& chain, uint32_t last,
+                   std::span<PolyRef> corridor, PathResult& result) {
+  chain.clear();
+  for (uint32_t node = last; node != UINT32_MAX && chain.size() <= nodes.size(); node = nodes[node].parent) {
+    chain.push_back(node);  // (the size guard is defensive: parents never form a cycle)
+  }
+  result.polysNeeded = chain.size();
+  result.polyCount = std::min(chain.size(), corridor.size());
+  for (size_t i = 0; i < result.polyCount; ++i) corridor[i] = nodes[chain[chain.size() - 1 - i]].ref;
+}
+
+/// Midpoint A* may pick a corridor whose funnelled path bends where a straight line would do
+/// (many corridors cost the same by the midpoint metric). When the straight segment start->end
+/// stays on the mesh, reaches the end polygon, and costs no more than the A* result (its length
+/// times the dearest area it crosses), its polygons become the corridor: a straight path.
+bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef, const Vec3& startPos,
+                         const Vec3& endPos, const QueryFilter& filter, float searchCostM, std::vector<PolyRef>& out) {
+  if (startRef == endRef) return false;
+  out.resize(std::max<size_t>(out.size(), 64));
+  float maxCostMul = 0;
+  RaycastResult ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul);
+  if (ray.status == QueryStatus::BufferTooSmall) {
+    out.resize(ray.polysNeeded);
+    ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul);
+  }
+  if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return false;
+  if (geo::dist(startPos, endPos) * maxCostMul > searchCostM) return false;
+  out.resize(ray.polyCount);
+  return true;
+}
+
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends.
 uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
   uint32_t best = 0;
@@ -144,16 +177,15 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
       if (outcome.budgetHit) break;
     }
     if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
-    // Reconstruct: walk parents back from the last node, then emit from the start.
-    std::vector<uint32_t>& chain = scratch.work;
-    chain.clear();
-    for (uint32_t node = outcome.lastNode; node != UINT32_MAX && chain.size() <= scratch.nodes.size();
-         node = scratch.nodes[node].parent) {
-      chain.push_back(node);  // (the size guard is defensive: parents never form a cycle)
+    const bool shortcut = outcome.reached && tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
+                                                                  scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
+    if (shortcut) {
+      result.polysNeeded = scratch.shortcut.size();
+      result.polyCount = std::min(scratch.shortcut.size(), corridor.size());
+      std::copy_n(scratch.shortcut.begin(), result.polyCount, corridor.begin());
+    } else {
+      writeCorridor(scratch.nodes, scratch.work, outcome.lastNode, corridor, result);
     }
-    result.polysNeeded = chain.size();
-    result.polyCount = std::min(chain.size(), corridor.size());
-    for (size_t i = 0; i < result.polyCount; ++i) corridor[i] = scratch.nodes[chain[chain.size() - 1 - i]].ref;
   } catch (const std::bad_alloc&) {
     result.status = QueryStatus::OutOfMemory;
     return result;

@@ -4,6 +4,7 @@
 /// ref that Snapshot::check() accepted.
 
 #include "nav/runtime/nav_mesh.h"
+#include "nav/runtime/nav_query.h"
 #include "poly_geometry.h"
 
 namespace nav::runtime {
@@ -60,6 +61,11 @@ Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 /// The surface height of the polygon at (pos.x, pos.z), or the height of the closest boundary
 /// point when (x, z) lies just outside (numerical slivers).
 float heightOn(const PolyView& p, const Vec3& pos);
+
+/// NavQuery::raycast on a given snapshot (startRef already checked). `maxCostMul`, when given,
+/// receives the highest area cost multiplier of the polygons crossed.
+RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul);
 
 /// The portal from polygon `from` to its neighbour `to` as (left, right) seen walking from
 /// `from` into `to` in the (x, z) frame. False when they are not adjacent.

@@ -22,9 +22,15 @@ bool overlaps(const Aabb& a, const Vec3& min, const Vec3& max) {
          a.max.z >= min.z;
 }
 
-Aabb polyBounds(const TileData& tile, const Poly& poly) {
+/// Box of a polygon's vertices and detail vertices (what a BV leaf holds).
+Aabb polyBounds(const TileData& tile, uint32_t polyIndex) {
+  const Poly& poly = tile.polys[polyIndex];
   Aabb box;
   for (int i = 0; i < poly.vertCount; ++i) box.expand(tile.verts[poly.verts[i]]);
+  if (polyIndex < tile.detailMeshes.size()) {
+    const DetailSubMesh& detail = tile.detailMeshes[polyIndex];
+    for (uint32_t i = 0; i < detail.vertCount; ++i) box.expand(tile.detailVerts[detail.vertBase + i]);
+  }
   return box;
 }
 
@@ -57,7 +63,7 @@ struct NearestSearch {
     if (!overlaps(tile.bounds, min, max)) return;
     if (tile.bvTree.empty()) {
       for (uint32_t p = 0; p < tile.polys.size(); ++p) {
-        if (overlaps(polyBounds(tile, tile.polys[p]), min, max)) consider(slot, p);
+        if (overlaps(polyBounds(tile, p), min, max)) consider(slot, p);
       }
       return;
     }

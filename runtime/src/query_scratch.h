@@ -31,6 +31,7 @@ struct NavQuery::Scratch {
   std::vector<uint32_t> polyNode;    // by dense polygon index: node index when stamped
   uint32_t stamp = 0;
   std::vector<uint32_t> work;        // path reconstruction, BFS queues
+  std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
   std::vector<Vec3> portalLeft, portalRight;  // funnel portals
 
   /// Starts a search over `polygonCount` polygons: empties the pool (O(1) amortised).

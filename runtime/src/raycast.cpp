@@ -48,15 +48,10 @@ Exit exitOf(const Vec3* verts, int count, const Vec3& start, const Vec3& delta, 
 
 }  // namespace
 
-RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,
-                                std::span<PolyRef> crossed) noexcept {
+RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul) {
   RaycastResult result;
-  if (!geo::finite(startPos) || !geo::finite(endPos)) return result;
-  const Snapshot& snapshot = acquire();
-  if (const QueryStatus s = snapshot.check(startRef); s != QueryStatus::Ok) {
-    result.status = s;
-    return result;
-  }
+  if (maxCostMul) *maxCostMul = 0;
   const Vec3 delta = geo::sub(endPos, startPos);
   PolyRef current = startRef;
   float t = 0;
@@ -65,6 +60,7 @@ RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Ve
     if (result.polysNeeded < crossed.size()) crossed[result.polysNeeded] = current;
     ++result.polysNeeded;
     const PolyView p = view(snapshot, current);
+    if (maxCostMul) *maxCostMul = std::max(*maxCostMul, filter.costOf(p.poly->area));
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(*p.tile, *p.poly, verts);
     const Exit exit = exitOf(verts, count, startPos, delta, t);
@@ -103,6 +99,18 @@ RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Ve
   result.polyCount = std::min(result.polysNeeded, crossed.size());
   result.status = result.polyCount < result.polysNeeded && !crossed.empty() ? QueryStatus::BufferTooSmall : QueryStatus::Ok;
   return result;
+}
+
+RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,
+                                std::span<PolyRef> crossed) noexcept {
+  if (!geo::finite(startPos) || !geo::finite(endPos)) return RaycastResult{};
+  const Snapshot& snapshot = acquire();
+  if (const QueryStatus s = snapshot.check(startRef); s != QueryStatus::Ok) {
+    RaycastResult result;
+    result.status = s;
+    return result;
+  }
+  return raycastOn(snapshot, startRef, startPos, endPos, filter, crossed, nullptr);
 }
 
 RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,

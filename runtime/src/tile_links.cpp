@@ -1,8 +1,8 @@
 /// @file tile_links.cpp
 /// Cross-tile links. A portal edge on side S of tile (x, z) opens onto every polygon of the tile
 /// next to it (any layer) whose portal edge on the opposite side lies on the same boundary line
-/// (within linkToleranceM), overlaps it along the line, and is at a similar height there (within
-/// linkClimbM). The technique is Detour's portal connection between tiles ("connectExtLinks");
+/// (within linkToleranceM), overlaps it along the line, and is at a similar height there (the
+/// edges cross, or are within 2 x linkClimbM at one end of the shared part). The technique is Detour's portal connection between tiles ("connectExtLinks");
 /// this is an independent implementation over per-tile link tables.
 
 #include "tile_links.h"
@@ -59,10 +59,14 @@ bool overlap(const LineEdge& source, const LineEdge& other, const NavMeshParams&
   const float shortest = std::min(std::fabs(source.u1 - source.u0), std::fabs(other.u1 - other.u0));
   const float minOverlapM = std::min(0.01f, 0.5f * shortest);
   if (hi - lo <= minOverlapM) return false;
-  if (std::fabs(heightAt(source, lo) - heightAt(other, lo)) > params.linkClimbM ||
-      std::fabs(heightAt(source, hi) - heightAt(other, hi)) > params.linkClimbM) {
-    return false;
-  }
+  // Height: polygon edges are straight chords of the surface, and the two tiles may place their
+  // boundary vertices differently, so the chords can differ on uneven ground. The edges match
+  // when they cross each other over the shared part or are within twice the climb at one end
+  // (the slab test of Detour's overlapSlabs).
+  const float dLo = heightAt(other, lo) - heightAt(source, lo);
+  const float dHi = heightAt(other, hi) - heightAt(source, hi);
+  const float reachM = 2 * params.linkClimbM;
+  if (dLo * dHi >= 0 && std::fabs(dLo) > reachM && std::fabs(dHi) > reachM) return false;
   const float ta = paramAt(source, lo), tb = paramAt(source, hi);
   tMin = std::min(ta, tb);
   tMax = std::max(ta, tb);

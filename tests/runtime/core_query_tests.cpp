@@ -399,3 +399,17 @@ TEST_CASE("polygon height follows the detail mesh", "[runtime][core][height]") {
   CHECK(closest.overPoly);
   CHECK(closest.point.y == Approx(0.5f));
 }
+
+TEST_CASE("open ground gives a straight path even where midpoint A* would zigzag", "[runtime][core][path]") {
+  GridSpec spec;
+  spec.cells = 10;
+  auto mesh = meshOf(spec);
+  NavQuery query(*mesh);
+  const auto result = nav::test::queryPath(query, {0.5f, 0, 0.5f}, {9.5f, 0, 3.5f});
+  REQUIRE(result.path.status == QueryStatus::Ok);
+  CHECK(result.corners.size() == 2);
+  CHECK(result.lengthM == Approx(std::hypot(9.0f, 3.0f)).epsilon(1e-5));
+  // The corridor is the polygons the segment crosses, in order, from start to end polygon.
+  CHECK(result.corridor.front() == query.findNearestPoly({0.5f, 0, 0.5f}, {}).ref);
+  CHECK(result.corridor.back() == query.findNearestPoly({9.5f, 0, 3.5f}, {}).ref);
+}

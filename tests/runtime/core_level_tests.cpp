@@ -1,0 +1,201 @@
+/// @file core_level_tests.cpp
+/// Runtime core on baked levels: samples/levels/courtyard.glb (features with known answers from
+/// samples/levelgen/courtyard_layout.h), the BV tree against a linear scan on real tiles, and the
+/// Detour comparison of issue 4 on the five ../shared levels (skipped when ../shared is absent).
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "core_fixtures.h"
+#include "courtyard_layout.h"
+#include "nav/bake/bake.h"
+#include "nav/bake/import.h"
+#include "test_paths.h"
+
+using namespace nav;
+using namespace nav::runtime;
+namespace court = nav::samples::courtyard;
+
+namespace {
+
+/// Imports and bakes `path` in memory and parses the result as a .nav would be read.
+NavFile bakeToNavFile(const std::filesystem::path& path, const BakeConfig& config) {
+  Result<bake::ImportedLevel> level = bake::importLevel(path);
+  REQUIRE(level.ok());
+  bake::BakeOptions options;
+  options.threads = 2;
+  Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config, options);
+  REQUIRE(baked.ok());
+  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
+  REQUIRE(bytes.ok());
+  Result<NavFile> file = parseNavFile(std::move(bytes).value(), path.string());
+  REQUIRE(file.ok());
+  return std::move(file).value();
+}
+
+/// The courtyard baked once for every test case here (default = the paper's config).
+const NavFile& courtyardFile() {
+  static const NavFile file = bakeToNavFile(nav::test::samplePath("courtyard.glb"), BakeConfig{});
+  return file;
+}
+
+Vec3 at(const nav::samples::Point3& p) {
+  return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+}
+
+}  // namespace
+
+TEST_CASE("courtyard: paths through the features that pass, partial where they block", "[runtime][core][level]") {
+  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(courtyardFile());
+  REQUIRE(mesh.ok());
+  NavQuery query(*mesh.value());
+  const auto wide = nav::test::queryPath(query, at(court::kDoor16Inside), at(court::kDoor16Outside));
+  REQUIRE(wide.nearestStart == QueryStatus::Ok);
+  CHECK(wide.path.status == QueryStatus::Ok);
+  CHECK(wide.lengthM == Approx(6.0f).margin(0.3f));
+  const auto narrow = nav::test::queryPath(query, at(court::kDoor08Inside), at(court::kDoor08Outside));
+  REQUIRE(narrow.nearestStart == QueryStatus::Ok);
+  CHECK(narrow.path.status == QueryStatus::Partial);
+  const auto ramp = nav::test::queryPath(query, at(court::kRamp15Foot), at(court::kRamp15Top));
+  CHECK(ramp.path.status == QueryStatus::Ok);
+  const auto step = nav::test::queryPath(query, at(court::kStep04Beside), at(court::kStep04Top));
+  CHECK(step.path.status == QueryStatus::Ok);
+  const auto high = nav::test::queryPath(query, at(court::kStep07Beside), at(court::kStep07Top));
+  CHECK(high.path.status != QueryStatus::Ok);
+  CHECK(query.findNearestPoly(at(court::kExcludedCentre), {0.3f, 0.3f, 0.3f}, {}).status == QueryStatus::NotFound);
+}
+
+TEST_CASE("courtyard: a filter excluding water routes around the pool", "[runtime][core][level][filter]") {
+  const NavFile& file = courtyardFile();
+  uint8_t water = 0;
+  for (const AreaName& area : file.header.areas) {
+    if (area.name == "water") water = area.id;
+  }
+  REQUIRE(water >= 2);
+  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
+  REQUIRE(mesh.ok());
+  NavQuery query(*mesh.value());
+  const Vec3 west{1.0f, 0, 34.0f}, east = at(court::kBesideWater);
+  QueryFilter dry;
+  dry.excludeArea(water);
+  const auto through = nav::test::queryPath(query, {3.0f, 0, 34.0f}, east);
+  REQUIRE(through.path.status == QueryStatus::Ok);
+  const auto around = nav::test::queryPath(query, {3.0f, 0, 34.0f}, east, dry);
+  // (3, 34) lies in the pool: with water excluded its nearest polygon is dry ground beside it.
+  REQUIRE(hasResult(around.path.status));
+  for (const PolyRef ref : around.corridor) CHECK(query.snapshot()->polyOf(ref).second->area != water);
+  CHECK(query.findNearestPoly(at(court::kWaterCentre), {0.5f, 0.5f, 0.5f}, dry).status == QueryStatus::NotFound);
+  (void)west;
+}
+
+TEST_CASE("BV tree search equals a linear scan on baked tiles", "[runtime][core][level][nearest]") {
+  const NavFile& file = courtyardFile();
+  NavMesh withTree(NavMesh::paramsFor(file.header)), withoutTree(NavMesh::paramsFor(file.header));
+  size_t nodes = 0;
+  for (size_t i = 0; i < file.tiles.size(); ++i) {
+    Result<TileData> tile = file.loadTile(i);
+    REQUIRE(tile.ok());
+    nodes += tile.value().bvTree.size();
+    REQUIRE(withTree.addTile(tile.value()).ok());
+    tile.value().bvTree.clear();
+    REQUIRE(withoutTree.addTile(tile.value()).ok());
+  }
+  REQUIRE(nodes > 0);
+  NavQuery a(withTree), b(withoutTree);
+  uint64_t rng = 11;
+  int found = 0;
+  for (int k = 0; k < 2000; ++k) {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    const Vec3 p{static_cast<float>(rng >> 40) / 16777216.0f * 44 - 1, static_cast<float>((rng >> 8) & 0xff) / 64.0f,
+                 static_cast<float>((rng >> 16) & 0xffffff) / 16777216.0f * 42 - 1};
+    const NearestPoly x = a.findNearestPoly(p, {1.0f, 2.0f, 1.0f}, {});
+    const NearestPoly y = b.findNearestPoly(p, {1.0f, 2.0f, 1.0f}, {});
+    REQUIRE(x.status == y.status);
+    if (x.status != QueryStatus::Ok) continue;
+    ++found;
+    REQUIRE(x.point == y.point);
+  }
+  CHECK(found > 500);
+}
+
+TEST_CASE("courtyard: random pairs give valid corridors and straight paths", "[runtime][core][level]") {
+  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(courtyardFile());
+  REQUIRE(mesh.ok());
+  NavQuery query(*mesh.value());
+  uint64_t rng = 2024;
+  int complete = 0;
+  for (int k = 0; k < 300; ++k) {
+    const RandomPoint a = query.findRandomPoint({}, rng), b = query.findRandomPoint({}, rng);
+    REQUIRE(a.status == QueryStatus::Ok);
+    const auto result = nav::test::queryPath(query, a.point, b.point);
+    REQUIRE(hasResult(result.path.status));
+    REQUIRE(result.straight.status == QueryStatus::Ok);
+    for (const PolyRef ref : result.corridor) REQUIRE(query.snapshot()->isValid(ref));
+    for (const PathCorner& c : result.corners) REQUIRE(query.snapshot()->isValid(c.poly));
+    const float direct = std::hypot(result.corners.back().pos.x - result.corners.front().pos.x,
+                                    result.corners.back().pos.z - result.corners.front().pos.z);
+    REQUIRE(result.lengthM >= direct - 1e-3f);
+    if (result.path.status == QueryStatus::Ok) {
+      ++complete;
+      CHECK(std::hypot(result.corners.back().pos.x - b.point.x, result.corners.back().pos.z - b.point.z) < 0.05f);
+    }
+  }
+  CHECK(complete > 100);
+}
+
+TEST_CASE("Detour comparison on the shared levels (recast-demo preset)", "[runtime][core][detour]") {
+  const auto shared = nav::test::sharedDir();
+  if (!shared) {
+    WARN("skipped: ../shared absent");
+    return;
+  }
+  const BakeConfig config = recastDemoPreset();
+  for (const std::string level : {"dungeon", "nav_test", "undulating", "ctf_inyard", "oa_dm5"}) {
+    const auto referencePath = *shared / "reference" / (level + "_recastdemo.json");
+    std::ifstream in(referencePath);
+    REQUIRE(in.good());
+    const nlohmann::json reference = nlohmann::json::parse(in);
+    const NavFile file = bakeToNavFile(*shared / "levels" / (level + ".glb"), config);
+    Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
+    REQUIRE(mesh.ok());
+    NavQuery query(*mesh.value());
+    int detourComplete = 0, bothComplete = 0, detourIncomplete = 0, bothIncomplete = 0;
+    std::vector<double> ratios;
+    for (const auto& q : reference["queries"]) {
+      const Vec3 a{q[0].get<float>(), q[1].get<float>(), q[2].get<float>()};
+      const Vec3 b{q[3].get<float>(), q[4].get<float>(), q[5].get<float>()};
+      const bool theirComplete = q[6].get<bool>();
+      const double theirLength = q[7].get<double>();
+      const auto ours = nav::test::queryPath(query, a, b);
+      const bool ourComplete = ours.path.status == QueryStatus::Ok && ours.path.complete;
+      if (theirComplete) {
+        ++detourComplete;
+        if (ourComplete) {
+          ++bothComplete;
+          if (theirLength > 0.5) ratios.push_back(ours.lengthM / theirLength);
+        }
+      } else {
+        ++detourIncomplete;
+        if (!ourComplete) ++bothIncomplete;
+      }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const double median = ratios.empty() ? 0 : ratios[ratios.size() / 2];
+    const double p95 = ratios.empty() ? 0 : ratios[std::min(ratios.size() - 1, ratios.size() * 95 / 100)];
+    const double completeRate = detourComplete ? double(bothComplete) / detourComplete : 1.0;
+    const double incompleteRate = detourIncomplete ? double(bothIncomplete) / detourIncomplete : 1.0;
+    UNSCOPED_INFO(level << ": complete " << bothComplete << "/" << detourComplete << " (" << completeRate * 100
+                        << "%), incomplete " << bothIncomplete << "/" << detourIncomplete << " (" << incompleteRate * 100
+                        << "%), length ratio median " << median << " p95 " << p95);
+    WARN(level << ": complete " << completeRate * 100 << "% incomplete " << incompleteRate * 100 << "% median "
+               << median << " p95 " << p95);
+    CHECK(completeRate >= 0.97);
+    CHECK(incompleteRate >= 0.97);
+    CHECK(median <= 1.01);
+    CHECK(p95 <= 1.05);
+  }
+}
