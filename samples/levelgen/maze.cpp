@@ -48,19 +48,12 @@ WallGrid carveMaze(uint64_t seed) {
   return wall;
 }
 
-}  // namespace
-
-Scene buildMaze(uint64_t seed) {
-  const WallGrid wall = carveMaze(seed);
+/// The wall cells as boxes, one per run of wall cells along x, from `bottomY` to the wall height.
+std::vector<Box> wallRuns(const WallGrid& wall, float bottomY) {
   const auto cell = static_cast<float>(maze::kCellSizeM);
   const auto height = static_cast<float>(maze::kWallHeightM);
-  SceneNode floor;
-  floor.name = "floor";
-  const float extent = cell * kN;
-  addBox(floor.mesh, {{0, -static_cast<float>(maze::kFloorThicknessM), 0}, {extent, 0, extent}});
-  SceneNode walls;
-  walls.name = "maze_walls";
-  for (int z = 0; z < kN; ++z) {  // one box per run of wall cells along x
+  std::vector<Box> runs;
+  for (int z = 0; z < kN; ++z) {
     int x = 0;
     while (x < kN) {
       if (!wall[z * kN + x]) {
@@ -69,10 +62,27 @@ Scene buildMaze(uint64_t seed) {
       }
       const int runStart = x;
       while (x < kN && wall[z * kN + x]) ++x;
-      addBox(walls.mesh, {{cell * static_cast<float>(runStart), 0, cell * static_cast<float>(z)},
-                          {cell * static_cast<float>(x), height, cell * static_cast<float>(z + 1)}});
+      runs.push_back({{cell * static_cast<float>(runStart), bottomY, cell * static_cast<float>(z)},
+                      {cell * static_cast<float>(x), height, cell * static_cast<float>(z + 1)}});
     }
   }
+  return runs;
+}
+
+}  // namespace
+
+Scene buildMaze(uint64_t seed) {
+  const auto floorBottom = static_cast<float>(-maze::kFloorThicknessM);
+  const std::vector<Box> runs = wallRuns(carveMaze(seed), floorBottom);
+  // The walls stand in holes cut in the floor and reach its underside, so no floor is left
+  // enclosed inside a wall block (a voxelizer would see it as walkable: 2.5 m of clearance).
+  SceneNode floor;
+  floor.name = "floor";
+  const auto extent = static_cast<float>(maze::kCellSizeM * kN);
+  addSlabWithHoles(floor.mesh, {{0, floorBottom, 0}, {extent, 0, extent}}, runs);
+  SceneNode walls;
+  walls.name = "maze_walls";
+  for (const Box& run : runs) addBox(walls.mesh, run);
   Scene scene;
   scene.nodes.push_back(std::move(floor));
   scene.nodes.push_back(std::move(walls));

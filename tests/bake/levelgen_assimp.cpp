@@ -196,3 +196,11 @@ TEST_CASE("levelgen: the maze is a perfect maze from kStart to kGoal", "[bake][s
   CHECK(reached == openCells);  // everything connected
   CHECK(steps[goalZ * n + goalX] > 36);  // longer than the 36-cell Manhattan distance: a real maze
 }
+
+TEST_CASE("levelgen: no maze floor is enclosed inside a wall block", "[bake][samples][levelgen]") {
+  namespace mz = nav::samples::maze;
+  std::string report;
+  const double extent = mz::kCellSizeM * mz::kGridCells;
+  CHECK(lg::enclosedFloorColumns(level("maze.glb"), extent, extent, &report) == 0);
+  INFO(report.substr(0, 2000));
+}

@@ -238,33 +238,5 @@ TEST_CASE("levelgen: step platforms and ramp landings stand at their heights", "
 }
 
 TEST_CASE("levelgen: no floor is enclosed inside a solid under a walkable-height ceiling", "[bake][samples][levelgen]") {
-  // Recast-style voxelizers see the floor inside a hollow-looking closed solid (a landing tower
-  // standing on the ground) as walkable; the courtyard avoids that by cutting the ground under
-  // tall solids. Walk down every 0.5 m column: an up-facing surface from which a ray up first
-  // meets a face looking up is inside a solid; flag it when the solid is >= 1 m wide both ways
-  // (an agent of radius 0.5 m would fit) and >= 2 m tall (the default agent height).
-  int enclosed = 0;
-  for (double x = 0.25; x < 42.0; x += 0.5) {
-    for (double z = 0.25; z < 40.0; z += 0.5) {
-      double fromY = 10.0;
-      while (const auto down = lg::castRay(courtyard(), {x, fromY, z}, {0, -1, 0})) {
-        const double y = fromY - down->distance;
-        fromY = y - 1e-3;
-        if (down->normal.y <= 0.5) continue;
-        const lg::V3 inside{x, y + 1e-3, z};
-        const auto up = lg::castRay(courtyard(), inside, {0, 1, 0});
-        if (!up || up->normal.y <= 0 || up->distance < 2.0) continue;
-        auto span = [&](lg::V3 d) {
-          const auto a = lg::castRay(courtyard(), inside, d);
-          const auto b = lg::castRay(courtyard(), inside, {-d.x, -d.y, -d.z});
-          return (a ? a->distance : 1e9) + (b ? b->distance : 1e9);
-        };
-        if (span({1, 0, 0}) >= 1.0 && span({0, 0, 1}) >= 1.0) {
-          ++enclosed;
-          UNSCOPED_INFO("enclosed floor at (" << x << ", " << y << ", " << z << ") inside " << up->node);
-        }
-      }
-    }
-  }
-  CHECK(enclosed == 0);
+  CHECK(lg::enclosedFloorColumns(courtyard(), cy::kGround.maxX, cy::kGround.maxZ) == 0);
 }

@@ -108,6 +108,40 @@ std::optional<Hit> castRay(const Level& level, V3 origin, V3 direction, double m
   return best;
 }
 
+namespace {
+
+/// Sum of the distances to the first faces along `d` and along -d from `from`.
+double widthAlong(const Level& level, V3 from, V3 d) {
+  const auto a = castRay(level, from, d);
+  const auto b = castRay(level, from, {-d.x, -d.y, -d.z});
+  return (a ? a->distance : 1e9) + (b ? b->distance : 1e9);
+}
+
+}  // namespace
+
+int enclosedFloorColumns(const Level& level, double sizeX, double sizeZ, std::string* report) {
+  // Walk down each column; from an up-facing surface, a ray up that first meets a face looking
+  // up (the solid's top, seen from inside) means the surface is inside that solid.
+  int enclosed = 0;
+  for (double x = 0.25; x < sizeX; x += 0.5) {
+    for (double z = 0.25; z < sizeZ; z += 0.5) {
+      double fromY = 100.0;
+      while (const auto down = castRay(level, {x, fromY, z}, {0, -1, 0})) {
+        const double y = fromY - down->distance;
+        fromY = y - 1e-3;
+        if (down->normal.y <= 0.5) continue;
+        const V3 inside{x, y + 1e-3, z};
+        const auto up = castRay(level, inside, {0, 1, 0});
+        if (!up || up->normal.y <= 0 || up->distance < 2.0) continue;
+        if (widthAlong(level, inside, {1, 0, 0}) < 1.0 || widthAlong(level, inside, {0, 0, 1}) < 1.0) continue;
+        ++enclosed;
+        if (report) *report += "(" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + ") in " + up->node + "\n";
+      }
+    }
+  }
+  return enclosed;
+}
+
 std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};

@@ -52,6 +52,12 @@ std::optional<Hit> castRay(const Level& level, V3 origin, V3 direction, double m
 /// The geometric (winding) normal of a triangle, unit length.
 V3 windingNormal(const Triangle& triangle);
 
+/// Counts the 0.5 m columns over [0, sizeX] x [0, sizeZ] holding an up-facing surface that lies
+/// inside a closed solid at least 1 m wide both ways and 2 m tall: a floor a Recast-class
+/// voxelizer would call walkable although nothing can reach it. Each one is reported with
+/// a line in `report` when given.
+int enclosedFloorColumns(const Level& level, double sizeX, double sizeZ, std::string* report = nullptr);
+
 /// Reads a whole file.
 std::vector<uint8_t> readBytes(const std::filesystem::path& path);
 
