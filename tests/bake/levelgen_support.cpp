@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 namespace nav::test::levelgen {
 namespace {
@@ -135,7 +136,11 @@ int enclosedFloorColumns(const Level& level, double sizeX, double sizeZ, std::st
         if (!up || up->normal.y <= 0 || up->distance < 2.0) continue;
         if (widthAlong(level, inside, {1, 0, 0}) < 1.0 || widthAlong(level, inside, {0, 0, 1}) < 1.0) continue;
         ++enclosed;
-        if (report) *report += "(" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + ") in " + up->node + "\n";
+        if (report) {
+          std::ostringstream line;
+          line << "(" << x << ", " << y << ", " << z << ") in " << up->node << "\n";
+          *report += line.str();
+        }
       }
     }
   }
