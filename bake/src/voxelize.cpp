@@ -19,8 +19,8 @@
 namespace nav::bake {
 namespace {
 
-/// Rays traced together in one Embree packet (rtcIntersect8).
-constexpr int kPacketSize = 8;
+/// Rays traced together in one Embree packet (rtcIntersect16).
+constexpr int kPacketSize = 16;
 
 /// An Embree intersect context that carries the hit lists of the rays being traced.
 struct HitCollectingContext {
@@ -59,8 +59,8 @@ struct RayPacket {
 /// Traces the packet's rays from height originY straight down; each lane's hits end up in
 /// (*context.laneHits)[lane], sorted by (distance, triangle).
 void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitCollectingContext& context) {
-  alignas(32) int valid[kPacketSize];
-  RTCRayHit8 rays{};
+  alignas(64) int valid[kPacketSize];
+  RTCRayHit16 rays{};
   for (int lane = 0; lane < kPacketSize; ++lane) {
     (*context.laneHits)[lane].clear();
     valid[lane] = lane < packet.count ? -1 : 0;
@@ -74,7 +74,7 @@ void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitColle
     rays.ray.id[lane] = static_cast<unsigned>(lane);
     rays.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
   }
-  rtcIntersect8(valid, scene, &context.embree, &rays);
+  rtcIntersect16(valid, scene, &context.embree, &rays);
   for (int lane = 0; lane < packet.count; ++lane) {
     std::sort((*context.laneHits)[lane].begin(), (*context.laneHits)[lane].end(), hitLess);
   }
@@ -123,6 +123,8 @@ struct VoxelizeScratch {
   std::vector<uint8_t> rayCells;
   std::vector<SolidSpan> centreSpans;        ///< spans of every cell's centre ray
   std::vector<uint32_t> centreColumnStart;   ///< cellCount+1 offsets into centreSpans
+  std::vector<SolidSpan> edgeSpans;          ///< spans of the floor-edge sub-samples
+  std::vector<uint32_t> edgeColumnStart;     ///< cellCount+1 offsets into edgeSpans
 };
 
 /// Sub-sample positions (fractions of a cell) for cells at the edge of a floor: near the four
@@ -219,56 +221,65 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   const auto worldX = [&](int32_t cx, float fraction) { return field.origin.x + (static_cast<float>(cx) + fraction) * field.cellSizeM; };
   const auto worldZ = [&](int32_t cz, float fraction) { return field.origin.z + (static_cast<float>(cz) + fraction) * field.cellSizeM; };
 
-  // Pass 1: one ray through every cell centre, eight cells of a row per packet. Packets run in
-  // column order, so the spans land in centreSpans column by column.
-  scratch.centreSpans.clear();
-  scratch.centreColumnStart.assign(cellCount + 1, 0);
-  const auto flushCentres = [&]() {
+  // Traces the packet and appends each lane's spans to `spans`, counting them per column in
+  // columnStart[column + 1]. Packets are filled in column order, so spans stay grouped.
+  const auto flushInto = [&](std::vector<SolidSpan>& spans, std::vector<uint32_t>& columnStart) {
     castPacket(input.scene, packet, input.rayOriginY, context);
     for (int lane = 0; lane < packet.count; ++lane) {
-      const size_t before = scratch.centreSpans.size();
+      const size_t before = spans.size();
       spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
-                          scratch.centreSpans);
-      scratch.centreColumnStart[packet.columns[lane] + 1] = static_cast<uint32_t>(scratch.centreSpans.size() - before);
+                          spans);
+      columnStart[packet.columns[lane] + 1] += static_cast<uint32_t>(spans.size() - before);
     }
     packet.count = 0;
   };
+  const auto prefixSum = [&](std::vector<uint32_t>& columnStart) {
+    for (size_t c = 0; c < cellCount; ++c) columnStart[c + 1] += columnStart[c];
+  };
+
+  // Pass 1: one ray through every cell centre, sixteen cells per packet.
+  scratch.centreSpans.clear();
+  scratch.centreColumnStart.assign(cellCount + 1, 0);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
       if (scratch.rayCells[column] == 0) continue;
       addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
-      if (packet.count == kPacketSize) flushCentres();
+      if (packet.count == kPacketSize) flushInto(scratch.centreSpans, scratch.centreColumnStart);
     }
   }
-  if (packet.count > 0) flushCentres();
-  for (size_t c = 0; c < cellCount; ++c) scratch.centreColumnStart[c + 1] += scratch.centreColumnStart[c];
+  if (packet.count > 0) flushInto(scratch.centreSpans, scratch.centreColumnStart);
+  prefixSum(scratch.centreColumnStart);
 
   // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
-  // conservative raster), add the rasterized steep pieces, merge each column.
-  field.columnStart.assign(cellCount + 1, 0);
-  field.spans.clear();
+  // conservative raster), four cells per packet.
+  scratch.edgeSpans.clear();
+  scratch.edgeColumnStart.assign(cellCount + 1, 0);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      scratch.columnSpans.assign(scratch.centreSpans.begin() + scratch.centreColumnStart[column],
-                                 scratch.centreSpans.begin() + scratch.centreColumnStart[column + 1]);
-      if (scratch.rayCells[column] != 0 && atFloorEdge(scratch, field, cx, cz, input.mergeClimbCells)) {
-        for (const auto& sample : kEdgeSamples) addRay(column, worldX(cx, sample[0]), worldZ(cz, sample[1]));
-        castPacket(input.scene, packet, input.rayOriginY, context);
-        for (int lane = 0; lane < packet.count; ++lane) {
-          spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles,
-                              field.cellHeightM, scratch.columnSpans);
-        }
-        packet.count = 0;
-      }
-      scratch.columnSpans.insert(scratch.columnSpans.end(),
-                                 scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
-                                 scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
-      mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
-      field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
-      field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());
+      if (scratch.rayCells[column] == 0 || !atFloorEdge(scratch, field, cx, cz, input.mergeClimbCells)) continue;
+      for (const auto& sample : kEdgeSamples) addRay(column, worldX(cx, sample[0]), worldZ(cz, sample[1]));
+      if (packet.count == kPacketSize) flushInto(scratch.edgeSpans, scratch.edgeColumnStart);
     }
+  }
+  if (packet.count > 0) flushInto(scratch.edgeSpans, scratch.edgeColumnStart);
+  prefixSum(scratch.edgeColumnStart);
+
+  // Pass 3: each column's ray spans plus its rasterized steep pieces, merged.
+  field.columnStart.assign(cellCount + 1, 0);
+  field.spans.clear();
+  for (uint32_t column = 0; column < cellCount; ++column) {
+    scratch.columnSpans.assign(scratch.centreSpans.begin() + scratch.centreColumnStart[column],
+                               scratch.centreSpans.begin() + scratch.centreColumnStart[column + 1]);
+    scratch.columnSpans.insert(scratch.columnSpans.end(), scratch.edgeSpans.begin() + scratch.edgeColumnStart[column],
+                               scratch.edgeSpans.begin() + scratch.edgeColumnStart[column + 1]);
+    scratch.columnSpans.insert(scratch.columnSpans.end(),
+                               scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
+                               scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
+    mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
+    field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
+    field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());
   }
   field.columnStart[cellCount] = static_cast<uint32_t>(field.spans.size());
 }
