@@ -91,7 +91,7 @@ TEST_CASE("a 5 cm wall and a one-sided wall quad both block", "[bake][raster][wa
 
   SceneBuilder thin;
   thin.floor(0, 0, 10, 10, 0);
-  thin.box({5.0125f, 0, -0.5f}, {5.0625f, 2.0f, 10.5f});
+  thin.box({5.06f, 0, -0.5f}, {5.11f, 2.0f, 10.5f});  // between two cell centres: no ray hits its top
   const auto thinField = rasterize(thin.mesh());
   CHECK(thinField.walkable(west.x, 0, west.z));
   CHECK(thinField.walkable(east.x, 0, east.z));
@@ -222,4 +222,30 @@ TEST_CASE("tile rects and the triangle index follow the global grid", "[bake][ra
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(0, 0)) == std::vector<uint32_t>{0, 1});
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(4, 4)) == std::vector<uint32_t>{2, 3});
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(2, 0)).empty());
+}
+
+TEST_CASE("cells a floor only partly covers still get its span (edge sub-samples)", "[bake][raster][edges]") {
+  // The floor ends at x = 5.04: the centre ray of cell [5.0, 5.1) misses it, the corner
+  // sub-samples do not. No erosion and no ledge filter, so the raw coverage is visible.
+  SceneBuilder scene;
+  scene.floor(0, 0, 5.04f, 10, 0);
+  auto config = nav::test::singleTileConfig();
+  config.agentRadiusM = 0;
+  config.filterLedgeSpans = false;
+  const auto r = rasterize(scene.mesh(), config);
+  CHECK(r.walkable(4.95f, 0, 5));
+  CHECK(r.walkable(5.02f, 0, 5));
+  CHECK_FALSE(r.walkable(5.15f, 0, 5));
+}
+
+TEST_CASE("small islands lose their region, larger ones keep it", "[bake][raster][regions]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 20, 10, 0);
+  scene.box({3, -0.2f, 3}, {4.6f, 1.0f, 4.6f});  // 0.6 m square once eroded: 36 cells < 64
+  scene.box({10, -0.2f, 3}, {13, 1.0f, 6});      // 2 m square once eroded: 400 cells
+  const auto r = rasterize(scene.mesh());
+  REQUIRE(r.walkable(3.8f, 1.0f, 3.8f));
+  CHECK(r.regionAt(3.8f, 1.0f, 3.8f) == nav::bake::kNoRegion);
+  CHECK(r.regionAt(11.5f, 1.0f, 4.5f) != nav::bake::kNoRegion);
+  CHECK(r.regionAt(16, 0, 5) != nav::bake::kNoRegion);
 }
