@@ -14,11 +14,11 @@ namespace {
 
 namespace cy = courtyard;
 
-float f(double metres) { return static_cast<float>(metres); }
+float asFloat(double metres) { return static_cast<float>(metres); }
 
 /// A box over rectangle `rect` from height y0 to y1.
 Box boxOver(const RectXZ& rect, double y0, double y1) {
-  return {{f(rect.minX), f(y0), f(rect.minZ)}, {f(rect.maxX), f(y1), f(rect.maxZ)}};
+  return {{asFloat(rect.minX), asFloat(y0), asFloat(rect.minZ)}, {asFloat(rect.maxX), asFloat(y1), asFloat(rect.maxZ)}};
 }
 
 /// A wall-height box from (x0, z0) to (x1, z1).
@@ -124,10 +124,10 @@ SceneNode thinWall() {
 
 SceneNode oneSidedWall() {
   SceneNode result = node("wall_one_sided");
-  const float z = f(cy::kRoomSouthWallZ);
-  const float x0 = f(roomWallWestX(5));
-  const float x1 = f(roomWallEastX(5));
-  const float top = f(cy::kWallHeightM);
+  const float z = asFloat(cy::kRoomSouthWallZ);
+  const float x0 = asFloat(roomWallWestX(5));
+  const float x1 = asFloat(roomWallEastX(5));
+  const float top = asFloat(cy::kWallHeightM);
   addOneSidedQuad(result.mesh, {x0, 0, z}, {x1, 0, z}, {x1, top, z}, {x0, top, z}, {0, 0, 1});
   return result;
 }
@@ -137,7 +137,7 @@ void addRampWithLanding(Scene& scene, double runM, double minZ, const char* ramp
   const double maxZ = minZ + cy::kRampWidthM;
   const double topX = cy::kRampFootX + runM;
   SceneNode ramp = node(rampName);
-  const auto bottom = f(-cy::kGroundThicknessM);  // down through the hole in the ground
+  const auto bottom = asFloat(-cy::kGroundThicknessM);  // down through the hole in the ground
   addRampRisingX(ramp.mesh, boxOver({cy::kRampFootX, minZ, topX, maxZ}, 0.0, cy::kUpperFloorY), bottom);
   SceneNode landing = node(landingName);
   addBox(landing.mesh, boxOver({topX, minZ, topX + cy::kLandingLengthM, maxZ}, -cy::kGroundThicknessM, cy::kUpperFloorY));
@@ -154,7 +154,7 @@ SceneNode platform(const RectXZ& rect, double bottomY, double topY, const char* 
 SceneNode stairs() {
   SceneNode result = node("stairs");
   addStairsRisingZ(result.mesh, boxOver(cy::kStairsRect, 0.0, cy::kUpperFloorY), cy::kStairSteps,
-                   f(-cy::kGroundThicknessM));  // down through the hole in the ground
+                   asFloat(-cy::kGroundThicknessM));  // down through the hole in the ground
   return result;
 }
 
