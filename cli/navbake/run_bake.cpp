@@ -113,6 +113,30 @@ void printSummary(const NavbakeOptions& options, const bake::BakeStats& stats, d
               static_cast<long long>(stats.polygons), stats.walkableAreaM2, totalMs / 1000.0);
 }
 
+/// Bakes `mesh` with the progress bar (when stderr is a terminal) and the incremental reuse of
+/// `previous`; returns the result and its wall time.
+Result<bake::BakeResult> bakeWithProgress(const NavbakeOptions& options, const bake::InputMesh& mesh,
+                                          const BakeConfig& config, const NavFile* previous, double& wallMs) {
+  ProgressBar progress(!options.quiet && stderrIsTerminal());
+  bake::BakeOptions bakeOptions;
+  bakeOptions.threads = options.threads;
+  bakeOptions.previous = previous;
+  bakeOptions.progress = [&progress](int32_t done, int32_t tilesTotal) { progress.update(done, tilesTotal); };
+  const Stopwatch clock;
+  Result<bake::BakeResult> baked = bake::bakeLevel(mesh, config, bakeOptions);
+  progress.finish();
+  wallMs = clock.elapsedMs();
+  return baked;
+}
+
+/// Encodes and writes the .nav atomically; returns its size in bytes.
+Result<size_t> writeNavFile(const fs::path& path, const bake::BakeResult& baked) {
+  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.header, baked.tiles);
+  if (!bytes.ok()) return namingFile(bytes.error(), path);
+  if (Status s = writeFileAtomic(path, bytes.value()); !s.ok()) return namingFile(s.error(), path);
+  return bytes.value().size();
+}
+
 }  // namespace
 
 int runNavbake(const NavbakeOptions& options) {
@@ -130,28 +154,19 @@ int runNavbake(const NavbakeOptions& options) {
 
   std::optional<NavFile> previous;
   if (options.incremental) previous = loadPrevious(options, config.value());
-
-  ProgressBar progress(!options.quiet && stderrIsTerminal());
-  bake::BakeOptions bakeOptions;
-  bakeOptions.threads = options.threads;
-  bakeOptions.previous = previous ? &*previous : nullptr;
-  bakeOptions.progress = [&progress](int32_t done, int32_t tilesTotal) { progress.update(done, tilesTotal); };
-  const Stopwatch bakeClock;
-  Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config.value(), bakeOptions);
-  progress.finish();
+  double bakeWallMs = 0;
+  Result<bake::BakeResult> baked =
+      bakeWithProgress(options, level.value().mesh, config.value(), previous ? &*previous : nullptr, bakeWallMs);
   if (!baked.ok()) return fail(kTool, namingFile(baked.error(), options.inputPath));
-  const double bakeWallMs = bakeClock.elapsedMs();
 
   const Stopwatch writeClock;
-  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-  if (!bytes.ok()) return fail(kTool, namingFile(bytes.error(), options.outputPath));
-  if (Status s = writeFileAtomic(options.outputPath, bytes.value()); !s.ok())
-    return fail(kTool, namingFile(s.error(), options.outputPath));
+  Result<size_t> outputBytes = writeNavFile(options.outputPath, baked.value());
+  if (!outputBytes.ok()) return fail(kTool, outputBytes.error());
   const double writeMs = writeClock.elapsedMs();
 
   for (const std::string& warning : baked.value().stats.warnings) note(options, "warning: " + warning);
-  const nlohmann::json stats = statsJson(baked.value(), level.value().stats, importMs, bakeWallMs, writeMs,
-                                         bytes.value().size());
+  const nlohmann::json stats =
+      statsJson(baked.value(), level.value().stats, importMs, bakeWallMs, writeMs, outputBytes.value());
   if (!options.statsJsonPath.empty()) {
     if (Status s = writeTextFile(options.statsJsonPath, stats.dump(2) + "\n"); !s.ok())
       return fail(kTool, namingFile(s.error(), options.statsJsonPath));

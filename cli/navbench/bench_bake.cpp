@@ -1,7 +1,8 @@
 /// @file bench_bake.cpp
 /// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--repeat R] [--json]`:
 /// imports the level once, then bakes it R times and reports the median wall time of the bake
-/// (import excluded) and the median of every per-stage timing. When a Recast reference for the
+/// (import excluded), of its process CPU time ("bake_cpu_ms", all threads: on a busy machine the
+/// uncontended cost) and of every per-stage timing. When a Recast reference for the
 /// level exists (../reference/<level>_<preset>.json beside the level's folder, or --reference),
 /// its solo bake time, polygon count and walkable area are reported beside ours.
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -41,6 +43,7 @@ struct BenchBakeOptions {
 /// One bake's measurements.
 struct BakeSample {
   double bakeMs = 0;
+  double cpuMs = 0;  // process CPU time (all threads): the uncontended cost on a busy machine
   std::map<std::string, double> timingsMs;
 };
 
@@ -99,16 +102,21 @@ int runBenchBake(const BenchBakeOptions& options) {
   std::vector<BakeSample> samples;
   std::optional<bake::BakeStats> lastStats;
   for (int run = 0; run < options.repeat; ++run) {
+    const std::clock_t cpuStart = std::clock();
     const auto start = std::chrono::steady_clock::now();
     Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config.value(), bakeOptions);
     const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double cpuMs = 1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     if (!baked.ok()) return fail(kTool, baked.error());
-    samples.push_back({wallMs, baked.value().stats.timingsMs});
+    samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs});
     lastStats = baked.value().stats;
   }
 
-  std::vector<double> bakeMs;
-  for (const BakeSample& sample : samples) bakeMs.push_back(sample.bakeMs);
+  std::vector<double> bakeMs, cpuMs;
+  for (const BakeSample& sample : samples) {
+    bakeMs.push_back(sample.bakeMs);
+    cpuMs.push_back(sample.cpuMs);
+  }
   nlohmann::json out = {{"level", fs::path(options.levelPath).stem().string()},
                         {"preset", options.preset},
                         {"threads", lastStats->threads},
@@ -119,6 +127,7 @@ int runBenchBake(const BenchBakeOptions& options) {
                         {"walkable_area_m2", lastStats->walkableAreaM2},
                         {"import_ms", importMs},
                         {"bake_ms", median(bakeMs)},
+                        {"bake_cpu_ms", median(cpuMs)},
                         {"timings_ms", medianTimings(samples)}};
   addReferenceFields(out, loadReference(options));
   if (options.json) {

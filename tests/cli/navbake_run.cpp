@@ -25,8 +25,8 @@ std::string shellQuote(const std::string& text) {
   return quoted + "'";
 }
 
-std::string commandLine(const std::vector<std::string>& args) {
-  std::string command = shellQuote((binaryDir() / "cli" / "navbake").string());
+std::string commandLine(const std::string& tool, const std::vector<std::string>& args) {
+  std::string command = shellQuote((binaryDir() / "cli" / tool).string());
   for (const std::string& arg : args) {
     command += ' ';
     command += shellQuote(arg);
@@ -39,9 +39,13 @@ int exitCodeOf(int status) { return (status != -1 && WIFEXITED(status)) ? WEXITS
 }  // namespace
 
 ToolRun runNavbake(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
-  const std::filesystem::path outPath = scratch / "navbake.stdout.txt";
-  const std::filesystem::path errPath = scratch / "navbake.stderr.txt";
-  const std::string command = commandLine(args) + " >" + shellQuote(outPath.string()) + " 2>" +
+  return runTool("navbake", args, scratch);
+}
+
+ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  const std::filesystem::path outPath = scratch / (tool + ".stdout.txt");
+  const std::filesystem::path errPath = scratch / (tool + ".stderr.txt");
+  const std::string command = commandLine(tool, args) + " >" + shellQuote(outPath.string()) + " 2>" +
                               shellQuote(errPath.string()) + " </dev/null";
   ToolRun run;
   run.exitCode = exitCodeOf(std::system(command.c_str()));
@@ -56,7 +60,7 @@ ToolRun runNavbakeInTerminal(const std::vector<std::string>& args, const std::fi
   ToolRun run;
   if (std::system("command -v script >/dev/null 2>&1") != 0) return run;
   const std::filesystem::path outPath = scratch / "navbake.terminal.txt";
-  const std::string command = "script -qec " + shellQuote(commandLine(args)) + " /dev/null >" +
+  const std::string command = "script -qec " + shellQuote(commandLine("navbake", args)) + " /dev/null >" +
                               shellQuote(outPath.string()) + " 2>&1 </dev/null";
   run.exitCode = exitCodeOf(std::system(command.c_str()));
   run.out = readText(outPath);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file navbake_run.h
-/// Runs the built navbake binary (<binaryDir>/cli/navbake) as a child process for the CLI tests
+/// Runs the built tools (<binaryDir>/cli/navbake, navbench) as a child process for the CLI tests
 /// and collects its exit code, stdout and stderr; plus small file helpers.
 ///
 /// Threading: one call at a time per scratch folder (output files are named per folder).
@@ -18,7 +18,10 @@ struct ToolRun {
   std::string err;     ///< everything written to stderr
 };
 
-/// Runs navbake with `args`; stdout and stderr are captured through files in `scratch`.
+/// Runs the built tool `tool` ("navbake", "navbench") with `args`; stdout and stderr are
+/// captured through files in `scratch`.
+ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::filesystem::path& scratch);
+/// runTool("navbake", ...).
 ToolRun runNavbake(const std::vector<std::string>& args, const std::filesystem::path& scratch);
 
 /// Runs navbake with `args` under a pseudo-terminal (script(1)) so that stderr is a TTY; the

@@ -1,0 +1,72 @@
+/// @file navbake_bench_bake.cpp
+/// `navbench bake` (the bake benchmark): its JSON fields, median timings, agreement with
+/// navbake's own statistics, and the optional Recast reference fields.
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "navbake_run.h"
+#include "test_paths.h"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json benchJson(const std::vector<std::string>& args, const fs::path& dir) {
+  const nav::test::ToolRun run = nav::test::runTool("navbench", args, dir);
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exitCode == 0);
+  const json parsed = json::parse(run.out, nullptr, false);
+  REQUIRE_FALSE(parsed.is_discarded());
+  return parsed;
+}
+
+}  // namespace
+
+TEST_CASE("navbench bake: JSON fields, consistent with navbake's stats", "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake");
+  const std::string level = nav::test::samplePath("courtyard.glb").string();
+  const json bench = benchJson({"bake", level, "--preset", "recast-demo", "--threads", "1", "--repeat", "2", "--json"}, dir);
+  for (const char* key : {"level", "preset", "threads", "triangles", "tiles", "polygons", "walkable_area_m2", "bake_ms",
+                          "timings_ms"}) {
+    INFO(key);
+    CHECK(bench.contains(key));
+  }
+  CHECK(bench["level"] == "courtyard");
+  CHECK(bench["preset"] == "recast-demo");
+  CHECK(bench["threads"] == 1);
+  CHECK(bench["triangles"].get<int>() > 0);
+  CHECK(bench["bake_ms"].get<double>() > 0);
+  CHECK(bench["bake_cpu_ms"].get<double>() > 0);
+  CHECK(bench["timings_ms"].contains("voxelize"));
+  CHECK_FALSE(bench["timings_ms"].contains("import"));  // import is measured apart from the bake
+  CHECK_FALSE(bench.contains("recast_solo_bake_ms"));   // no reference for the sample level
+
+  const nav::test::ToolRun baked = nav::test::runNavbake(
+      {level, "-o", (dir / "out.nav").string(), "--preset", "recast-demo", "--quiet", "--json"}, dir);
+  REQUIRE(baked.exitCode == 0);
+  const json stats = json::parse(baked.out);
+  CHECK(bench["polygons"] == stats["polygons"]);
+  CHECK(bench["tiles"] == stats["tiles_total"]);
+}
+
+TEST_CASE("navbench bake: the Recast reference fields come from --reference", "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake_reference");
+  nav::test::writeText(dir / "ref.json",
+                       R"({"detour": {"solo_bake_ms": 12.5, "polygons": 150, "walkable_area_xz_m2": 1400.0}})");
+  const json bench = benchJson({"bake", nav::test::samplePath("courtyard.glb").string(), "--preset", "recast-demo",
+                                "--repeat", "1", "--reference", (dir / "ref.json").string(), "--json"},
+                               dir);
+  CHECK(bench["recast_solo_bake_ms"] == 12.5);
+  CHECK(bench["recast_polygons"] == 150);
+  CHECK(bench["recast_walkable_area_m2"] == 1400.0);
+}
+
+TEST_CASE("navbench bake: a missing level exits 2", "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake_missing");
+  const nav::test::ToolRun run = nav::test::runTool("navbench", {"bake", (dir / "none.glb").string(), "--json"}, dir);
+  CHECK(run.exitCode == 2);
+  CHECK(nav::test::lineCount(run.err) == 1);
+  CHECK(run.out.empty());
+}
