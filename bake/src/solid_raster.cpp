@@ -49,6 +49,21 @@ int32_t clampCell(float valueCells, int32_t count) {
   return std::clamp(static_cast<int32_t>(std::floor(valueCells)), 0, count - 1);
 }
 
+/// Appends the solid span of `piece` (the part of a triangle over one column).
+void emitPiece(const ClipPolygon& piece, uint32_t column, float cellHeightM, std::vector<ColumnSpan>& out) {
+  float minY = piece.verts[0].y, maxY = minY;
+  for (int i = 1; i < piece.count; ++i) {
+    minY = std::min(minY, piece.verts[i].y);
+    maxY = std::max(maxY, piece.verts[i].y);
+  }
+  ColumnSpan span;
+  span.column = column;
+  span.span.minY = static_cast<int32_t>(std::floor(minY / cellHeightM));
+  span.span.maxY = std::max(static_cast<int32_t>(std::ceil(maxY / cellHeightM)), span.span.minY + 1);
+  span.span.area = kAreaNull;
+  out.push_back(span);
+}
+
 /// Rasterizes one triangle (field-local coordinates: x, z from the field origin, y above base).
 void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& field, std::vector<ColumnSpan>& out) {
   float minX = triangle.verts[0].x, maxX = minX, minZ = triangle.verts[0].z, maxZ = minZ;
@@ -63,29 +78,40 @@ void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& fiel
   if (maxX < 0 || maxZ < 0 || minX > fieldSizeX || minZ > fieldSizeZ) return;
   const int32_t x0 = clampCell(minX / cs, field.width), x1 = clampCell(maxX / cs, field.width);
   const int32_t z0 = clampCell(minZ / cs, field.depth), z1 = clampCell(maxZ / cs, field.depth);
-  // Peel one row (then one cell) off the remaining polygon at a time, as Recast does.
+  // The splits at the outer edges of the first/last row and column can only be skipped when the
+  // triangle lies inside them (not clamped at the field's edge).
+  const bool insideX = std::floor(minX / cs) >= 0 && std::floor(maxX / cs) <= static_cast<float>(field.width - 1);
+  const bool insideZ = std::floor(minZ / cs) >= 0 && std::floor(maxZ / cs) <= static_cast<float>(field.depth - 1);
+  // Peel one row (then one cell) off the remaining polygon at a time, as Recast does. A
+  // triangle within one row or one column (axis-aligned walls) skips that axis's splits.
   ClipPolygon rowsLeft, rowsNext, row, cellsLeft, cellsNext, cell, discard;
-  splitPolygon<2>(triangle, static_cast<float>(z0) * cs, discard, rowsLeft);
+  if (z0 == z1 && insideZ) {
+    rowsLeft = triangle;
+  } else {
+    splitPolygon<2>(triangle, static_cast<float>(z0) * cs, discard, rowsLeft);
+  }
   for (int32_t cz = z0; cz <= z1 && rowsLeft.count > 0; ++cz) {
-    splitPolygon<2>(rowsLeft, static_cast<float>(cz + 1) * cs, row, rowsNext);
-    std::swap(rowsLeft, rowsNext);
+    if (cz == z1 && insideZ) {
+      row = rowsLeft;
+      rowsLeft.count = 0;
+    } else {
+      splitPolygon<2>(rowsLeft, static_cast<float>(cz + 1) * cs, row, rowsNext);
+      std::swap(rowsLeft, rowsNext);
+    }
     if (row.count == 0) continue;
+    if (x0 == x1 && insideX) {
+      emitPiece(row, static_cast<uint32_t>(x0 + cz * field.width), field.cellHeightM, out);
+      continue;
+    }
     splitPolygon<0>(row, static_cast<float>(x0) * cs, discard, cellsLeft);
     for (int32_t cx = x0; cx <= x1 && cellsLeft.count > 0; ++cx) {
+      if (cx == x1 && insideX) {
+        emitPiece(cellsLeft, static_cast<uint32_t>(cx + cz * field.width), field.cellHeightM, out);
+        break;
+      }
       splitPolygon<0>(cellsLeft, static_cast<float>(cx + 1) * cs, cell, cellsNext);
       std::swap(cellsLeft, cellsNext);
-      if (cell.count == 0) continue;
-      float minY = cell.verts[0].y, maxY = minY;
-      for (int i = 1; i < cell.count; ++i) {
-        minY = std::min(minY, cell.verts[i].y);
-        maxY = std::max(maxY, cell.verts[i].y);
-      }
-      ColumnSpan piece;
-      piece.column = static_cast<uint32_t>(cx + cz * field.width);
-      piece.span.minY = static_cast<int32_t>(std::floor(minY / field.cellHeightM));
-      piece.span.maxY = std::max(static_cast<int32_t>(std::ceil(maxY / field.cellHeightM)), piece.span.minY + 1);
-      piece.span.area = kAreaNull;
-      out.push_back(piece);
+      if (cell.count > 0) emitPiece(cell, static_cast<uint32_t>(cx + cz * field.width), field.cellHeightM, out);
     }
   }
 }
@@ -109,11 +135,18 @@ void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> tr
 
 void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
   if (spans.size() < 2) return;
-  std::sort(spans.begin(), spans.end(), [](const SolidSpan& a, const SolidSpan& b) {
+  const auto less = [](const SolidSpan& a, const SolidSpan& b) {
     if (a.minY != b.minY) return a.minY < b.minY;
     if (a.maxY != b.maxY) return a.maxY < b.maxY;
     return a.area < b.area;
-  });
+  };
+  // Columns hold a handful of spans: insertion sort beats std::sort's setup.
+  for (size_t i = 1; i < spans.size(); ++i) {
+    const SolidSpan moving = spans[i];
+    size_t j = i;
+    for (; j > 0 && less(moving, spans[j - 1]); --j) spans[j] = spans[j - 1];
+    spans[j] = moving;
+  }
   size_t kept = 0;
   for (size_t i = 1; i < spans.size(); ++i) {
     SolidSpan& current = spans[kept];

@@ -270,15 +270,20 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   field.columnStart.assign(cellCount + 1, 0);
   field.spans.clear();
   for (uint32_t column = 0; column < cellCount; ++column) {
-    scratch.columnSpans.assign(scratch.centreSpans.begin() + scratch.centreColumnStart[column],
-                               scratch.centreSpans.begin() + scratch.centreColumnStart[column + 1]);
+    const uint32_t centreBegin = scratch.centreColumnStart[column], centreEnd = scratch.centreColumnStart[column + 1];
+    field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
+    if (centreEnd - centreBegin <= 1 && scratch.edgeColumnStart[column] == scratch.edgeColumnStart[column + 1] &&
+        scratch.rasterColumnStart[column] == scratch.rasterColumnStart[column + 1]) {
+      if (centreEnd > centreBegin) field.spans.push_back(scratch.centreSpans[centreBegin]);  // nothing to merge
+      continue;
+    }
+    scratch.columnSpans.assign(scratch.centreSpans.begin() + centreBegin, scratch.centreSpans.begin() + centreEnd);
     scratch.columnSpans.insert(scratch.columnSpans.end(), scratch.edgeSpans.begin() + scratch.edgeColumnStart[column],
                                scratch.edgeSpans.begin() + scratch.edgeColumnStart[column + 1]);
     scratch.columnSpans.insert(scratch.columnSpans.end(),
                                scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
                                scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
     mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
-    field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
     field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());
   }
   field.columnStart[cellCount] = static_cast<uint32_t>(field.spans.size());
