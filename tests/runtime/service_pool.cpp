@@ -209,6 +209,36 @@ TEST_CASE("flushUpdates applies updates while no search runs", "[runtime][servic
   CHECK(after.meshVersion >= versionAfter);
 }
 
+TEST_CASE("flushUpdates waits for the running search before it applies", "[runtime][service][updates]") {
+  const GridLevel level = mazeLevel();
+  auto mesh = test::buildGridMesh(level);
+  REQUIRE(mesh);
+  QueryServiceConfig config;
+  config.threads = 2;
+  QueryService service(*mesh, config);
+  std::promise<void> callbackEntered, releaseCallback;
+  std::shared_future<void> released = releaseCallback.get_future().share();
+  // The callback runs inside the search's slot: the search counts as running until it returns.
+  service.submit(someRequests(level, 1)[0], [&](PathResponse) {
+    callbackEntered.set_value();
+    released.wait();
+  });
+  callbackEntered.get_future().wait();
+  std::atomic<bool> applied{false};
+  uint32_t runningWhenApplied = 99;
+  service.queueUpdate(1, [&](NavMesh&) {
+    runningWhenApplied = service.counters().searchesRunning;
+    applied = true;
+  });
+  std::thread flusher([&] { service.flushUpdates(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK_FALSE(applied.load());  // still waiting: a search is running
+  releaseCallback.set_value();
+  flusher.join();
+  CHECK(applied.load());
+  CHECK(runningWhenApplied == 0);
+}
+
 TEST_CASE("flushWork finishes every queued request", "[runtime][service][pool]") {
   const GridLevel level = mazeLevel();
   auto mesh = test::buildGridMesh(level);
