@@ -98,7 +98,8 @@ SceneNode doorwayWall(int k, double doorM, const char* name) {
   return result;
 }
 
-/// Room k's south wall with a tunnel through it: two side walls and a roof from `heightM` up.
+/// Room k's south wall with a tunnel through it: two side walls and a roof from `heightM` up,
+/// gabled above the wall height so that it leaves no unreachable flat island on top.
 SceneNode tunnel(int k, double heightM, const char* name) {
   SceneNode result = node(name);
   const double sideM = 0.3;
@@ -110,7 +111,7 @@ SceneNode tunnel(int k, double heightM, const char* name) {
   const double z1 = cy::kTunnelMaxZ;
   addBox(result.mesh, boxOver({x0, z0, x0 + sideM, z1}, 0.0, heightM));
   addBox(result.mesh, boxOver({x1 - sideM, z0, x1, z1}, 0.0, heightM));
-  addBox(result.mesh, boxOver({x0, z0, x1, z1}, heightM, cy::kWallHeightM));
+  addGabledBlock(result.mesh, boxOver({x0, z0, x1, z1}, heightM, cy::kTunnelRidgeY), asFloat(cy::kWallHeightM));
   return result;
 }
 

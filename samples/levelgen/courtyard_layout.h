@@ -63,6 +63,8 @@ inline constexpr double kTunnelHighHeightM = 2.4;  ///< clear height of room 3's
 inline constexpr double kTunnelClearWidthM = 2.0;  ///< clear width of both tunnels
 inline constexpr double kTunnelMinZ = 5.5;         ///< tunnels run along z = 5.5 .. 8.5
 inline constexpr double kTunnelMaxZ = 8.5;         ///< south (courtyard) end of both tunnels
+/// Each tunnel's roof ends in a 60 degree gable (ridge at y = 4.75), so it has no flat top.
+inline constexpr double kTunnelRidgeY = 4.75;
 inline constexpr Point3 kTunnel15Inside{17.5, 0.0, 3.0};   ///< room 2, north end of the 1.5 m tunnel
 inline constexpr Point3 kTunnel15Middle{17.5, 0.0, 7.0};   ///< under the 1.5 m roof: no polygon
 inline constexpr Point3 kTunnel15Outside{17.5, 0.0, 9.75}; ///< courtyard, south end of the 1.5 m tunnel

@@ -83,6 +83,29 @@ void addStairsRisingZ(Mesh& mesh, const Box& box, int steps, float bottomY) {
   }
 }
 
+void addGabledBlock(Mesh& mesh, const Box& box, float eaveY) {
+  const Vec3 lo = box.min;
+  const Vec3 hi = box.max;
+  const float ridgeX = (lo.x + hi.x) / 2;
+  const float halfWidth = (hi.x - lo.x) / 2;
+  const float rise = hi.y - eaveY;
+  addFacing(mesh, {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}}, {0, -1, 0});
+  if (eaveY > lo.y) {
+    addFacing(mesh, {{lo.x, lo.y, lo.z}, {lo.x, eaveY, lo.z}, {lo.x, eaveY, hi.z}, {lo.x, lo.y, hi.z}}, {-1, 0, 0});
+    addFacing(mesh, {{hi.x, lo.y, lo.z}, {hi.x, eaveY, lo.z}, {hi.x, eaveY, hi.z}, {hi.x, lo.y, hi.z}}, {1, 0, 0});
+  }
+  // The slopes' outward normals point up and away from the ridge.
+  addFacing(mesh, {{lo.x, eaveY, lo.z}, {ridgeX, hi.y, lo.z}, {ridgeX, hi.y, hi.z}, {lo.x, eaveY, hi.z}},
+            {-rise, halfWidth, 0});
+  addFacing(mesh, {{hi.x, eaveY, lo.z}, {ridgeX, hi.y, lo.z}, {ridgeX, hi.y, hi.z}, {hi.x, eaveY, hi.z}},
+            {rise, halfWidth, 0});
+  for (const float z : {lo.z, hi.z}) {  // the two pentagonal ends
+    std::vector<Vec3> end = {{lo.x, lo.y, z}, {hi.x, lo.y, z}, {hi.x, eaveY, z}, {ridgeX, hi.y, z}, {lo.x, eaveY, z}};
+    if (eaveY <= lo.y) end = {{lo.x, lo.y, z}, {hi.x, lo.y, z}, {ridgeX, hi.y, z}};
+    addFacing(mesh, end, {0, 0, z == lo.z ? -1.0f : 1.0f});
+  }
+}
+
 void addSlabWithHoles(Mesh& mesh, const Box& slab, const std::vector<Box>& holes) {
   // Cut the slab into bands at every hole's north and south edge; in each band, lay boxes
   // between the holes that cross it.

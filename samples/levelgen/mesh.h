@@ -49,6 +49,11 @@ void addRampRisingX(Mesh& mesh, const Box& box, float bottomY);
 /// box height / steps. Every step reaches down to `bottomY` (<= box.min.y).
 void addStairsRisingZ(Mesh& mesh, const Box& box, int steps, float bottomY);
 
+/// Appends a closed gabled block on the footprint of `box`: vertical sides from box.min.y up to
+/// `eaveY` (box.min.y <= eaveY < box.max.y), then two slopes meeting in a ridge along z at
+/// box.max.y over the middle of the footprint (a pentagonal prism).
+void addGabledBlock(Mesh& mesh, const Box& box, float eaveY);
+
 /// Appends a slab (a set of closed boxes) covering `slab` minus the rectangles `holes` (only
 /// their x and z are used; they must lie inside the slab's footprint and not overlap).
 void addSlabWithHoles(Mesh& mesh, const Box& slab, const std::vector<Box>& holes);

@@ -132,7 +132,7 @@ TEST_CASE("levelgen: the one-sided wall is one quad facing the courtyard", "[bak
   CHECK(count == 2);
 }
 
-TEST_CASE("levelgen: floors face +Y and each ramp rises at its angle", "[bake][samples][levelgen]") {
+TEST_CASE("levelgen: floors face +Y, each ramp rises at its angle, tunnel roofs are steep", "[bake][samples][levelgen]") {
   const lg::Level& lvl = level("courtyard.glb");
   const std::map<std::string, double> rampDegrees = {{"ramp_15deg", 15.0}, {"ramp_25deg", 25.0}, {"ramp_35deg", 35.0}};
   std::map<std::string, int> slopedFaces;
@@ -140,6 +140,10 @@ TEST_CASE("levelgen: floors face +Y and each ramp rises at its angle", "[bake][s
     const lg::V3 n = lg::windingNormal(t);
     if (n.y < 0.01) continue;  // walls and undersides
     const auto ramp = rampDegrees.find(t.node);
+    if (t.node.rfind("tunnel_", 0) == 0 && n.y < 0.99) {
+      CHECK(std::acos(n.y) * 180.0 / std::numbers::pi > 59.0);  // the tunnel roofs' steep gables
+      continue;
+    }
     if (ramp == rampDegrees.end()) {
       CHECK(n.y == Approx(1.0));  // every other up-facing face is level
       continue;

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,17 @@ TEST_CASE("levelgen: ceilings over the tunnels and under the bridge are where th
   CHECK(slab->node == "upper_slab_a");
   CHECK(slab->distance + 0.01 > 2.4);
   CHECK_FALSE(ceilingOver(cy::kCourtyardCentre).has_value());
+}
+
+TEST_CASE("levelgen: the tunnel roofs have no flat top", "[bake][samples][levelgen]") {
+  for (const Point3& middle : {cy::kTunnel15Middle, cy::kTunnel24Middle}) {
+    for (const double dx : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
+      const auto hit = lg::castRay(courtyard(), {middle.x + dx, 10.0, middle.z}, {0, -1, 0});
+      REQUIRE(hit.has_value());
+      CHECK(hit->normal.y < std::cos(55.0 * 3.14159265358979 / 180.0));  // steeper than any max slope
+      CHECK(10.0 - hit->distance > cy::kWallHeightM - 1e-4);
+    }
+  }
 }
 
 TEST_CASE("levelgen: doorways have their clear widths", "[bake][samples][levelgen]") {
