@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <set>
 #include <system_error>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "nav/format/tile.h"
@@ -192,13 +194,27 @@ class SceneWalker {
   std::unordered_set<const aiNode*> onPath_;
 };
 
-struct Vec3Less {
-  bool operator()(const Vec3& a, const Vec3& b) const {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
+/// Exact bit pattern of a position, for welding identical vertices.
+struct VertexKey {
+  uint32_t bits[3];
+  friend bool operator==(const VertexKey&, const VertexKey&) = default;
+};
+
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& key) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the three words
+    for (const uint32_t word : key.bits) h = (h ^ word) * 1099511628211ull;
+    return static_cast<size_t>(h);
   }
 };
+
+VertexKey keyOf(const Vec3& p) {
+  VertexKey key;
+  std::memcpy(&key.bits[0], &p.x, 4);
+  std::memcpy(&key.bits[1], &p.y, 4);
+  std::memcpy(&key.bits[2], &p.z, 4);
+  return key;
+}
 
 /// Numbers area names 2.. sorted by name and builds the indexed mesh (shared vertices welded).
 Result<InputMesh> buildMesh(const std::string& file, std::vector<PendingTriangle>& triangles) {
@@ -217,12 +233,14 @@ Result<InputMesh> buildMesh(const std::string& file, std::vector<PendingTriangle
     areaIds[name] = id;
     mesh.areaNames.push_back(AreaName{id, name.substr(0, 31)});
   }
-  std::map<Vec3, uint32_t, Vec3Less> vertexIds;
+  // Vertex ids follow first appearance, so the hash never affects the output.
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertexIds;
+  vertexIds.reserve(triangles.size() * 2);
   mesh.indices.reserve(triangles.size() * 3);
   mesh.triAreas.reserve(triangles.size());
   for (const PendingTriangle& tri : triangles) {
     for (const Vec3& p : tri.corners) {
-      auto [it, inserted] = vertexIds.try_emplace(p, static_cast<uint32_t>(mesh.verts.size()));
+      auto [it, inserted] = vertexIds.try_emplace(keyOf(p), static_cast<uint32_t>(mesh.verts.size()));
       if (inserted) {
         mesh.verts.push_back(p);
         mesh.bounds.expand(p);
