@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <stdexcept>
 #include <thread>
 
 #include "nav/runtime/nav_query.h"
@@ -54,6 +55,26 @@ std::vector<PathRequest> someRequests(const GridLevel& level, size_t count) {
   return requests;
 }
 
+QueryServiceConfig withThreads(uint32_t threads) {
+  QueryServiceConfig config;
+  config.threads = threads;
+  return config;
+}
+
+std::unique_ptr<NavMesh> meshOf(const GridLevel& level) {
+  auto mesh = test::buildGridMesh(level);
+  if (!mesh) throw std::runtime_error("the grid level's tiles do not load");
+  return mesh;
+}
+
+/// The maze level, its mesh, and a service with `threads` workers over it.
+struct MazeService {
+  explicit MazeService(uint32_t threads) : mesh(meshOf(level)), service(*mesh, withThreads(threads)) {}
+  const GridLevel level = mazeLevel();
+  std::unique_ptr<NavMesh> mesh;
+  QueryService service;
+};
+
 bool ready(std::future<PathResponse>& future) {
   return future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
@@ -86,14 +107,10 @@ class PausedService {
 }  // namespace
 
 TEST_CASE("pooled results equal synchronous results", "[runtime][service][pool]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
-  const std::vector<PathRequest> requests = someRequests(level, 120);
-  NavQuery query(*mesh);
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
+  MazeService maze(2);
+  QueryService& service = maze.service;
+  const std::vector<PathRequest> requests = someRequests(maze.level, 120);
+  NavQuery query(*maze.mesh);
   REQUIRE_FALSE(service.synchronous());
   std::vector<PendingPath> pending = service.submitBatch(requests);
   REQUIRE(pending.size() == requests.size());
@@ -113,12 +130,9 @@ TEST_CASE("pooled results equal synchronous results", "[runtime][service][pool]"
 }
 
 TEST_CASE("a new request for the same agent supersedes its pending one; cancel(ticket)", "[runtime][service][pool]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
+  MazeService maze(2);
+  const GridLevel& level = maze.level;
+  QueryService& service = maze.service;
   std::vector<PathRequest> requests = someRequests(level, 3);
   requests[0].agentId = requests[1].agentId = 7;
   requests[2].agentId = 8;
@@ -147,11 +161,8 @@ TEST_CASE("a new request for the same agent supersedes its pending one; cancel(t
 }
 
 TEST_CASE("queueUpdate with the same key runs once; flushUpdates applies every key", "[runtime][service][updates]") {
-  auto mesh = test::buildGridMesh(mazeLevel());
-  REQUIRE(mesh);
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
+  MazeService maze(2);
+  QueryService& service = maze.service;
   int first = 0, second = 0, other = 0;
   service.queueUpdate(5, [&](NavMesh&) { ++first; });
   service.queueUpdate(5, [&](NavMesh&) { ++second; });
@@ -168,15 +179,12 @@ TEST_CASE("queueUpdate with the same key runs once; flushUpdates applies every k
 }
 
 TEST_CASE("flushUpdates applies updates while no search runs", "[runtime][service][updates]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
+  MazeService maze(2);
+  const GridLevel& level = maze.level;
+  QueryService& service = maze.service;
   GridLevel walled = level;
   walled.rows[1][1] = walled.rows[2][1] = '#';
   const TileData tiles[2] = {test::buildGridTile(level, 0, 0), test::buildGridTile(walled, 0, 0)};
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
   const std::vector<PathRequest> requests = someRequests(level, 64);
 
   constexpr size_t kSubmissions = 3000;
@@ -197,7 +205,7 @@ TEST_CASE("flushUpdates applies updates while no search runs", "[runtime][servic
       CHECK(m.replaceTile(tiles[rounds % 2]).ok());
     });
     service.flushUpdates();
-    versionAfter = mesh->version();
+    versionAfter = maze.mesh->version();
   }
   submitter.join();
   service.flushWork();
@@ -210,12 +218,9 @@ TEST_CASE("flushUpdates applies updates while no search runs", "[runtime][servic
 }
 
 TEST_CASE("flushUpdates waits for the running search before it applies", "[runtime][service][updates]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
+  MazeService maze(2);
+  const GridLevel& level = maze.level;
+  QueryService& service = maze.service;
   std::promise<void> callbackEntered, releaseCallback;
   std::shared_future<void> released = releaseCallback.get_future().share();
   // The callback runs inside the search's slot: the search counts as running until it returns.
@@ -240,12 +245,9 @@ TEST_CASE("flushUpdates waits for the running search before it applies", "[runti
 }
 
 TEST_CASE("flushWork finishes every queued request", "[runtime][service][pool]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
-  QueryServiceConfig config;
-  config.threads = 2;
-  QueryService service(*mesh, config);
+  MazeService maze(2);
+  const GridLevel& level = maze.level;
+  QueryService& service = maze.service;
   std::atomic<int> delivered{0};
   const std::vector<PathRequest> requests = someRequests(level, 300);
   for (const PathRequest& request : requests) service.submit(request, [&](PathResponse) { ++delivered; });
@@ -258,12 +260,9 @@ TEST_CASE("flushWork finishes every queued request", "[runtime][service][pool]")
 }
 
 TEST_CASE("one thread: requests run synchronously on the caller", "[runtime][service][pool]") {
-  const GridLevel level = mazeLevel();
-  auto mesh = test::buildGridMesh(level);
-  REQUIRE(mesh);
-  QueryServiceConfig config;
-  config.threads = 1;
-  QueryService service(*mesh, config);
+  MazeService maze(1);
+  const GridLevel& level = maze.level;
+  QueryService& service = maze.service;
   CHECK(service.synchronous());
   CHECK(service.threadCount() == 1);
   const std::vector<PathRequest> requests = someRequests(level, 4);
