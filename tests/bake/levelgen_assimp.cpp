@@ -159,6 +159,8 @@ TEST_CASE("levelgen: floors face +Y, each ramp rises at its angle, tunnel roofs 
 TEST_CASE("levelgen: the maze is a perfect maze from kStart to kGoal", "[bake][samples][levelgen]") {
   namespace mz = nav::samples::maze;
   const lg::Level& lvl = level("maze.glb");
+  CHECK(lvl.nodeNames == std::vector<std::string>{"floor", "maze_walls"});
+  CHECK(lvl.extras.empty());
   constexpr int n = mz::kGridCells;
   // Read the grid back from the geometry: a ray down through each cell centre hits a wall top
   // (2.5 m) or the floor (0 m).

@@ -51,6 +51,28 @@ TEST_CASE("levelgen: regenerating maze.glb gives the committed bytes", "[bake][s
   CHECK(nav::samples::encodeGlb(nav::samples::buildMaze(nav::samples::maze::kSeed)) == committed);
 }
 
+TEST_CASE("levelgen: the GLB container follows the glTF 2.0 layout", "[bake][samples][levelgen]") {
+  const std::vector<uint8_t> bytes = readBytes(nav::test::samplePath("courtyard.glb"));
+  REQUIRE(bytes.size() > 28);
+  auto u32 = [&](size_t at) {
+    return static_cast<uint32_t>(bytes[at]) | static_cast<uint32_t>(bytes[at + 1]) << 8 |
+           static_cast<uint32_t>(bytes[at + 2]) << 16 | static_cast<uint32_t>(bytes[at + 3]) << 24;
+  };
+  CHECK(u32(0) == 0x46546C67u);  // "glTF"
+  CHECK(u32(4) == 2u);           // version
+  CHECK(u32(8) == bytes.size()); // total length
+  const uint32_t jsonLength = u32(12);
+  CHECK(u32(16) == 0x4E4F534Au);  // "JSON"
+  CHECK(jsonLength % 4 == 0);
+  REQUIRE(20 + jsonLength + 8 <= bytes.size());
+  const size_t bin = 20 + jsonLength;
+  CHECK(u32(bin + 4) == 0x004E4942u);  // "BIN\0"
+  CHECK(u32(bin) % 4 == 0);
+  CHECK(bin + 8 + u32(bin) == bytes.size());
+  const std::string json(bytes.begin() + 20, bytes.begin() + 20 + jsonLength);
+  CHECK(json.find("\"version\":\"2.0\"") != std::string::npos);
+}
+
 TEST_CASE("levelgen: the committed levels stay under 2 MB together", "[bake][samples][levelgen]") {
   const auto total = std::filesystem::file_size(nav::test::samplePath("courtyard.glb")) +
                      std::filesystem::file_size(nav::test::samplePath("maze.glb"));
