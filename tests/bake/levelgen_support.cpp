@@ -74,12 +74,6 @@ std::optional<Level> importWithAssimp(const std::filesystem::path& path, std::st
   return fromScene(importer.ReadFile(path.string(), aiProcess_Triangulate), importer, error);
 }
 
-std::optional<Level> importGlbBytes(const std::vector<uint8_t>& bytes, std::string* error) {
-  Assimp::Importer importer;
-  return fromScene(importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_Triangulate, "glb"), importer,
-                   error);
-}
-
 V3 windingNormal(const Triangle& t) {
   const V3 n = cross(sub(t.b, t.a), sub(t.c, t.a));
   const double length = std::sqrt(dot(n, n));

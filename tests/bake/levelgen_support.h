@@ -5,6 +5,7 @@
 ///
 /// Threading: plain values; each test builds its own.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -34,9 +35,6 @@ struct Level {
 
 /// Imports `path` with assimp (triangulated, nothing else); nullopt on failure (see `error`).
 std::optional<Level> importWithAssimp(const std::filesystem::path& path, std::string* error = nullptr);
-
-/// Imports in-memory .glb bytes with assimp.
-std::optional<Level> importGlbBytes(const std::vector<uint8_t>& bytes, std::string* error = nullptr);
 
 /// The nearest hit of a ray (both faces count, as with Embree).
 struct Hit {
