@@ -264,6 +264,15 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
   for (const uint32_t index : mesh.indices) {
     if (index >= mesh.verts.size()) return makeError(ErrorKind::InvalidInput, "mesh index out of range");
   }
+  for (const Vec3& p : mesh.verts) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      return makeError(ErrorKind::InvalidInput, "mesh has a NaN or infinite vertex");
+    }
+    const Aabb& b = mesh.bounds;
+    if (p.x < b.min.x || p.y < b.min.y || p.z < b.min.z || p.x > b.max.x || p.y > b.max.y || p.z > b.max.z) {
+      return makeError(ErrorKind::InvalidInput, "mesh bounds do not contain every vertex");
+    }
+  }
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();
   auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);

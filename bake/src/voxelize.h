@@ -4,7 +4,8 @@
 /// every hit, plus conservative rasterization of non-walkable triangles).
 ///
 /// Threading: voxelizeTile() only reads the committed Embree scene and the mesh; any number of
-/// threads may call it at once, each with its own output heightfield.
+/// threads may call it at once, each with its own output heightfield. Each calling thread keeps
+/// its scratch buffers (thread_local) for reuse by its next tile; they are freed at thread exit.
 
 #include <embree3/rtcore.h>
 

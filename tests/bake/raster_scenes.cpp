@@ -249,3 +249,24 @@ TEST_CASE("small islands lose their region, larger ones keep it", "[bake][raster
   CHECK(r.regionAt(11.5f, 1.0f, 4.5f) != nav::bake::kNoRegion);
   CHECK(r.regionAt(16, 0, 5) != nav::bake::kNoRegion);
 }
+
+TEST_CASE("RasterLevel::create rejects malformed meshes", "[bake][raster][errors]") {
+  SceneBuilder scene;
+  scene.floor(0, 0, 10, 10, 0);
+  auto nanVertex = scene.mesh();
+  nanVertex.verts[1].y = std::nanf("");
+  CHECK_FALSE(nav::bake::RasterLevel::create(nanVertex, nav::BakeConfig{}).ok());
+  auto badIndex = scene.mesh();
+  badIndex.indices[2] = 99;
+  CHECK_FALSE(nav::bake::RasterLevel::create(badIndex, nav::BakeConfig{}).ok());
+  auto missingAreas = scene.mesh();
+  missingAreas.triAreas.pop_back();
+  CHECK_FALSE(nav::bake::RasterLevel::create(missingAreas, nav::BakeConfig{}).ok());
+  auto staleBounds = scene.mesh();
+  staleBounds.bounds.max.x = 5;
+  CHECK_FALSE(nav::bake::RasterLevel::create(staleBounds, nav::BakeConfig{}).ok());
+  nav::BakeConfig badConfig;
+  badConfig.cellSizeM = -1;
+  CHECK_FALSE(nav::bake::RasterLevel::create(scene.mesh(), badConfig).ok());
+  CHECK(nav::bake::RasterLevel::create(scene.mesh(), nav::BakeConfig{}).ok());
+}
