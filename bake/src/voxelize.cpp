@@ -76,7 +76,14 @@ void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitColle
   }
   rtcIntersect16(valid, scene, &context.embree, &rays);
   for (int lane = 0; lane < packet.count; ++lane) {
-    std::sort((*context.laneHits)[lane].begin(), (*context.laneHits)[lane].end(), hitLess);
+    // A triangle split across BVH leaves (spatial splits) may report the same hit twice.
+    std::vector<ColumnHit>& hits = (*context.laneHits)[lane];
+    std::sort(hits.begin(), hits.end(), hitLess);
+    hits.erase(std::unique(hits.begin(), hits.end(),
+                           [](const ColumnHit& a, const ColumnHit& b) {
+                             return a.triangle == b.triangle && a.distanceM == b.distanceM;
+                           }),
+               hits.end());
   }
 }
 
