@@ -26,6 +26,7 @@ Box wallBox(double x0, double z0, double x1, double z1) {
   return boxOver({x0, z0, x1, z1}, 0.0, cy::kWallHeightM);
 }
 
+/// An empty node called `name`.
 SceneNode node(std::string name) {
   SceneNode result;
   result.name = std::move(name);

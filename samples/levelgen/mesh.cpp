@@ -134,11 +134,4 @@ void addOneSidedQuad(Mesh& mesh, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 outward) {
   addFacing(mesh, {a, b, c, d}, outward);
 }
 
-void appendMesh(Mesh& into, const Mesh& from) {
-  const auto offset = static_cast<uint32_t>(into.positions.size());
-  into.positions.insert(into.positions.end(), from.positions.begin(), from.positions.end());
-  into.normals.insert(into.normals.end(), from.normals.begin(), from.normals.end());
-  for (uint32_t index : from.indices) into.indices.push_back(index + offset);
-}
-
 }  // namespace nav::samples

@@ -61,9 +61,6 @@ void addSlabWithHoles(Mesh& mesh, const Box& slab, const std::vector<Box>& holes
 /// Appends one single-sided quad (no thickness) facing `outward`.
 void addOneSidedQuad(Mesh& mesh, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 outward);
 
-/// Appends every triangle of `from` to `into`.
-void appendMesh(Mesh& into, const Mesh& from);
-
 /// Number of triangles in `mesh`.
 inline std::size_t triangleCount(const Mesh& mesh) { return mesh.indices.size() / 3; }
 
