@@ -1,7 +1,7 @@
 #pragma once
 /// @file mesh.h
 /// Triangle meshes for the sample levels and the solids they are built from: boxes, ramps,
-/// stairs, slabs with holes and one-sided quads. Every face is wound counter-clockwise seen from
+/// stairs, gabled blocks, slabs with holes and one-sided quads. Every face is wound counter-clockwise seen from
 /// outside (its normal points out of the solid) and carries a flat normal.
 ///
 /// Threading: plain values and free functions; a Mesh may be used by one thread at a time.
@@ -31,7 +31,7 @@ struct Box {
   Vec3 max;  ///< highest corner
 };
 
-/// Appends a planar convex polygon (3 or 4 corners in order around it). The corners are
+/// Appends a planar convex polygon (3 or more corners in order around it). The corners are
 /// reordered when needed so that the face normal points along `outward`.
 void addFacing(Mesh& mesh, const std::vector<Vec3>& corners, Vec3 outward);
 
