@@ -1,8 +1,9 @@
 #pragma once
 /// @file mesh.h
 /// Triangle meshes for the sample levels and the solids they are built from: boxes, ramps,
-/// stairs, gabled blocks, slabs with holes and one-sided quads. Every face is wound counter-clockwise seen from
-/// outside (its normal points out of the solid) and carries a flat normal.
+/// stairs, gabled blocks, slabs with holes and one-sided quads. Every face is wound
+/// counter-clockwise seen from outside (its normal points out of the solid) and carries a flat
+/// normal.
 ///
 /// Threading: plain values and free functions; a Mesh may be used by one thread at a time.
 
