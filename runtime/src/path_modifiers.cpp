@@ -178,22 +178,24 @@ std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> 
     const std::vector<BezierPiece> pieces = bezierPiecesThroughCorners(corners);
 
     out.push_back(path.front());
+    // After a kept corner the next piece starts at the midpoint of the following segment; the
+    // midpoint is emitted only when that piece is smoothed (else it would be a collinear point).
+    std::optional<PathPoint> join;
     for (size_t i = 0; i < pieces.size(); ++i) {
-      if (auto walked = walkPiece(query, pieces[i], segments, out.back(), filter)) {
+      if (auto walked = walkPiece(query, pieces[i], segments, join ? *join : out.back(), filter)) {
+        if (join) out.push_back(*join);
         out.insert(out.end(), walked->begin(), walked->end());
         ++counted.piecesSmoothed;
+        join.reset();
         continue;
       }
-      // The curve would leave the mesh: keep the corner, then go on along the original segment.
+      // The curve would leave the mesh: keep the corner (the original polyline there).
       const PathPoint& corner = path[i + 1];
       out.push_back(corner);
       counted.keptCorners.push_back(static_cast<uint32_t>(i + 1));
       const bool lastPiece = i + 1 == pieces.size();
-      if (lastPiece) {
-        out.push_back(path.back());
-      } else if (auto mid = walkClear(query, corner, pieces[i].p2, filter)) {
-        out.push_back(*mid);
-      }
+      join = lastPiece ? std::nullopt : walkClear(query, corner, pieces[i].p2, filter);
+      if (lastPiece) out.push_back(path.back());
     }
     out.back() = path.back();  // the final sample is the end point up to rounding: make it exact
   } catch (...) {  // std::bad_alloc: an empty path tells the caller (runPathRequest: OutOfMemory)

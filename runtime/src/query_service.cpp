@@ -134,6 +134,7 @@ PathTicket QueryService::enqueue(Job job) noexcept {
     PathResponse response;
     response.status = QueryStatus::OutOfMemory;
     deliver(job, std::move(response));
+    if (superseded) deliver(*superseded, cancelledResponse());
     return {};
   }
   if (superseded) deliver(*superseded, cancelledResponse());

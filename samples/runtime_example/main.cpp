@@ -51,9 +51,11 @@ int main(int argc, char** argv) {
     request.end = query.findRandomPoint(request.filter, seed).point;
   }
   request.halfExtents = {2.0f, 4.0f, 2.0f};  // how far from the mesh a point may be (metres)
-  request.modifiers.funnel = true;           // string-pull through the corridor (shortest path)
-  request.modifiers.simplify = true;         // drop waypoints the agent can walk straight past
-  request.modifiers.smooth = nav::runtime::SmoothQuality::Medium;  // round corners where there is room
+  request.modifiers.funnel = true;           // string-pull through the corridor: the shortest path
+  request.modifiers.smooth = nav::runtime::SmoothQuality::Medium;  // round corners with Bezier curves
+  // Smoothing never leaves the mesh: a funnelled path hugs wall corners, and a curve there would
+  // cut into the wall, so those corners stay sharp. For rounder (slightly longer) paths, try
+  // funnel = false (portal midpoints) with simplify = true (drop waypoints you can see past).
   // request.filter.excludeArea(2);          // e.g. keep this agent out of area 2 ("water")
 
   // 5. Run it. The status says what happened: Ok (reached), Partial (goal unreachable: the path

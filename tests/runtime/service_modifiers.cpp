@@ -145,6 +145,7 @@ TEST_CASE("smoothing after the funnel keeps corners that touch walls, within 1 c
   SmoothStats stats;
   const std::vector<PathPoint> smoothed = smoothBezier(query, funnelled, SmoothQuality::High, QueryFilter{}, &stats);
   REQUIRE_FALSE(stats.keptCorners.empty());  // a curve round the block's corner would cut into it
+  if (stats.piecesSmoothed == 0) CHECK(positions(smoothed) == positions(funnelled));  // no extra points
   for (uint32_t corner : stats.keptCorners) {
     CHECK(distanceToPolyline(positions(smoothed), funnelled[corner].pos) < 0.01f);
   }
