@@ -84,8 +84,10 @@ uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& 
   uint32_t best = 0;
   float bestDistSq = std::numeric_limits<float>::max();
   for (uint32_t i = 0; i < nodes.size(); ++i) {
+    const PolyView p = view(snapshot, nodes[i].ref);
+    if (distSqXZToPoly(p, goal) >= bestDistSq) continue;  // cannot be closer in 3D either
     bool overPoly = false;
-    const Vec3 d = geo::sub(closestPointOn(view(snapshot, nodes[i].ref), goal, overPoly), goal);
+    const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
     const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
     if (distSq < bestDistSq) {
       bestDistSq = distSq;

@@ -16,6 +16,13 @@ Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly) {
   return boundary;
 }
 
+float distSqXZToPoly(const PolyView& p, const Vec3& pos) {
+  Vec3 verts[geo::kMaxVerts];
+  const int count = geo::polyVerts(*p.tile, *p.poly, verts);
+  if (geo::pointInPolyXZ(verts, count, pos)) return 0;
+  return geo::distSqXZ(geo::closestOnPolyBoundaryXZ(verts, count, pos), pos);
+}
+
 float heightOn(const PolyView& p, const Vec3& pos) {
   float heightM = 0;
   if (geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM)) return heightM;
@@ -25,25 +32,33 @@ float heightOn(const PolyView& p, const Vec3& pos) {
 
 bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left, Vec3& right) {
   const PolyView p = view(snapshot, from);
-  bool found = false;
+  const Poly& poly = *p.poly;
+  const bool sameTile = slotOf(to) == p.slot;
   Vec3 a, b;
-  forEachNeighbour(snapshot, from, p, [&](PolyRef neighbour, int, const Vec3& ea, const Vec3& eb) {
-    if (found || neighbour != to) return;
+  bool found = false;
+  for (int e = 0; e < poly.vertCount && !found; ++e) {
+    const uint16_t code = poly.neighbours[e];
+    if (!sameTile || !isInternal(code) || code - 1u != polyIndexOf(to)) continue;
+    a = p.tile->verts[poly.verts[e]];
+    b = p.tile->verts[poly.verts[(e + 1) % poly.vertCount]];
     found = true;
-    a = ea;
-    b = eb;
-  });
-  if (!found) return false;
-  Vec3 verts[geo::kMaxVerts];
-  const int count = geo::polyVerts(*p.tile, *p.poly, verts);
-  // Counter-clockwise polygon: walking out across edge a->b, b is on the left hand.
-  if (geo::windingSign(verts, count) > 0) {
-    left = b;
-    right = a;
-  } else {
-    left = a;
-    right = b;
   }
+  if (!found) {
+    for (const detail::CrossLink& link : snapshot.crossLinksOf(from)) {
+      if (link.target != to) continue;
+      const Vec3& ea = p.tile->verts[poly.verts[link.edge]];
+      const Vec3& eb = p.tile->verts[poly.verts[(link.edge + 1) % poly.vertCount]];
+      a = geo::lerp(ea, eb, link.tMin);
+      b = geo::lerp(ea, eb, link.tMax);
+      found = true;
+      break;
+    }
+  }
+  if (!found) return false;
+  // Counter-clockwise polygon: walking out across edge a->b, b is on the left hand.
+  const bool ccw = windingOf(snapshot, from) > 0;
+  left = ccw ? b : a;
+  right = ccw ? a : b;
   return true;
 }
 

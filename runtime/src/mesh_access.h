@@ -11,12 +11,17 @@ namespace nav::runtime {
 
 /// A resolved polygon: its tile and the ref's parts.
 struct PolyView {
-  const TileData* tile = nullptr;  ///< the polygon's tile
+  const TileData* tile = nullptr;  ///< the polygon's tile (inside a detail::MeshTile)
   const Poly* poly = nullptr;      ///< the polygon
   uint32_t slot = 0;               ///< tile slot
   uint32_t salt = 0;               ///< slot salt
   uint32_t index = 0;              ///< polygon index in the tile
 };
+
+/// +1 when the polygon runs counter-clockwise in the (x, z) frame, else -1 (precomputed).
+inline float windingOf(const Snapshot& snapshot, PolyRef ref) {
+  return snapshot.slots()[slotOf(ref)].tile->winding[polyIndexOf(ref)];
+}
 
 /// Resolves a valid ref.
 inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
@@ -57,6 +62,10 @@ void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, 
 /// The point of the polygon closest to `pos`: over the polygon, pos at the surface height;
 /// else the closest boundary point. `overPoly` tells which.
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
+
+/// Squared XZ distance from pos to the polygon (0 inside): a lower bound of the 3D distance to
+/// closestPointOn, cheap enough to skip polygons that cannot win.
+float distSqXZToPoly(const PolyView& p, const Vec3& pos);
 
 /// The surface height of the polygon at (pos.x, pos.z), or the height of the closest boundary
 /// point when (x, z) lies just outside (numerical slivers).

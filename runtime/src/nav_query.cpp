@@ -47,6 +47,7 @@ struct NearestSearch {
     const Poly& poly = entry.tile->data.polys[polyIndex];
     if (!filter.passes(poly)) return;
     const PolyView p{&entry.tile->data, &poly, slot, entry.salt, polyIndex};
+    if (bestDistSq < std::numeric_limits<double>::infinity() && distSqXZToPoly(p, center) >= bestDistSq) return;
     bool overPoly = false;
     const Vec3 point = closestPointOn(p, center, overPoly);
     const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;

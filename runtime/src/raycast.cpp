@@ -24,8 +24,7 @@ struct Exit {
 };
 
 /// Clips start + t * delta (t in [tEnter, 1]) against the polygon; returns the exit.
-Exit exitOf(const Vec3* verts, int count, const Vec3& start, const Vec3& delta, float tEnter) {
-  const float sign = geo::windingSign(verts, count);
+Exit exitOf(const Vec3* verts, int count, float sign, const Vec3& start, const Vec3& delta, float tEnter) {
   Exit exit;
   exit.t = 1;
   for (int i = 0; i < count; ++i) {
@@ -46,6 +45,21 @@ Exit exitOf(const Vec3* verts, int count, const Vec3& start, const Vec3& delta, 
   return exit;
 }
 
+/// The polygon beyond edge `edge` (a-b) of polygon p at point `crossing`, or null for a wall.
+PolyRef neighbourAcross(const Snapshot& snapshot, PolyRef ref, const PolyView& p, int edge, const Vec3& a,
+                        const Vec3& b, const Vec3& crossing) {
+  const uint16_t code = p.poly->neighbours[edge];
+  if (isInternal(code)) return encodePolyRef(p.salt, p.slot, code - 1u);  // the whole edge is shared
+  if (!isPortal(code)) return {};
+  float along = 0;
+  geo::closestOnSegmentXZ(a, b, crossing, along);
+  constexpr float kSlack = 1e-4f;
+  for (const detail::CrossLink& link : snapshot.crossLinksOf(ref)) {
+    if (static_cast<int>(link.edge) == edge && along >= link.tMin - kSlack && along <= link.tMax + kSlack) return link.target;
+  }
+  return {};
+}
+
 }  // namespace
 
 RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
@@ -63,7 +77,7 @@ RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& 
     if (maxCostMul) *maxCostMul = std::max(*maxCostMul, filter.costOf(p.poly->area));
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(*p.tile, *p.poly, verts);
-    const Exit exit = exitOf(verts, count, startPos, delta, t);
+    const Exit exit = exitOf(verts, count, windingOf(snapshot, current), startPos, delta, t);
     result.lastPoly = current;
     if (exit.edge < 0 || exit.t >= 1) {  // the segment ends in this polygon
       t = 1;
@@ -73,18 +87,8 @@ RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& 
     const Vec3 crossing = geo::madd(startPos, delta, t);
     const Vec3& a = verts[exit.edge];
     const Vec3& b = verts[(exit.edge + 1) % count];
-    float along = 0;
-    geo::closestOnSegmentXZ(a, b, crossing, along);
-    PolyRef next;
-    forEachNeighbour(snapshot, current, p, [&](PolyRef neighbour, int edge, const Vec3& sa, const Vec3& sb) {
-      if (next || edge != exit.edge) return;
-      float from = 0, to = 0;
-      geo::closestOnSegmentXZ(a, b, sa, from);
-      geo::closestOnSegmentXZ(a, b, sb, to);
-      constexpr float kSlack = 1e-4f;
-      if (along < std::min(from, to) - kSlack || along > std::max(from, to) + kSlack) return;
-      if (filter.passes(*view(snapshot, neighbour).poly)) next = neighbour;
-    });
+    PolyRef next = neighbourAcross(snapshot, current, p, exit.edge, a, b, crossing);
+    if (next && !filter.passes(*view(snapshot, next).poly)) next = PolyRef{};
     if (!next) {  // a wall, or a polygon the filter rejects
       result.hit = true;
       const float length = std::sqrt(exit.outward.x * exit.outward.x + exit.outward.z * exit.outward.z);

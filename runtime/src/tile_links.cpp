@@ -7,6 +7,8 @@
 
 #include "tile_links.h"
 
+#include "poly_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -100,8 +102,12 @@ void linkEdge(const Snapshot& snapshot, const TileData& tile, const Poly& poly, 
 
 std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t contentHash) {
   auto meshTile = std::make_shared<detail::MeshTile>();
+  meshTile->winding.resize(tile.polys.size());
   for (size_t p = 0; p < tile.polys.size(); ++p) {
     const Poly& poly = tile.polys[p];
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(tile, poly, verts);
+    meshTile->winding[p] = geo::windingSign(verts, count) > 0 ? 1 : -1;
     for (int e = 0; e < poly.vertCount; ++e) {
       if (!isPortal(poly.neighbours[e])) continue;
       const int side = poly.neighbours[e] & 0x3;

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -197,5 +199,80 @@ TEST_CASE("Detour comparison on the shared levels (recast-demo preset)", "[runti
     CHECK(incompleteRate >= 0.97);
     CHECK(median <= 1.01);
     CHECK(p95 <= 1.05);
+  }
+}
+
+/// Thread CPU time (the machine is shared: wall time would count other processes' slices).
+struct CpuClock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<CpuClock>;
+  static time_point now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return time_point(duration(ts.tv_sec * 1000000000ll + ts.tv_nsec));
+  }
+};
+
+// A measurement, not a test (hidden; run with "[.bench]"): median thread CPU time of nearest +
+// path + straight path per Detour pair, single thread, warm scratch, beside Detour's median.
+TEST_CASE("query timing on the shared levels", "[.bench][runtime][core]") {
+  const auto shared = nav::test::sharedDir();
+  if (!shared) {
+    WARN("skipped: ../shared absent");
+    return;
+  }
+  for (const std::string level : {"dungeon", "nav_test", "undulating", "ctf_inyard", "oa_dm5"}) {
+    std::ifstream in(*shared / "reference" / (level + "_recastdemo.json"));
+    const nlohmann::json reference = nlohmann::json::parse(in);
+    const NavFile file = bakeToNavFile(*shared / "levels" / (level + ".glb"), recastDemoPreset());
+    Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
+    REQUIRE(mesh.ok());
+    NavQuery query(*mesh.value());
+    std::vector<std::pair<Vec3, Vec3>> pairs;
+    for (const auto& q : reference["queries"]) {
+      pairs.push_back({{q[0].get<float>(), q[1].get<float>(), q[2].get<float>()},
+                       {q[3].get<float>(), q[4].get<float>(), q[5].get<float>()}});
+    }
+    std::vector<PolyRef> corridor(4096);
+    std::vector<PathCorner> corners(4096);
+    std::vector<double> micros;
+    std::vector<double> phases[3];
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      micros.clear();
+      for (const auto& [a, b] : pairs) {
+        const auto t0 = CpuClock::now();
+        const NearestPoly s = query.findNearestPoly(a, {});
+        const NearestPoly e = query.findNearestPoly(b, {});
+        const auto t1 = CpuClock::now();
+        if (s.status == QueryStatus::Ok && e.status == QueryStatus::Ok) {
+          const PathResult path = query.findPath(s.ref, e.ref, s.point, e.point, {}, std::span<PolyRef>(corridor));
+          const auto t2 = CpuClock::now();
+          (void)query.findStraightPath(s.point, e.point, std::span<const PolyRef>(corridor.data(), path.polyCount),
+                                       std::span<PathCorner>(corners));
+          phases[0].push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+          phases[1].push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+          phases[2].push_back(std::chrono::duration<double, std::micro>(CpuClock::now() - t2).count());
+        }
+        micros.push_back(std::chrono::duration<double, std::micro>(CpuClock::now() - t0).count());
+      }
+    }
+    double ourNodes = 0, theirNodes = 0;
+    size_t index = 0;
+    for (const auto& q : reference["queries"]) {
+      const auto& [a, b] = pairs[index++];
+      const auto ours = nav::test::queryPath(query, a, b);
+      ourNodes += ours.path.nodesTouched;
+      theirNodes += q[9].get<double>();
+    }
+    std::sort(micros.begin(), micros.end());
+    const auto count = static_cast<double>(pairs.size());
+    for (auto& phase : phases) std::sort(phase.begin(), phase.end());
+    WARN(level << ": A* nodes per query " << ourNodes / count << " (Detour " << theirNodes / count
+               << "); median us: nearest x2 " << phases[0][phases[0].size() / 2] << ", path "
+               << phases[1][phases[1].size() / 2] << ", straight " << phases[2][phases[2].size() / 2]);
+    WARN(level << ": median " << micros[micros.size() / 2] << " us, p99 " << micros[micros.size() * 99 / 100]
+               << " us; Detour median " << reference["detour"]["query_median_us"] << " us, p99 "
+               << reference["detour"]["query_p99_us"] << " us; polygons " << mesh.value()->snapshot()->polygonCount()
+               << " (Detour " << reference["detour"]["polygons"] << ")");
   }
 }

@@ -69,6 +69,8 @@ struct MeshTile {
   uint64_t contentHash = 0;  ///< content hash it was added with (0 = unknown)
   /// (polygon, edge) of every portal edge, by TileSide: what the neighbours link against.
   std::vector<std::pair<uint16_t, uint8_t>> portalEdges[4];
+  /// Per polygon: +1 when its vertices run counter-clockwise in the (x, z) frame, else -1.
+  std::vector<int8_t> winding;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
