@@ -9,7 +9,9 @@
 
 #include "nav/bake/import.h"
 
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -86,6 +89,59 @@ Tag tagFromNode(const aiNode& node) {
   }
   return tag;
 }
+
+/// Most assimp warnings kept per import (the rest are counted in one closing line).
+constexpr size_t kMaxAssimpWarnings = 20;
+
+/// Collects assimp's warning and error lines during one import.
+class AssimpWarningStream final : public Assimp::LogStream {
+ public:
+  void write(const char* message) override {
+    std::string line(message);
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+    if (lines_.size() < kMaxAssimpWarnings) {
+      lines_.push_back("assimp: " + line);
+    } else {
+      ++skipped_;
+    }
+  }
+  /// The collected lines, plus a count of those left out.
+  std::vector<std::string> lines() const {
+    std::vector<std::string> out = lines_;
+    if (skipped_ > 0) out.push_back("assimp: " + std::to_string(skipped_) + " more warnings");
+    return out;
+  }
+
+ private:
+  std::vector<std::string> lines_;
+  size_t skipped_ = 0;
+};
+
+/// assimp's logger is one per process: imports hold this while assimp runs.
+std::mutex assimpLogMutex;
+
+/// Routes assimp's warnings and errors to `stream` while alive (creating assimp's default
+/// logger if none exists, and removing it again afterwards).
+class ScopedAssimpLog {
+ public:
+  explicit ScopedAssimpLog(AssimpWarningStream& stream) : lock_(assimpLogMutex), stream_(stream) {
+    createdLogger_ = Assimp::DefaultLogger::isNullLogger();
+    if (createdLogger_) Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
+    Assimp::DefaultLogger::get()->attachStream(&stream_, kSeverities);
+  }
+  ~ScopedAssimpLog() {
+    Assimp::DefaultLogger::get()->detachStream(&stream_, kSeverities);
+    if (createdLogger_) Assimp::DefaultLogger::kill();
+  }
+  ScopedAssimpLog(const ScopedAssimpLog&) = delete;
+  ScopedAssimpLog& operator=(const ScopedAssimpLog&) = delete;
+
+ private:
+  static constexpr unsigned kSeverities = Assimp::Logger::Warn | Assimp::Logger::Err;
+  std::lock_guard<std::mutex> lock_;
+  AssimpWarningStream& stream_;
+  bool createdLogger_ = false;
+};
 
 /// One kept triangle before area ids are numbered.
 struct PendingTriangle {
@@ -261,6 +317,8 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) return makeError(ErrorKind::InvalidInput, file + ": cannot read (is a directory)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec) return makeError(ErrorKind::InvalidInput, file + ": cannot read (empty file)");
 
+  AssimpWarningStream warnings;
+  ScopedAssimpLog log(warnings);
   Assimp::Importer importer;
   // Points and lines are removed; faces triangulated; no pre-transform (we walk the nodes).
   // No aiProcess_JoinIdenticalVertices: its epsilon search snaps an Inf corner onto a finite
@@ -273,6 +331,7 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
     return makeError(ErrorKind::InvalidInput, file + ": cannot read (" + (reason.empty() ? "no scene" : reason) + ")");
   }
   ImportedLevel level;
+  level.stats.warnings = warnings.lines();
   SceneWalker walker(*scene, level.stats);
   if (!walker.walk()) {
     return makeError(ErrorKind::InvalidInput, file + ": cannot read (node tree deeper than " +

@@ -275,3 +275,29 @@ TEST_CASE("import: assimp's broken test models fail with one line or import clea
     CHECK(result.error().message.find('\n') == std::string::npos);
   }
 }
+
+TEST_CASE("import: what assimp drops from a partly broken file is reported as warnings", "[bake][raster][import]") {
+  const std::filesystem::path models = "/usr/share/assimp/models/glTF2";
+  if (!std::filesystem::exists(models)) {
+    WARN("skipped: assimp-testmodels not installed");
+    return;
+  }
+  for (const char* name : {"IndexOutOfRange/IndexOutOfRange.gltf", "IncorrectVertexArrays/Cube.gltf"}) {
+    INFO(name);
+    auto result = nav::bake::importLevel(models / name);
+    REQUIRE(result.ok());
+    CHECK(result.value().mesh.triangleCount() > 0);
+    REQUIRE_FALSE(result.value().stats.warnings.empty());
+    CHECK(result.value().stats.warnings.front().rfind("assimp: ", 0) == 0);
+  }
+
+  // A clean file brings no warnings (and the previous import's do not leak into it).
+  const auto dir = nav::test::scratchDir("raster_import_clean");
+  std::vector<TestNode> nodes(1);
+  nodes[0] = {"floor", unitSquare()};
+  writeGltf(dir / "clean.gltf", nodes);
+  auto clean = nav::bake::importLevel(dir / "clean.gltf");
+  REQUIRE(clean.ok());
+  for (const std::string& w : clean.value().stats.warnings) INFO(w);
+  CHECK(clean.value().stats.warnings.empty());
+}

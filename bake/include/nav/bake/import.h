@@ -4,10 +4,13 @@
 /// Node transforms applied, faces triangulated; area tags from node/material names or glTF
 /// extras ("nav_exclude" removes geometry, other tags become named area ids).
 ///
-/// Threading: importLevel() is safe to call from any thread (each call has its own importer).
+/// Threading: importLevel() is safe to call from any thread (each call has its own importer);
+/// concurrent calls take turns while assimp reads, because assimp's logger is process-wide.
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "nav/bake/input_mesh.h"
 #include "nav/format/result.h"
@@ -20,6 +23,9 @@ struct ImportStats {
   int64_t droppedNonFinite = 0;   ///< dropped: a NaN or Inf coordinate
   int64_t droppedDegenerate = 0;  ///< dropped: zero area
   int64_t excluded = 0;           ///< removed by nav_exclude tags
+  /// assimp's warnings while reading ("assimp: ..."), e.g. faces it dropped for bad indices;
+  /// one line each, at most 20 plus a count of the rest.
+  std::vector<std::string> warnings;
 };
 
 /// An imported level.
