@@ -221,9 +221,16 @@ void ensureTriangle(const std::vector<ContourVertex>& raw, std::vector<Simplifie
       if (d > worst) { worst = d; worstIndex = i; }
     }
     if (worst <= 0) return;
-    SimplifiedVertex v = fromRaw(raw, worstIndex);
-    auto pos = std::find_if(kept.begin(), kept.end(), [&](const SimplifiedVertex& k) { return k.rawIndex > worstIndex; });
-    kept.insert(pos, v);
+    // Insert where the raw vertex lies along the contour: after the kept vertex that precedes it.
+    const size_t n = raw.size();
+    size_t at = kept.size();
+    for (size_t k = 0; k < kept.size() && at == kept.size(); ++k) {
+      const size_t from = kept[k].rawIndex, to = kept[(k + 1) % kept.size()].rawIndex;
+      const size_t span = (to + n - from) % n == 0 ? n : (to + n - from) % n;
+      const size_t offset = (worstIndex + n - from) % n;
+      if (offset > 0 && offset < span) at = k + 1;
+    }
+    kept.insert(kept.begin() + long(at), fromRaw(raw, worstIndex));
   }
 }
 

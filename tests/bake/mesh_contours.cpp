@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "contours.h"
+#include "poly_mesh.h"
 #include "mesh_support.h"
 
 namespace {
@@ -100,6 +101,26 @@ TEST_CASE("contours keep the vertices where the area changes", "[bake][mesh][con
     CHECK(has(19, 32));
     CHECK(std::any_of(c.verts.begin(), c.verts.end(),
                       [](const auto& v) { return (v.flags & nav::bake::kContourAreaBorder) != 0; }));
+  }
+}
+
+TEST_CASE("a thin strip that simplifies to a segment still becomes a CCW polygon", "[bake][mesh][contours]") {
+  for (int32_t row : {5, 20}) {
+    nav::test::FieldSpec spec;
+    // One cell wide: every raw vertex is within the error of the segment between its ends.
+    spec.walkable = [row](int32_t gx, int32_t gz) { return gz == row && gx >= 4 && gx < 24; };
+    const auto chf = nav::test::makeHeightfield(spec);
+    std::vector<std::string> warnings;
+    const auto set = buildContours(chf, ContourParams{1.3f, 0}, warnings);
+    REQUIRE(set.contours.size() == 1);
+    CHECK(set.contours[0].verts.size() >= 3);
+    CHECK(contourSignedArea2(set.contours[0].verts) < 0);
+    CHECK(warnings.empty());
+    // And the polygon stage keeps it.
+    std::vector<std::string> polyWarnings;
+    const auto mesh = nav::bake::buildPolyMesh(set, chf, 6, polyWarnings);
+    CHECK(!mesh.polys.empty());
+    CHECK(polyWarnings.empty());
   }
 }
 
