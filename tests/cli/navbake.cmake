@@ -1,6 +1,6 @@
 # navbake's command line (tag [cli][navbake]): exit codes and one-line errors on bad input, the
 # output left untouched on failure, options and config precedence, stats, progress, incremental;
-# and the BakeConfig <-> JSON mapping it uses. Runs the built tool: <build>/cli/navbake.
+# and the BakeConfig <-> JSON mapping it uses. Runs the built tools: <build>/cli/navbake, navbench, navinspect.
 nav_add_test(nav_tests_cli_navbake
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/navbake_run.cpp
@@ -10,5 +10,5 @@ nav_add_test(nav_tests_cli_navbake
     ${CMAKE_CURRENT_LIST_DIR}/navbake_bench_bake.cpp
   LIBS nav::bake nav::format nlohmann_json::nlohmann_json)
 if(TARGET navbake)
-  add_dependencies(nav_tests_cli_navbake navbake navbench)
+  add_dependencies(nav_tests_cli_navbake navbake navbench navinspect)
 endif()

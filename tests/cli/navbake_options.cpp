@@ -214,3 +214,20 @@ TEST_CASE("navbake: --incremental reuses unchanged tiles and falls back to a ful
   CHECK(err.empty());
   CHECK(quiet["tiles_reused"] == 0);
 }
+
+TEST_CASE("navbake: navinspect info's config is a valid --config file for the same config", "[cli][navbake][config]") {
+  const fs::path dir = nav::test::scratchDir("navbake_config_from_info");
+  const std::vector<std::string> base = {courtyard(), "-o", (dir / "first.nav").string(), "-q", "--preset",
+                                         "recast-demo", "--agent-radius", "0.45", "--no-filter-low-height"};
+  REQUIRE(nav::test::runNavbake(base, dir).exitCode == 0);
+  const nav::test::ToolRun info = nav::test::runTool("navinspect", {"info", (dir / "first.nav").string(), "--json"}, dir);
+  REQUIRE(info.exitCode == 0);
+  const json printed = json::parse(info.out).at("config");
+  CHECK(printed == nav::bake::configToJson(readNav(dir / "first.nav").header.config));  // same keys, same values
+
+  nav::test::writeText(dir / "printed.json", printed.dump());
+  const nav::test::ToolRun again = nav::test::runNavbake(
+      {courtyard(), "-o", (dir / "second.nav").string(), "-q", "--config", (dir / "printed.json").string()}, dir);
+  REQUIRE(again.exitCode == 0);
+  CHECK(readNav(dir / "second.nav").header.config == readNav(dir / "first.nav").header.config);
+}
