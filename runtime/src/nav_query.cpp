@@ -88,8 +88,12 @@ template <class Fn>
 void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, std::vector<uint32_t>& slots, Fn&& fn) {
   const TileGrid& grid = snapshot.params().grid;
   if (grid.tileSizeM > 0) {
-    const double x0 = std::floor((min.x - grid.originX) / grid.tileSizeM), x1 = std::floor((max.x - grid.originX) / grid.tileSizeM);
-    const double z0 = std::floor((min.z - grid.originZ) / grid.tileSizeM), z1 = std::floor((max.z - grid.originZ) / grid.tileSizeM);
+    // Tile coordinates are int32: clamp before converting (a far or huge box must not overflow).
+    auto cell = [&](float v, float origin) {
+      return std::clamp(std::floor((double{v} - origin) / grid.tileSizeM), -1e9, 1e9);
+    };
+    const double x0 = cell(min.x, grid.originX), x1 = cell(max.x, grid.originX);
+    const double z0 = cell(min.z, grid.originZ), z1 = cell(max.z, grid.originZ);
     if ((x1 - x0 + 1) * (z1 - z0 + 1) <= static_cast<double>(snapshot.tileCount())) {
       for (auto z = static_cast<int32_t>(z0); z <= static_cast<int32_t>(z1); ++z) {
         for (auto x = static_cast<int32_t>(x0); x <= static_cast<int32_t>(x1); ++x) {

@@ -68,6 +68,8 @@ TEST_CASE("far points, empty meshes and null refs", "[runtime][core][badinput]")
   CHECK(t.query.findNearestPoly({500, 0, 500}, {}).status == QueryStatus::NotFound);
   CHECK(t.query.findNearestPoly({5, 50, 5}, {}).status == QueryStatus::NotFound);
   CHECK(t.query.findNearestPoly({1e30f, 0, 1e30f}, {1e30f, 1e30f, 1e30f}, {}).status == QueryStatus::Ok);
+  CHECK(t.query.findNearestPoly({1e12f, 0, -1e12f}, {}).status == QueryStatus::NotFound);
+  CHECK(t.query.findNearestPoly({3e38f, 0, 3e38f}, {1e38f, 1, 1e38f}, {}).status == QueryStatus::NotFound);  // max overflows to inf
   std::vector<PolyRef> corridor;
   CHECK(t.query.findPath(PolyRef{}, t.b.ref, t.a.point, t.b.point, {}, corridor).status == QueryStatus::InvalidInput);
   CHECK(t.query.findPath(t.a.ref, PolyRef{~0ull}, t.a.point, t.b.point, {}, corridor).status != QueryStatus::Ok);
