@@ -231,3 +231,18 @@ TEST_CASE("navbake: navinspect info's config is a valid --config file for the sa
   REQUIRE(again.exitCode == 0);
   CHECK(readNav(dir / "second.nav").header.config == readNav(dir / "first.nav").header.config);
 }
+
+TEST_CASE("navbake: leftover temporaries of a killed earlier bake are removed", "[cli][navbake][output]") {
+  const fs::path dir = nav::test::scratchDir("navbake_stale_temporaries");
+  // writeFileAtomic's temporaries are ".<name>.tmp-<pid>-<n>"; pid 999999999 is never alive.
+  const fs::path stale = dir / ".out.nav.tmp-999999999-0";
+  nav::test::writeText(stale, "half-written by a killed bake");
+  const fs::path unrelated = dir / ".other.nav.tmp-999999999-0";
+  nav::test::writeText(unrelated, "belongs to another output");
+  const nav::test::ToolRun run =
+      nav::test::runNavbake({courtyard(), "-o", (dir / "out.nav").string(), "--preset", "recast-demo", "-q"}, dir);
+  REQUIRE(run.exitCode == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(unrelated));
+  CHECK(nav::test::fileNames(dir) == std::vector<std::string>{".other.nav.tmp-999999999-0", "out.nav"});
+}
