@@ -7,6 +7,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -51,6 +52,10 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
       triangle.c = toV3(world * mesh.mVertices[face.mIndices[2]]);
       if (mesh.HasNormals()) triangle.storedNormal = toV3(mesh.mNormals[face.mIndices[0]]);
       triangle.node = name;
+      triangle.lo = {std::min({triangle.a.x, triangle.b.x, triangle.c.x}), std::min({triangle.a.y, triangle.b.y, triangle.c.y}),
+                     std::min({triangle.a.z, triangle.b.z, triangle.c.z})};
+      triangle.hi = {std::max({triangle.a.x, triangle.b.x, triangle.c.x}), std::max({triangle.a.y, triangle.b.y, triangle.c.y}),
+                     std::max({triangle.a.z, triangle.b.z, triangle.c.z})};
       level.triangles.push_back(triangle);
     }
   }
@@ -83,7 +88,14 @@ V3 windingNormal(const Triangle& t) {
 std::optional<Hit> castRay(const Level& level, V3 origin, V3 direction, double maxDistance,
                            const std::string& skipNode) {
   std::optional<Hit> best;
+  // Along an axis, a triangle can only be hit when the ray's two fixed coordinates lie within
+  // its bounds: a cheap rejection before the full test.
+  const bool fixedX = direction.x == 0, fixedY = direction.y == 0, fixedZ = direction.z == 0;
   for (const Triangle& t : level.triangles) {
+    if ((fixedX && (origin.x < t.lo.x || origin.x > t.hi.x)) || (fixedY && (origin.y < t.lo.y || origin.y > t.hi.y)) ||
+        (fixedZ && (origin.z < t.lo.z || origin.z > t.hi.z))) {
+      continue;
+    }
     if (!skipNode.empty() && t.node == skipNode) continue;
     const V3 edge1 = sub(t.b, t.a);
     const V3 edge2 = sub(t.c, t.a);

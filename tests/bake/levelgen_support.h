@@ -24,6 +24,7 @@ struct Triangle {
   V3 a, b, c;         ///< corners in file order (counter-clockwise seen from outside)
   V3 storedNormal;    ///< the file's NORMAL at corner a
   std::string node;   ///< name of the node whose mesh holds it
+  V3 lo, hi;          ///< axis-aligned bounds of the corners
 };
 
 /// An imported level.
