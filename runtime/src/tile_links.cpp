@@ -1,9 +1,10 @@
 /// @file tile_links.cpp
 /// Cross-tile links. A portal edge on side S of tile (x, z) opens onto every polygon of the tile
 /// next to it (any layer) whose portal edge on the opposite side lies on the same boundary line
-/// (within linkToleranceM), overlaps it along the line, and is at a similar height there (the
-/// edges cross, or are within 2 x linkClimbM at one end of the shared part). The technique is Detour's portal connection between tiles ("connectExtLinks");
-/// this is an independent implementation over per-tile link tables.
+/// (within linkToleranceM), overlaps it along the line, and meets it in height: the two detail
+/// surfaces are within linkClimbM at an end or the middle of the shared part, or cross there.
+/// The technique is Detour's portal connection between tiles (connectExtLinks, whose height test
+/// compares the edges' chords); this is an independent implementation over per-tile link tables.
 
 #include "tile_links.h"
 
@@ -52,27 +53,48 @@ float paramAt(const LineEdge& e, float u) {
   return std::fabs(du) > 1e-9f ? std::clamp((u - e.u0) / du, 0.0f, 1.0f) : 0.0f;
 }
 
-/// True when the two edges share a part; tMin/tMax receive it along `source`.
-bool overlap(const LineEdge& source, const LineEdge& other, const NavMeshParams& params, float& tMin, float& tMax) {
+/// The shared part [lo, hi] (along the boundary line) of two edges on the same line; false when
+/// they lie apart across the line or share less than 1 cm (or half the shorter edge).
+bool sharedPart(const LineEdge& source, const LineEdge& other, const NavMeshParams& params, float& lo, float& hi) {
   const float wSource = 0.5f * (source.w0 + source.w1), wOther = 0.5f * (other.w0 + other.w1);
   if (std::fabs(wSource - wOther) > params.linkToleranceM) return false;
-  const float lo = std::max(std::min(source.u0, source.u1), std::min(other.u0, other.u1));
-  const float hi = std::min(std::max(source.u0, source.u1), std::max(other.u0, other.u1));
+  lo = std::max(std::min(source.u0, source.u1), std::min(other.u0, other.u1));
+  hi = std::min(std::max(source.u0, source.u1), std::max(other.u0, other.u1));
   const float shortest = std::min(std::fabs(source.u1 - source.u0), std::fabs(other.u1 - other.u0));
-  const float minOverlapM = std::min(0.01f, 0.5f * shortest);
-  if (hi - lo <= minOverlapM) return false;
-  // Height: polygon edges are straight chords of the surface, and the two tiles may place their
-  // boundary vertices differently, so the chords can differ on uneven ground. The edges match
-  // when they cross each other over the shared part or are within twice the climb at one end
-  // (the slab test of Detour's overlapSlabs).
-  const float dLo = heightAt(other, lo) - heightAt(source, lo);
-  const float dHi = heightAt(other, hi) - heightAt(source, hi);
-  const float reachM = 2 * params.linkClimbM;
-  if (dLo * dHi >= 0 && std::fabs(dLo) > reachM && std::fabs(dHi) > reachM) return false;
-  const float ta = paramAt(source, lo), tb = paramAt(source, hi);
-  tMin = std::min(ta, tb);
-  tMax = std::max(ta, tb);
-  return true;
+  return hi - lo > std::min(0.01f, 0.5f * shortest);
+}
+
+/// A portal edge with the polygon whose surface it bounds.
+struct SurfaceEdge {
+  const TileData* tile;
+  uint32_t poly;
+  LineEdge line;
+  int side;
+};
+
+/// Surface height of the edge's polygon at boundary coordinate u: the detail mesh (which follows
+/// the ground between the polygon's vertices), else the edge's straight chord.
+float surfaceHeightAt(const SurfaceEdge& e, float u) {
+  const float w = 0.5f * (e.line.w0 + e.line.w1);
+  const bool alongZ = e.side == static_cast<int>(TileSide::PosX) || e.side == static_cast<int>(TileSide::NegX);
+  float heightM = 0;
+  if (geo::surfaceHeight(*e.tile, e.poly, alongZ ? w : u, alongZ ? u : w, heightM)) return heightM;
+  return heightAt(e.line, u);
+}
+
+/// True when the two surfaces meet over [lo, hi]: at the ends or the middle of the shared part
+/// their heights are within linkClimbM, or they cross in between. Heights come from the detail
+/// meshes, since polygon edges are straight chords and the two tiles may place their boundary
+/// vertices differently (the chords of uneven ground can differ by metres).
+bool sameFloor(const SurfaceEdge& source, const SurfaceEdge& other, float lo, float hi, float climbM) {
+  const float samples[3] = {lo, 0.5f * (lo + hi), hi};
+  float previous = 0;
+  for (int i = 0; i < 3; ++i) {
+    const float d = surfaceHeightAt(other, samples[i]) - surfaceHeightAt(source, samples[i]);
+    if (std::fabs(d) <= climbM || (i > 0 && d * previous < 0)) return true;
+    previous = d;
+  }
+  return false;
 }
 
 Vec3 edgeStart(const TileData& tile, const Poly& poly, int edge) { return tile.verts[poly.verts[edge]]; }
@@ -81,17 +103,22 @@ Vec3 edgeEnd(const TileData& tile, const Poly& poly, int edge) {
 }
 
 /// Appends the links of edge `edge` of `poly` (on `side`) to every matching neighbour edge.
-void linkEdge(const Snapshot& snapshot, const TileData& tile, const Poly& poly, int edge, int side,
+void linkEdge(const Snapshot& snapshot, const TileData& tile, uint32_t polyIndex, int edge, int side,
               std::span<const uint32_t> neighbourSlots, std::vector<detail::CrossLink>& out) {
-  const LineEdge source = toLine(edgeStart(tile, poly, edge), edgeEnd(tile, poly, edge), side);
+  const Poly& poly = tile.polys[polyIndex];
+  const SurfaceEdge source{&tile, polyIndex, toLine(edgeStart(tile, poly, edge), edgeEnd(tile, poly, edge), side), side};
   for (const uint32_t neighbourSlot : neighbourSlots) {
     const detail::SlotEntry& entry = snapshot.slots()[neighbourSlot];
     const TileData& other = entry.tile->data;
     for (const auto& [otherPoly, otherEdge] : entry.tile->portalEdges[opposite(side)]) {
       const Poly& candidate = other.polys[otherPoly];
-      const LineEdge target = toLine(edgeStart(other, candidate, otherEdge), edgeEnd(other, candidate, otherEdge), side);
-      float tMin = 0, tMax = 1;
-      if (!overlap(source, target, snapshot.params(), tMin, tMax)) continue;
+      const SurfaceEdge target{&other, otherPoly,
+                               toLine(edgeStart(other, candidate, otherEdge), edgeEnd(other, candidate, otherEdge), side), side};
+      float lo = 0, hi = 0;
+      if (!sharedPart(source.line, target.line, snapshot.params(), lo, hi)) continue;
+      if (!sameFloor(source, target, lo, hi, snapshot.params().linkClimbM)) continue;
+      const float ta = paramAt(source.line, lo), tb = paramAt(source.line, hi);
+      const float tMin = std::min(ta, tb), tMax = std::max(ta, tb);
       out.push_back(detail::CrossLink{encodePolyRef(entry.salt, neighbourSlot, otherPoly),
                                       static_cast<uint32_t>(edge), tMin, tMax});
     }
@@ -137,7 +164,7 @@ std::shared_ptr<const detail::TileLinks> buildTileLinks(const Snapshot& snapshot
     for (int e = 0; e < poly.vertCount; ++e) {
       if (!isPortal(poly.neighbours[e])) continue;
       const int side = poly.neighbours[e] & 0x3;
-      linkEdge(snapshot, tile, poly, e, side, neighbourSlots[side], links->links);
+      linkEdge(snapshot, tile, static_cast<uint32_t>(p), e, side, neighbourSlots[side], links->links);
     }
   }
   links->firstByPoly[tile.polys.size()] = static_cast<uint32_t>(links->links.size());
