@@ -46,10 +46,19 @@ struct NearestSearch {
     const detail::SlotEntry& entry = snapshot.slots()[slot];
     const Poly& poly = entry.tile->data.polys[polyIndex];
     if (!filter.passes(poly)) return;
-    const PolyView p{&entry.tile->data, &poly, slot, entry.salt, polyIndex};
-    if (bestDistSq < std::numeric_limits<double>::infinity() && distSqXZToPoly(p, center) >= bestDistSq) return;
-    bool overPoly = false;
-    const Vec3 point = closestPointOn(p, center, overPoly);
+    const TileData& tile = entry.tile->data;
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(tile, poly, verts);
+    float heightM = 0;
+    const bool overPoly = geo::pointInPolyXZ(verts, count, center) &&
+                          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM);
+    Vec3 point{center.x, heightM, center.z};
+    if (!overPoly) {
+      point = geo::closestOnPolyBoundaryXZ(verts, count, center);
+      const double bx = double{point.x} - center.x, bz = double{point.z} - center.z;
+      if (bx * bx + bz * bz >= bestDistSq) return;  // cannot win, whatever its height
+      if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM)) point.y = heightM;
+    }
     const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;
     // Over a polygon, a height difference within the climb counts as on it (as Detour does).
     const double aboveM = std::max(0.0, std::fabs(dy) - snapshot.params().linkClimbM);
