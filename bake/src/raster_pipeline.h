@@ -49,7 +49,8 @@ class RasterLevel {
   /// The cell rect of tile (tileX, tileZ), border from the config (agent radius + 3 cells).
   virtual TileCellRect tileRect(int32_t tileX, int32_t tileZ) const = 0;
   /// Indices of the triangles that overlap the tile including its border, ascending
-  /// (the input hash of an incremental bake is computed over these).
+  /// (the input hash of an incremental bake is computed over these). Overlap is tested on the
+  /// triangles' XZ bounding boxes (conservative: a few triangles just outside may be listed).
   virtual std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const = 0;
   /// Runs voxelize .. watershed for one tile. Deterministic: the result depends only on the mesh,
   /// the config and the rect.
