@@ -263,3 +263,37 @@ TEST_CASE("hold() keeps one snapshot across calls until unhold()", "[runtime][co
   query.unhold();
   CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::StaleRef);
 }
+
+TEST_CASE("portal heights come from the detail surfaces, not the edge chords", "[runtime][core][links]") {
+  // Tile (0, 0): one 8 m cell at y = 0 whose detail mesh rises to 3 m at the middle of its +x edge.
+  GridSpec low = tileSpec(0, 0);
+  low.cells = 1;
+  low.cellM = 8.0f;
+  TileData rising = nav::test::makeGridTile(low);
+  TileData flat = rising;
+  rising.detailVerts.push_back({8.0f, 3.0f, 4.0f});
+  rising.bounds.expand(rising.detailVerts.back());
+  rising.detailMeshes.push_back({0, 0, 1, 3});
+  rising.detailTris = {{{0, 1, 4}, 1}, {{4, 2, 3}, 1}, {{0, 4, 3}, 0}};
+  // Tile (1, 0): one 8 m cell at y = 3. Its -x chord is 3 m above the neighbour's chord everywhere.
+  GridSpec high = low;
+  high.tileX = 1;
+  high.height = [](float, float) { return 3.0f; };
+  const TileData plateau = nav::test::makeGridTile(high);
+  NavMeshParams params = nav::test::gridParams(low);
+
+  NavMesh chordsOnly(params);
+  REQUIRE(chordsOnly.addTile(flat).ok());
+  REQUIRE(chordsOnly.addTile(plateau).ok());
+  const PolyRef flatPoly = chordsOnly.snapshot()->polyRef({0, 0, 0}, 0);
+  CHECK(chordsOnly.snapshot()->crossLinksOf(flatPoly).empty());
+
+  NavMesh withDetail(params);
+  REQUIRE(withDetail.addTile(rising).ok());
+  REQUIRE(withDetail.addTile(plateau).ok());
+  const PolyRef risingPoly = withDetail.snapshot()->polyRef({0, 0, 0}, 0);
+  REQUIRE(withDetail.snapshot()->crossLinksOf(risingPoly).size() == 1);
+  NavQuery query(withDetail);
+  CHECK(query.getPolyHeight(risingPoly, {8.0f, 0, 4.0f}).heightM == Approx(3.0f));
+  CHECK(nav::test::queryPath(query, {2.0f, 0, 4.0f}, {12.0f, 3.0f, 4.0f}).path.status == QueryStatus::Ok);
+}
