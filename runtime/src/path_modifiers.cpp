@@ -30,19 +30,6 @@ float distance(const Vec3& a, const Vec3& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-/// `pos` with y on polygon `ref`'s surface (detail-mesh height, or the closest point's height
-/// when pos is a hair outside the polygon).
-Vec3 onSurface(NavQuery& query, PolyRef ref, Vec3 pos) {
-  const PolyHeight height = query.getPolyHeight(ref, pos);
-  if (height.status == QueryStatus::Ok) {
-    pos.y = height.heightM;
-    return pos;
-  }
-  const PolyPoint closest = query.closestPointOnPoly(ref, pos);
-  if (closest.status == QueryStatus::Ok) pos.y = closest.point.y;
-  return pos;
-}
-
 /// True when polygon `ref` holds `pos` (XZ within tolerance, height within a storey).
 bool polyHolds(NavQuery& query, PolyRef ref, const Vec3& pos) {
   const PolyPoint closest = query.closestPointOnPoly(ref, pos);
@@ -59,7 +46,7 @@ std::optional<PathPoint> walkClear(NavQuery& query, const PathPoint& from, const
   const RaycastResult ray = query.raycast(from.poly, from.pos, to, filter);
   if (!hasResult(ray.status) || ray.hit || !ray.lastPoly) return std::nullopt;
   if (!polyHolds(query, ray.lastPoly, to)) return std::nullopt;
-  return PathPoint{onSurface(query, ray.lastPoly, to), ray.lastPoly};
+  return PathPoint{withSurfaceHeight(query, ray.lastPoly, to), ray.lastPoly};
 }
 
 /// The edge polygon `from` shares with `to` (inside a tile or through a cross-tile link).
@@ -106,6 +93,17 @@ std::optional<std::vector<PathPoint>> walkPiece(NavQuery& query, const BezierPie
 
 }  // namespace
 
+Vec3 withSurfaceHeight(NavQuery& query, PolyRef poly, Vec3 pos) noexcept {
+  const PolyHeight height = query.getPolyHeight(poly, pos);
+  if (height.status == QueryStatus::Ok) {
+    pos.y = height.heightM;
+    return pos;
+  }
+  const PolyPoint closest = query.closestPointOnPoly(poly, pos);
+  if (closest.status == QueryStatus::Ok) pos.y = closest.point.y;
+  return pos;
+}
+
 int bezierSegmentsFor(SmoothQuality quality) noexcept {
   switch (quality) {
     case SmoothQuality::None: return 0;
@@ -126,7 +124,7 @@ PathPoint snapEndpoint(NavQuery& query, EndpointSnap mode, const Vec3& requested
     case EndpointSnap::Connection: {
       const auto edge = sharedEdge(*query.snapshot(), onPoly.poly, next);
       if (!edge) return onPoly;
-      return {onSurface(query, onPoly.poly, closestOnSegment(requested, edge->first, edge->second)), onPoly.poly};
+      return {withSurfaceHeight(query, onPoly.poly, closestOnSegment(requested, edge->first, edge->second)), onPoly.poly};
     }
   }
   return onPoly;
@@ -139,7 +137,7 @@ std::vector<PathPoint> portalMidpointPath(NavQuery& query, std::span<const PolyR
     for (size_t i = 1; i < corridor.size(); ++i) {
       const auto edge = sharedEdge(*query.snapshot(), corridor[i - 1], corridor[i]);
       if (!edge) continue;  // no shared edge (should not happen on an A* corridor): skip the portal
-      path.push_back({onSurface(query, corridor[i], lerp(edge->first, edge->second, 0.5f)), corridor[i]});
+      path.push_back({withSurfaceHeight(query, corridor[i], lerp(edge->first, edge->second, 0.5f)), corridor[i]});
     }
     path.push_back(end);
     return path;

@@ -35,7 +35,9 @@ QueryStatus funnelPath(NavQuery& query, const PathPoint& start, const PathPoint&
   if (straight.status != QueryStatus::Ok) return straight.status;
   path.clear();
   path.reserve(corners.size());
-  for (const PathCorner& corner : corners) path.push_back({corner.pos, corner.poly});
+  for (const PathCorner& corner : corners) {
+    path.push_back({withSurfaceHeight(query, corner.poly, corner.pos), corner.poly});
+  }
   if (!path.empty()) {
     path.front() = start;  // keeps EndpointSnap::Original's off-mesh point
     path.back() = end;

@@ -48,6 +48,10 @@ struct PathPoint {
   PolyRef poly;  ///< a polygon containing pos (in XZ) on the path's surface
 };
 
+/// `pos` with its height on polygon `poly`'s surface (the detail mesh; at the closest point's
+/// height when pos is a hair outside the polygon in XZ).
+Vec3 withSurfaceHeight(NavQuery& query, PolyRef poly, Vec3 pos) noexcept;
+
 /// The point an end of the path snaps to. `requested` is the caller's point, `onPoly` the
 /// closest point on `poly` (from findNearestPoly), `next` the neighbouring corridor polygon
 /// (null when the corridor has one polygon: Connection then falls back to Surface).
