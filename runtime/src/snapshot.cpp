@@ -59,6 +59,7 @@ std::pair<const TileData*, const Poly*> Snapshot::polyOf(PolyRef ref) const noex
 }
 
 std::span<const detail::CrossLink> Snapshot::crossLinksOf(PolyRef ref) const noexcept {
+  if (check(ref) != QueryStatus::Ok) return {};
   const detail::TileLinks& links = *slots_[slotOf(ref)].links;
   const uint32_t poly = polyIndexOf(ref);
   if (poly + 1 >= links.firstByPoly.size()) return {};

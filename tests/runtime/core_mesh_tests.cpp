@@ -116,6 +116,9 @@ TEST_CASE("refs into a replaced or removed tile are stale; held snapshots stay v
 
   REQUIRE(mesh.removeTile(1, 0, 0).ok());
   CHECK(mesh.snapshot()->check(b2.ref) == QueryStatus::StaleRef);
+  CHECK(mesh.snapshot()->crossLinksOf(b2.ref).empty());
+  CHECK(mesh.snapshot()->polyOf(b2.ref).second == nullptr);
+  CHECK(mesh.snapshot()->check(PolyRef{~0ull}) == QueryStatus::InvalidInput);
   CHECK_FALSE(mesh.removeTile(1, 0, 0).ok());
   // A new tile in the reused slot does not revive old refs.
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(2, 0))).ok());

@@ -113,11 +113,12 @@ class Snapshot {
   bool isValid(PolyRef ref) const noexcept { return check(ref) == QueryStatus::Ok; }
   /// The polygon and its tile for a valid ref, else {nullptr, nullptr}.
   std::pair<const TileData*, const Poly*> polyOf(PolyRef ref) const noexcept;
-  /// Dense index 0 .. polygonCount()-1 of a valid ref (for per-polygon scratch arrays).
+  /// Internal: dense index 0 .. polygonCount()-1 of a ref check() accepted (for per-polygon
+  /// scratch arrays; no check of its own).
   uint32_t denseIndexOf(PolyRef ref) const noexcept {
     return slots_[slotOf(ref)].polyBase + polyIndexOf(ref);
   }
-  /// The cross-tile links of the polygon of a valid ref.
+  /// The cross-tile links of the polygon of `ref` (empty when the ref is not valid here).
   std::span<const detail::CrossLink> crossLinksOf(PolyRef ref) const noexcept;
 
   /// Internal: the slot table (valid refs index it).
