@@ -102,6 +102,19 @@ TEST_CASE("navinspect query: bad pairs, extents or file give one line and exit 2
   CHECK(run.exitCode == 2);
 }
 
+TEST_CASE("navinspect query --extents sets the nearest-polygon search box", "[cli][query]") {
+  const auto dir = nav::test::scratchDir("cli_query_extents");
+  REQUIRE(nav::test::writeGridNav(islandLevel(), dir / "level.nav"));
+  const auto above = writeText(dir / "above.txt", "0.5 1.5 0.5 6.5 0 6.5\n");  // start 1.5 m above the floor
+  const std::string nav = (dir / "level.nav").string();
+  ToolRun run = nav::test::runNavinspect({"query", nav, "--pairs", above.string(), "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  CHECK(nlohmann::json::parse(run.out)[0]["found"] == true);  // default half extents 2, 4, 2
+  run = nav::test::runNavinspect({"query", nav, "--pairs", above.string(), "--extents", "0.5,0.5,0.5", "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  CHECK(nlohmann::json::parse(run.out)[0]["found"] == false);
+}
+
 TEST_CASE("navbench query --json reports latency and throughput", "[cli][query][bench]") {
   const auto dir = nav::test::scratchDir("cli_bench_query");
   REQUIRE(nav::test::writeGridNav(islandLevel(), dir / "level.nav"));

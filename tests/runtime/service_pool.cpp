@@ -259,6 +259,24 @@ TEST_CASE("flushWork finishes every queued request", "[runtime][service][pool]")
   CHECK(counters.searchesRun == 300);
 }
 
+TEST_CASE("a throwing callback does not escape the service", "[runtime][service][pool]") {
+  for (uint32_t threads : {1u, 2u}) {
+    MazeService maze(threads);
+    const std::vector<PathRequest> requests = someRequests(maze.level, 8);
+    std::atomic<int> delivered{0};
+    for (const PathRequest& request : requests) {
+      maze.service.submit(request, [&](PathResponse) {
+        ++delivered;
+        throw std::runtime_error("a game's bug");
+      });
+    }
+    maze.service.flushWork();
+    CHECK(delivered.load() == 8);
+    CHECK(maze.service.counters().searchesRun == 8);
+    CHECK(hasResult(maze.service.submit(requests[0]).response.get().status));  // still serving
+  }
+}
+
 TEST_CASE("one thread: requests run synchronously on the caller", "[runtime][service][pool]") {
   MazeService maze(1);
   const GridLevel& level = maze.level;
