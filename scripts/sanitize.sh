@@ -81,10 +81,12 @@ configure() {
   fi
   mkdir -p "$dir"
   echo "$stamp" > "$dir/nav-sanitize.stamp"
-  run cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" \
-    -DNAV_SANITIZE="$sanitizers" "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log" >&2; return 1; }
+  local command=(cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx"
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="$OPT_FLAGS" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$OPT_FLAGS"
+    -DNAV_SANITIZE="$sanitizers" "$@")
+  echo "+ ${command[*]} > $dir/configure.log" >&2
+  "${command[@]}" > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log" >&2; return 1; }
 }
 
 # Sanitizer reports go to files under LOG_DIR (log_path), so that reports from child processes
@@ -222,4 +224,4 @@ main() {
   echo "sanitize.sh: all clean"
 }
 
-main "$@"
+main "$@"; exit

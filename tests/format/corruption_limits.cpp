@@ -20,7 +20,8 @@ std::atomic<size_t> g_largestAllocationBytes{0};
 
 }  // namespace
 
-// Replacements of the global allocation functions (the array and sized forms forward to these).
+// Replacements of the global allocation functions, every non-aligned form (Catch2 uses the
+// nothrow one): all allocate with malloc and free with free, so sanitizers see matching pairs.
 void* operator new(std::size_t bytes) {
   if (g_trackAllocations.load(std::memory_order_relaxed)) {
     size_t seen = g_largestAllocationBytes.load(std::memory_order_relaxed);
@@ -31,10 +32,20 @@ void* operator new(std::size_t bytes) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t bytes) { return ::operator new(bytes); }
+void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept {
+  try {
+    return ::operator new(bytes);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t bytes, const std::nothrow_t& tag) noexcept { return ::operator new(bytes, tag); }
 void operator delete(void* memory) noexcept { std::free(memory); }
 void operator delete[](void* memory) noexcept { std::free(memory); }
 void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
 void operator delete[](void* memory, std::size_t) noexcept { std::free(memory); }
+void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
 
 namespace {
 
