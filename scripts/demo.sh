@@ -7,4 +7,4 @@ bash scripts/build.sh > build/build.log 2>&1 || { tail -40 build/build.log; exit
 mkdir -p out
 ./build/cli/navbake samples/levels/courtyard.glb -o out/courtyard.nav --quiet --stats-json out/courtyard.stats.json
 ./build/cli/navinspect info out/courtyard.nav
-./build/samples/runtime_example/runtime_example out/courtyard.nav
+./build/samples/runtime_example/navbake_runtime_example out/courtyard.nav
