@@ -6,14 +6,12 @@
 
 #include <algorithm>
 
+#include "poly_geometry.h"
+
 namespace nav::runtime {
 namespace {
 
-Vec3 lerp(const Vec3& a, const Vec3& b, float t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
-}
-
-Vec3 midpoint(const Vec3& a, const Vec3& b) { return lerp(a, b, 0.5f); }
+Vec3 midpoint(const Vec3& a, const Vec3& b) { return geo::lerp(a, b, 0.5f); }
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "nav/runtime/bezier.h"
+#include "poly_geometry.h"
 
 namespace nav::runtime {
 namespace {
@@ -20,15 +21,6 @@ namespace {
 /// storey above or below never matches).
 constexpr float kOnPolyToleranceXzM = 0.01f;
 constexpr float kSurfaceToleranceYM = 1.0f;
-
-Vec3 lerp(const Vec3& a, const Vec3& b, float t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
-}
-
-float distance(const Vec3& a, const Vec3& b) {
-  const float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
 
 /// True when polygon `ref` holds `pos` (XZ within tolerance, height within a storey).
 bool polyHolds(NavQuery& query, PolyRef ref, const Vec3& pos) {
@@ -62,7 +54,7 @@ std::optional<std::pair<Vec3, Vec3>> sharedEdge(const Snapshot& snapshot, PolyRe
   for (const detail::CrossLink& link : snapshot.crossLinksOf(from)) {
     if (link.target != to) continue;
     const Vec3 a = vertex(link.edge), b = vertex(link.edge + 1);
-    return std::pair{lerp(a, b, link.tMin), lerp(a, b, link.tMax)};
+    return std::pair{geo::lerp(a, b, link.tMin), geo::lerp(a, b, link.tMax)};
   }
   return std::nullopt;
 }
@@ -73,7 +65,7 @@ Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const float lengthSq = ab.x * ab.x + ab.y * ab.y + ab.z * ab.z;
   if (lengthSq <= 0.0f) return a;
   const float t = ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y + (p.z - a.z) * ab.z) / lengthSq;
-  return lerp(a, b, std::fmin(1.0f, std::fmax(0.0f, t)));
+  return geo::lerp(a, b, std::fmin(1.0f, std::fmax(0.0f, t)));
 }
 
 /// Samples of `piece` after its start, walked from `cursor`; nothing when one step leaves the mesh.
@@ -137,7 +129,7 @@ std::vector<PathPoint> portalMidpointPath(NavQuery& query, std::span<const PolyR
     for (size_t i = 1; i < corridor.size(); ++i) {
       const auto edge = sharedEdge(*query.snapshot(), corridor[i - 1], corridor[i]);
       if (!edge) continue;  // no shared edge (should not happen on an A* corridor): skip the portal
-      path.push_back({withSurfaceHeight(query, corridor[i], lerp(edge->first, edge->second, 0.5f)), corridor[i]});
+      path.push_back({withSurfaceHeight(query, corridor[i], geo::lerp(edge->first, edge->second, 0.5f)), corridor[i]});
     }
     path.push_back(end);
     return path;
@@ -205,7 +197,7 @@ std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> 
 
 double polylineLengthM(std::span<const PathPoint> path) noexcept {
   double length = 0;
-  for (size_t i = 1; i < path.size(); ++i) length += distance(path[i - 1].pos, path[i].pos);
+  for (size_t i = 1; i < path.size(); ++i) length += geo::dist(path[i - 1].pos, path[i].pos);
   return length;
 }
 
