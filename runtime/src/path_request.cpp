@@ -4,12 +4,10 @@
 
 #include "nav/runtime/path_request.h"
 
-#include <cmath>
+#include "poly_geometry.h"
 
 namespace nav::runtime {
 namespace {
-
-bool isFinite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 PathResponse failed(QueryStatus status, PathResponse response = {}) {
   response.status = status;
@@ -78,7 +76,7 @@ QueryStatus postProcess(NavQuery& query, const PathRequest& request, const Neare
 
 PathResponse runOnce(NavQuery& query, const PathRequest& request) {
   PathResponse response;
-  if (!isFinite(request.start) || !isFinite(request.end) || !isFinite(request.halfExtents)) {
+  if (!geo::finite(request.start) || !geo::finite(request.end) || !geo::finite(request.halfExtents)) {
     return failed(QueryStatus::InvalidInput);
   }
   const NearestPoly from = query.findNearestPoly(request.start, request.halfExtents, request.filter);
