@@ -1,6 +1,7 @@
 /// @file find_path.cpp
-/// A* over polygons (Hart, Nilsson, Raphael 1968). A node is a polygon entered at the midpoint of
-/// the portal the search crossed (the start node at the start point); an edge costs its 3D
+/// A* over polygons (Hart, Nilsson, Raphael 1968). A node is a polygon entered at a point of
+/// the portal the search crossed, where the line parent -> goal crosses it, kept off the portal
+/// ends (the start node at the start point; Detour uses midpoints); an edge costs its 3D
 /// length times the area cost of the polygon it runs through, and the goal edge runs from the
 /// end polygon's entry point to the end point. The heuristic is the straight-line distance times
 /// the filter's cheapest area cost, so it never overestimates. Nodes are re-opened when a
@@ -37,6 +38,28 @@ bool costsValid(const QueryFilter& filter) {
     if (!(cost > 0) || !std::isfinite(cost)) return false;
   }
   return true;
+}
+
+/// Entry points stay this fraction of the portal's length away from its ends. On the five
+/// ../shared levels 0.2 was no worse than midpoints on any level's median or p95 (0 and 0.05
+/// were worse on ctf_inyard and oa_dm5: hugging a portal end overstates the next leg).
+constexpr float kEntryMargin = 0.2f;
+
+/// Where the search enters a polygon across portal a-b coming from `from`: the point where the
+/// XZ line from -> goal crosses the portal, clamped into the portal's middle (kEntryMargin).
+/// Midpoints overstate the cost of wide portals the path only grazes, so midpoint A* picks
+/// longer corridors; any point on the portal keeps g the length of a real path.
+Vec3 entryPoint(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& goal) {
+  const float edgeX = b.x - a.x, edgeZ = b.z - a.z;
+  const float rayX = goal.x - from.x, rayZ = goal.z - from.z;
+  const float denominator = edgeX * rayZ - edgeZ * rayX;  // cross(edge, ray)
+  float s = 0.5f;
+  if (std::fabs(denominator) > 1e-9f) {
+    s = ((from.x - a.x) * rayZ - (from.z - a.z) * rayX) / denominator;  // cross(from - a, ray) / cross(edge, ray)
+  } else {
+    s = geo::distSqXZ(a, goal) < geo::distSqXZ(b, goal) ? 0.0f : 1.0f;  // parallel: the end nearer the goal
+  }
+  return geo::lerp(a, b, std::clamp(s, kEntryMargin, 1.0f - kEntryMargin));
 }
 
 /// What the search loop found.
@@ -146,7 +169,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
         if (from.parent != UINT32_MAX && scratch.nodes[from.parent].ref == next) return;
         const PolyView n = view(snapshot, next);
         if (!filter.passes(*n.poly)) return;
-        const Vec3 entry = geo::lerp(a, b, 0.5f);
+        const Vec3 entry = entryPoint(a, b, from.pos, endPos);
         float costM = from.costM + geo::dist(from.pos, entry) * currentCostMul;
         float heuristicM = geo::dist(entry, endPos) * heuristicScale;
         if (next == endRef) {

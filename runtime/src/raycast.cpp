@@ -23,7 +23,19 @@ struct Exit {
   Vec3 outward;    // outward XZ normal of the exit edge, not normalised
 };
 
-/// Clips start + t * delta (t in [tEnter, 1]) against the polygon; returns the exit.
+/// Exit parameters this close count as one (collinear edges of a polygon share their line).
+constexpr float kSameExitT = 1e-6f;
+
+/// True when the point start + t * delta lies on edge a-b in XZ (its projection within the edge).
+bool crossesEdge(const Vec3& a, const Vec3& b, const Vec3& start, const Vec3& delta, float t) {
+  float along = 0;
+  geo::closestOnSegmentXZ(a, b, geo::madd(start, delta, t), along);
+  return along > 0 && along < 1;
+}
+
+/// Clips start + t * delta (t in [tEnter, 1]) against the polygon; returns the exit. A polygon
+/// may have collinear edges (a wall piece between two portals on one side): of the edges the
+/// segment leaves through at the same t, the exit is the one holding the crossing point.
 Exit exitOf(const Vec3* verts, int count, float sign, const Vec3& start, const Vec3& delta, float tEnter) {
   Exit exit;
   exit.t = 1;
@@ -35,7 +47,8 @@ Exit exitOf(const Vec3* verts, int count, float sign, const Vec3& start, const V
     const float along = outward.x * delta.x + outward.z * delta.z;
     if (along <= 0) continue;  // moving inwards or parallel: this edge cannot be the exit
     const float t = (outward.x * (a.x - start.x) + outward.z * (a.z - start.z)) / along;
-    if (t < exit.t) {
+    const bool tie = exit.edge >= 0 && std::fabs(t - exit.t) <= kSameExitT;
+    if (tie ? crossesEdge(a, b, start, delta, t) : t < exit.t) {
       exit.t = t;
       exit.edge = i;
       exit.outward = outward;

@@ -413,3 +413,80 @@ TEST_CASE("open ground gives a straight path even where midpoint A* would zigzag
   CHECK(result.corridor.front() == query.findNearestPoly({0.5f, 0, 0.5f}, {}).ref);
   CHECK(result.corridor.back() == query.findNearestPoly({9.5f, 0, 3.5f}, {}).ref);
 }
+
+namespace {
+
+/// Four convex polygons around a hole (x in [3, 7], z in [-0.5, 0.1]), y = 0:
+/// A (x 0..3) and D (x 7..10) span z -1 .. 2.1; B (above the hole) joins them through wide
+/// portals z 0.1 .. 2.1, C (below it) through narrow ones z -1 .. -0.5.
+TileData holeWithTwoWays() {
+  TileData tile;
+  auto vertex = [&](float x, float z) {
+    tile.verts.push_back({x, 0, z});
+    tile.bounds.expand(tile.verts.back());
+    return static_cast<uint16_t>(tile.verts.size() - 1);
+  };
+  const uint16_t a0 = vertex(0, -1), a1 = vertex(0, 2.1f);
+  const uint16_t l0 = vertex(3, -1), l1 = vertex(3, -0.5f), l2 = vertex(3, 0.1f), l3 = vertex(3, 2.1f);
+  const uint16_t r0 = vertex(7, -1), r1 = vertex(7, -0.5f), r2 = vertex(7, 0.1f), r3 = vertex(7, 2.1f);
+  const uint16_t d0 = vertex(10, -1), d1 = vertex(10, 2.1f);
+  auto poly = [&](std::initializer_list<std::pair<uint16_t, uint16_t>> edges) {  // (vertex, neighbour code)
+    Poly& p = tile.polys.emplace_back();
+    for (const auto& [v, code] : edges) {
+      p.verts[p.vertCount] = v;
+      p.neighbours[p.vertCount++] = code;
+    }
+  };
+  const uint16_t toA = edgeToPoly(0), toB = edgeToPoly(1), toC = edgeToPoly(2), toD = edgeToPoly(3);
+  // Counter-clockwise in (x, z); edge i runs verts[i] -> verts[i + 1].
+  poly({{a0, kEdgeWall}, {l0, toC}, {l1, kEdgeWall}, {l2, toB}, {l3, kEdgeWall}, {a1, kEdgeWall}});  // A
+  poly({{l2, kEdgeWall}, {r2, toD}, {r3, kEdgeWall}, {l3, toA}});                                    // B
+  poly({{l0, kEdgeWall}, {r0, toD}, {r1, kEdgeWall}, {l1, toA}});                                    // C
+  poly({{r0, kEdgeWall}, {d0, kEdgeWall}, {d1, kEdgeWall}, {r3, toB}, {r2, kEdgeWall}, {r1, toC}});  // D
+  return tile;
+}
+
+}  // namespace
+
+TEST_CASE("A* entry points find the shorter way past a hole where portal midpoints do not",
+          "[runtime][core][path][entry]") {
+  // The line start -> end is blocked by the hole, so no straight shortcut applies. The way over
+  // B is shorter (it grazes the hole's top at z = 0.1), but B's portals are wide: costed at their
+  // midpoints (z = 1.1) it looks longer than the way under C (midpoints z = -0.75), so midpoint
+  // A* takes C. Entry points where the line to the goal crosses each portal cost B truthfully.
+  GridSpec spec;
+  spec.cells = 16;
+  NavMesh mesh(nav::test::gridParams(spec));
+  REQUIRE(mesh.addTile(holeWithTwoWays()).ok());
+  NavQuery query(mesh);
+  const Vec3 start{1, 0, 0}, end{9, 0, 0};
+  const auto result = nav::test::queryPath(query, start, end);
+  REQUIRE(result.path.status == QueryStatus::Ok);
+  REQUIRE(result.corridor.size() == 3);
+  CHECK(polyIndexOf(result.corridor[1]) == 1);  // B
+  const float overB = 2 * std::hypot(2.0f, 0.1f) + 4;   // start -> (3, 0.1) -> (7, 0.1) -> end
+  const float underC = 2 * std::hypot(2.0f, 0.5f) + 4;  // start -> (3, -0.5) -> (7, -0.5) -> end
+  CHECK(result.lengthM == Approx(overB).margin(1e-3));
+  CHECK(result.lengthM < underC - 0.1f);
+}
+
+TEST_CASE("raycast leaves a polygon through the collinear edge that holds the crossing", "[runtime][core][raycast]") {
+  // A's side x = 3 is three collinear edges: portal to C, the hole's wall, portal to B. The ray
+  // along z = 0 meets that side inside the wall piece and must stop there (not pass into C,
+  // the first edge on the same line).
+  GridSpec spec;
+  spec.cells = 16;
+  NavMesh mesh(nav::test::gridParams(spec));
+  REQUIRE(mesh.addTile(holeWithTwoWays()).ok());
+  NavQuery query(mesh);
+  const NearestPoly start = query.findNearestPoly({1, 0, 0}, {});
+  REQUIRE(start.status == QueryStatus::Ok);
+  const RaycastResult blocked = query.raycast(start.ref, {1, 0, 0}, {9, 0, 0}, {});
+  REQUIRE(blocked.status == QueryStatus::Ok);
+  CHECK(blocked.hit);
+  CHECK(blocked.t == Approx(0.25f));
+  CHECK(polyIndexOf(blocked.lastPoly) == 0);
+  const RaycastResult over = query.raycast(start.ref, {1, 0, 1}, {9, 0, 1}, {});  // through B
+  CHECK_FALSE(over.hit);
+  CHECK(polyIndexOf(over.lastPoly) == 3);
+}
