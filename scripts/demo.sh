@@ -3,6 +3,7 @@
 # summarise it, and find one smoothed path through it with the runtime-only example program.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mkdir -p build
 bash scripts/build.sh > build/build.log 2>&1 || { tail -40 build/build.log; exit 1; }
 mkdir -p out
 ./build/cli/navbake samples/levels/courtyard.glb -o out/courtyard.nav --quiet --stats-json out/courtyard.stats.json
