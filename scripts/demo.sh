@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p build
-bash scripts/build.sh > build/build.log 2>&1 || { tail -40 build/build.log; exit 1; }
+bash scripts/build.sh navbake navinspect navbake_runtime_example > build/build.log 2>&1 || { tail -40 build/build.log; exit 1; }
 mkdir -p out
 ./build/cli/navbake samples/levels/courtyard.glb -o out/courtyard.nav --quiet --stats-json out/courtyard.stats.json
 ./build/cli/navinspect info out/courtyard.nav
