@@ -108,7 +108,7 @@ uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& 
   float bestDistSq = std::numeric_limits<float>::max();
   for (uint32_t i = 0; i < nodes.size(); ++i) {
     const PolyView p = view(snapshot, nodes[i].ref);
-    if (distSqXZToPoly(p, goal) >= bestDistSq) continue;  // cannot be closer in 3D either
+    if (distSqXZToPoly(p, goal, bestDistSq) >= bestDistSq) continue;  // cannot be closer in 3D either
     bool overPoly = false;
     const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
     const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
@@ -171,9 +171,10 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
         if (!filter.passes(*n.poly)) return;
         const Vec3 entry = entryPoint(a, b, from.pos, endPos);
         float costM = from.costM + geo::dist(from.pos, entry) * currentCostMul;
-        float heuristicM = geo::dist(entry, endPos) * heuristicScale;
+        const float toGoalM = geo::dist(entry, endPos);
+        float heuristicM = toGoalM * heuristicScale;
         if (next == endRef) {
-          costM += geo::dist(entry, endPos) * filter.costOf(n.poly->area);
+          costM += toGoalM * filter.costOf(n.poly->area);
           heuristicM = 0;
         }
         const uint32_t dense = snapshot.denseIndexOf(next);

@@ -3,23 +3,33 @@
 
 #include "mesh_access.h"
 
+#include <algorithm>
+
 namespace nav::runtime {
 
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly) {
   Vec3 verts[geo::kMaxVerts];
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   float heightM = 0;
-  overPoly = geo::pointInPolyXZ(verts, count, pos) && geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM);
+  overPoly = geo::pointInPolyXZ(verts, count, p.winding, pos) && geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM);
   if (overPoly) return {pos.x, heightM, pos.z};
   Vec3 boundary = geo::closestOnPolyBoundaryXZ(verts, count, pos);
   if (geo::surfaceHeight(*p.tile, p.index, boundary.x, boundary.z, heightM)) boundary.y = heightM;
   return boundary;
 }
 
-float distSqXZToPoly(const PolyView& p, const Vec3& pos) {
+float distSqXZToPoly(const PolyView& p, const Vec3& pos, float skipAtSq) {
   Vec3 verts[geo::kMaxVerts];
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
-  if (geo::pointInPolyXZ(verts, count, pos)) return 0;
+  float minX = verts[0].x, maxX = verts[0].x, minZ = verts[0].z, maxZ = verts[0].z;
+  for (int i = 1; i < count; ++i) {
+    minX = std::min(minX, verts[i].x), maxX = std::max(maxX, verts[i].x);
+    minZ = std::min(minZ, verts[i].z), maxZ = std::max(maxZ, verts[i].z);
+  }
+  const float boxX = std::max({minX - pos.x, 0.0f, pos.x - maxX}), boxZ = std::max({minZ - pos.z, 0.0f, pos.z - maxZ});
+  const float boxDistSq = boxX * boxX + boxZ * boxZ;  // a lower bound of the polygon's distance
+  if (boxDistSq >= skipAtSq) return boxDistSq;
+  if (geo::pointInPolyXZ(verts, count, p.winding, pos)) return 0;
   return geo::distSqXZ(geo::closestOnPolyBoundaryXZ(verts, count, pos), pos);
 }
 
@@ -44,7 +54,7 @@ bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left
     found = true;
   }
   if (!found) {
-    for (const detail::CrossLink& link : snapshot.crossLinksOf(from)) {
+    for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, from)) {
       if (link.target != to) continue;
       const Vec3& ea = p.tile->verts[poly.verts[link.edge]];
       const Vec3& eb = p.tile->verts[poly.verts[(link.edge + 1) % poly.vertCount]];

@@ -16,6 +16,7 @@ struct PolyView {
   uint32_t slot = 0;               ///< tile slot
   uint32_t salt = 0;               ///< slot salt
   uint32_t index = 0;              ///< polygon index in the tile
+  float winding = 0;               ///< +1 / -1 (see windingOf); 0 = not filled in
 };
 
 /// +1 when the polygon runs counter-clockwise in the (x, z) frame, else -1 (precomputed).
@@ -28,7 +29,17 @@ inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
   const uint32_t slot = slotOf(ref);
   const detail::SlotEntry& entry = snapshot.slots()[slot];
   const uint32_t index = polyIndexOf(ref);
-  return PolyView{&entry.tile->data, &entry.tile->data.polys[index], slot, entry.salt, index};
+  return PolyView{&entry.tile->data, &entry.tile->data.polys[index], slot, entry.salt, index,
+                  static_cast<float>(entry.tile->winding[index])};
+}
+
+/// Snapshot::crossLinksOf without its validity check (the ref was checked already).
+inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& snapshot, PolyRef ref) {
+  const detail::TileLinks& links = *snapshot.slots()[slotOf(ref)].links;
+  const uint32_t poly = polyIndexOf(ref);
+  if (poly + 1 >= links.firstByPoly.size()) return {};
+  return std::span<const detail::CrossLink>(links.links)
+      .subspan(links.firstByPoly[poly], links.firstByPoly[poly + 1] - links.firstByPoly[poly]);
 }
 
 /// Calls fn(neighbourRef, edge, a, b) for every polygon reachable across an edge of `p`;
@@ -51,7 +62,7 @@ void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, 
     }
   }
   if (!hasPortal) return;
-  for (const detail::CrossLink& link : snapshot.crossLinksOf(ref)) {
+  for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, ref)) {
     const int e = static_cast<int>(link.edge);
     const Vec3& a = tile.verts[poly.verts[e]];
     const Vec3& b = tile.verts[poly.verts[(e + 1) % poly.vertCount]];
@@ -64,8 +75,9 @@ void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, 
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 
 /// Squared XZ distance from pos to the polygon (0 inside): a lower bound of the 3D distance to
-/// closestPointOn, cheap enough to skip polygons that cannot win.
-float distSqXZToPoly(const PolyView& p, const Vec3& pos);
+/// closestPointOn, cheap enough to skip polygons that cannot win. Returns at once (with a
+/// value >= `skipAtSq`) when the polygon's XZ box already lies that far away.
+float distSqXZToPoly(const PolyView& p, const Vec3& pos, float skipAtSq = INFINITY);
 
 /// The surface height of the polygon at (pos.x, pos.z), or the height of the closest boundary
 /// point when (x, z) lies just outside (numerical slivers).

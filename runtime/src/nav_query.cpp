@@ -42,7 +42,18 @@ struct NearestSearch {
   NearestPoly best;
   double bestDistSq = std::numeric_limits<double>::infinity();
 
-  void consider(uint32_t slot, uint32_t polyIndex) {
+  /// A lower bound of the distance measure below for any polygon inside `box`.
+  double lowerBoundSq(const Aabb& box) const {
+    const double dx = std::max({double{box.min.x} - center.x, 0.0, double{center.x} - box.max.x});
+    const double dy = std::max({double{box.min.y} - center.y, 0.0, double{center.y} - box.max.y});
+    const double dz = std::max({double{box.min.z} - center.z, 0.0, double{center.z} - box.max.z});
+    const double aboveM = std::max(0.0, dy - snapshot.params().linkClimbM);
+    return std::min(dx * dx + dy * dy + dz * dz, aboveM * aboveM);
+  }
+
+  /// Considers polygon `polyIndex` of `slot`, whose box (polygon and detail vertices) is `box`.
+  void consider(uint32_t slot, uint32_t polyIndex, const Aabb& box) {
+    if (lowerBoundSq(box) >= bestDistSq) return;  // cannot win: skip its geometry
     const detail::SlotEntry& entry = snapshot.slots()[slot];
     const Poly& poly = entry.tile->data.polys[polyIndex];
     if (!filter.passes(poly)) return;
@@ -50,7 +61,7 @@ struct NearestSearch {
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, poly, verts);
     float heightM = 0;
-    const bool overPoly = geo::pointInPolyXZ(verts, count, center) &&
+    const bool overPoly = geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
                           geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM);
     Vec3 point{center.x, heightM, center.z};
     if (!overPoly) {
@@ -73,7 +84,8 @@ struct NearestSearch {
     if (!overlaps(tile.bounds, min, max)) return;
     if (tile.bvTree.empty()) {
       for (uint32_t p = 0; p < tile.polys.size(); ++p) {
-        if (overlaps(polyBounds(tile, p), min, max)) consider(slot, p);
+        const Aabb box = polyBounds(tile, p);
+        if (overlaps(box, min, max)) consider(slot, p, box);
       }
       return;
     }
@@ -82,7 +94,7 @@ struct NearestSearch {
       const BvNode& node = tile.bvTree[i];
       const bool hit = overlaps(node.bounds, min, max);
       if (node.index >= 0) {
-        if (hit) consider(slot, static_cast<uint32_t>(node.index));
+        if (hit) consider(slot, static_cast<uint32_t>(node.index), node.bounds);
         ++i;
       } else {
         i += hit ? 1 : static_cast<size_t>(-static_cast<int64_t>(node.index));
@@ -173,7 +185,7 @@ PolyHeight NavQuery::getPolyHeight(PolyRef ref, const Vec3& pos) noexcept {
   Vec3 verts[geo::kMaxVerts];
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   float heightM = 0;
-  if (!geo::pointInPolyXZ(verts, count, pos)) return PolyHeight{QueryStatus::NotFound, 0};
+  if (!geo::pointInPolyXZ(verts, count, p.winding, pos)) return PolyHeight{QueryStatus::NotFound, 0};
   if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM)) heightM = heightOn(p, pos);
   return PolyHeight{QueryStatus::Ok, heightM};
 }

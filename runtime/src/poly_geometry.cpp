@@ -23,8 +23,10 @@ float signedAreaXZ(const Vec3* verts, int count) {
 
 float windingSign(const Vec3* verts, int count) { return signedAreaXZ(verts, count) >= 0 ? 1.0f : -1.0f; }
 
-bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p) {
-  const float sign = windingSign(verts, count);
+bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p) { return pointInPolyXZ(verts, count, 0.0f, p); }
+
+bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p) {
+  const float sign = winding != 0 ? winding : windingSign(verts, count);
   constexpr float kEpsilon = 1e-6f;
   for (int i = 0, j = count - 1; i < count; j = i++) {
     if (orient(verts[j], verts[i], p) * sign < -kEpsilon) return false;
@@ -67,11 +69,16 @@ bool triangleHeight(const Vec3& a, const Vec3& b, const Vec3& c, float x, float 
   const float area = orient(a, b, c);
   if (std::fabs(area) < 1e-12f) return false;
   const Vec3 p{x, 0, z};
-  const float wa = orient(b, c, p) / area;
-  const float wb = orient(c, a, p) / area;
-  const float wc = 1.0f - wa - wb;
+  // Barycentric weights w = orient / area must each be >= kTolerance; test the unnormalised
+  // orientations against kTolerance * area first, so that most misses need no division.
   constexpr float kTolerance = -1e-4f;
-  if (wa < kTolerance || wb < kTolerance || wc < kTolerance) return false;
+  const float sign = area > 0 ? 1.0f : -1.0f;
+  const float slack = kTolerance * std::fabs(area);
+  const float oa = orient(b, c, p), ob = orient(c, a, p);
+  if (oa * sign < slack || ob * sign < slack) return false;
+  const float wa = oa / area, wb = ob / area;
+  const float wc = 1.0f - wa - wb;
+  if (wc < kTolerance) return false;
   heightM = wa * a.y + wb * b.y + wc * c.y;
   return true;
 }

@@ -46,6 +46,8 @@ float windingSign(const Vec3* verts, int count);
 float signedAreaXZ(const Vec3* verts, int count);
 /// True when p lies inside or on the convex polygon in XZ (either winding).
 bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p);
+/// pointInPolyXZ for a polygon whose windingSign is known (+1 / -1; 0 = unknown, computed).
+bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p);
 /// Closest point to p on segment a-b in XZ; `t` receives its parameter 0..1; y interpolated.
 Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t);
 /// Squared XZ distance from p to segment a-b.

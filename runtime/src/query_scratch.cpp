@@ -8,12 +8,9 @@
 namespace nav::runtime {
 
 void NavQuery::Scratch::beginSearch(uint32_t polygonCount) {
-  if (polyStamp.size() < polygonCount) {
-    polyStamp.resize(polygonCount, 0);
-    polyNode.resize(polygonCount, 0);
-  }
+  if (polyNodes.size() < polygonCount) polyNodes.resize(polygonCount);
   if (++stamp == 0) {  // wrapped: old stamps could alias, clear them once
-    std::fill(polyStamp.begin(), polyStamp.end(), 0);
+    std::fill(polyNodes.begin(), polyNodes.end(), PolySlot{});
     stamp = 1;
   }
   nodes.clear();
@@ -24,8 +21,7 @@ uint32_t NavQuery::Scratch::addNode(uint32_t dense, PolyRef ref) {
   const auto index = static_cast<uint32_t>(nodes.size());
   SearchNode& node = nodes.emplace_back();
   node.ref = ref;
-  polyStamp[dense] = stamp;
-  polyNode[dense] = index;
+  polyNodes[dense] = PolySlot{stamp, index};
   return index;
 }
 

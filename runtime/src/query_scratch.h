@@ -27,8 +27,12 @@ struct SearchNode {
 struct NavQuery::Scratch {
   std::vector<SearchNode> nodes;
   std::vector<uint32_t> heap;        // node indices
-  std::vector<uint32_t> polyStamp;   // by dense polygon index: search stamp of polyNode
-  std::vector<uint32_t> polyNode;    // by dense polygon index: node index when stamped
+  /// A polygon's node, valid while `stamp` equals the search stamp (one cache line holds 8).
+  struct PolySlot {
+    uint32_t stamp = 0;
+    uint32_t node = 0;
+  };
+  std::vector<PolySlot> polyNodes;   // by dense polygon index
   uint32_t stamp = 0;
   std::vector<uint32_t> work;        // path reconstruction, BFS queues
   std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
@@ -38,7 +42,8 @@ struct NavQuery::Scratch {
   void beginSearch(uint32_t polygonCount);
   /// Node of dense polygon `dense`, or UINT32_MAX.
   uint32_t nodeOf(uint32_t dense) const {
-    return polyStamp[dense] == stamp ? polyNode[dense] : UINT32_MAX;
+    const PolySlot& slot = polyNodes[dense];
+    return slot.stamp == stamp ? slot.node : UINT32_MAX;
   }
   /// Creates the node of dense polygon `dense`.
   uint32_t addNode(uint32_t dense, PolyRef ref);
