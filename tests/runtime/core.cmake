@@ -3,6 +3,7 @@
 # the ../shared levels in memory with nav::bake (a test may link the baker; a game never does).
 nav_add_test(nav_tests_runtime_core
   SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/core_alloc_tests.cpp
     ${CMAKE_CURRENT_LIST_DIR}/core_bad_input_tests.cpp
     ${CMAKE_CURRENT_LIST_DIR}/core_level_tests.cpp
     ${CMAKE_CURRENT_LIST_DIR}/core_mesh_tests.cpp
