@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
+  zlib1g-dev                      # assimp's CMake package links libz.so but Debian's libassimp-dev does not pull it in
   libassimp-dev libembree-dev libeigen3-dev libzstd-dev libcli11-dev catch2 nlohmann-json3-dev
   clang libclang-rt-14-dev llvm   # sanitizers and libFuzzer (scripts/sanitize.sh)
   assimp-testmodels               # broken glTF files for the robustness tests
