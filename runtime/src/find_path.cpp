@@ -167,7 +167,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
         if (outcome.budgetHit) return;
         const SearchNode& from = scratch.nodes[current];
         if (from.parent != UINT32_MAX && scratch.nodes[from.parent].ref == next) return;
-        const PolyView n = view(snapshot, next);
+        const PolyAndDense n = polyAndDense(snapshot, next);
         if (!filter.passes(*n.poly)) return;
         const Vec3 entry = entryPoint(a, b, from.pos, endPos);
         float costM = from.costM + geo::dist(from.pos, entry) * currentCostMul;
@@ -177,7 +177,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
           costM += toGoalM * filter.costOf(n.poly->area);
           heuristicM = 0;
         }
-        const uint32_t dense = snapshot.denseIndexOf(next);
+        const uint32_t dense = n.dense;
         uint32_t node = scratch.nodeOf(dense);
         if (node == UINT32_MAX) {
           if (options.maxNodes != 0 && scratch.nodes.size() >= options.maxNodes) {

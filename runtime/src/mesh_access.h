@@ -33,6 +33,19 @@ inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
                   static_cast<float>(entry.tile->winding[index])};
 }
 
+/// A valid ref's polygon and dense index (Snapshot::denseIndexOf) from one slot-table read.
+struct PolyAndDense {
+  const Poly* poly = nullptr;  ///< the polygon
+  uint32_t dense = 0;          ///< dense polygon index
+};
+
+/// The polygon and dense index of a valid ref (the A* inner loop's lookup).
+inline PolyAndDense polyAndDense(const Snapshot& snapshot, PolyRef ref) {
+  const detail::SlotEntry& entry = snapshot.slots()[slotOf(ref)];
+  const uint32_t index = polyIndexOf(ref);
+  return PolyAndDense{&entry.tile->data.polys[index], entry.polyBase + index};
+}
+
 /// Snapshot::crossLinksOf without its validity check (the ref was checked already).
 inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& snapshot, PolyRef ref) {
   const detail::TileLinks& links = *snapshot.slots()[slotOf(ref)].links;

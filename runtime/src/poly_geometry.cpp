@@ -69,16 +69,11 @@ bool triangleHeight(const Vec3& a, const Vec3& b, const Vec3& c, float x, float 
   const float area = orient(a, b, c);
   if (std::fabs(area) < 1e-12f) return false;
   const Vec3 p{x, 0, z};
-  // Barycentric weights w = orient / area must each be >= kTolerance; test the unnormalised
-  // orientations against kTolerance * area first, so that most misses need no division.
-  constexpr float kTolerance = -1e-4f;
-  const float sign = area > 0 ? 1.0f : -1.0f;
-  const float slack = kTolerance * std::fabs(area);
-  const float oa = orient(b, c, p), ob = orient(c, a, p);
-  if (oa * sign < slack || ob * sign < slack) return false;
-  const float wa = oa / area, wb = ob / area;
+  const float wa = orient(b, c, p) / area;
+  const float wb = orient(c, a, p) / area;
   const float wc = 1.0f - wa - wb;
-  if (wc < kTolerance) return false;
+  constexpr float kTolerance = -1e-4f;
+  if (wa < kTolerance || wb < kTolerance || wc < kTolerance) return false;
   heightM = wa * a.y + wb * b.y + wc * c.y;
   return true;
 }
