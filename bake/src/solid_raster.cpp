@@ -140,12 +140,19 @@ void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
     if (a.maxY != b.maxY) return a.maxY < b.maxY;
     return a.area < b.area;
   };
-  // Columns hold a handful of spans: insertion sort beats std::sort's setup.
-  for (size_t i = 1; i < spans.size(); ++i) {
-    const SolidSpan moving = spans[i];
-    size_t j = i;
-    for (; j > 0 && less(moving, spans[j - 1]); --j) spans[j] = spans[j - 1];
-    spans[j] = moving;
+  // Most columns hold a handful of spans, where insertion sort beats std::sort's setup; wall
+  // columns collect one piece per wall triangle, where its quadratic cost shows. Equal keys are
+  // equal spans, so either sort gives the same result.
+  constexpr size_t kInsertionSortMax = 16;
+  if (spans.size() > kInsertionSortMax) {
+    std::sort(spans.begin(), spans.end(), less);
+  } else {
+    for (size_t i = 1; i < spans.size(); ++i) {
+      const SolidSpan moving = spans[i];
+      size_t j = i;
+      for (; j > 0 && less(moving, spans[j - 1]); --j) spans[j] = spans[j - 1];
+      spans[j] = moving;
+    }
   }
   size_t kept = 0;
   for (size_t i = 1; i < spans.size(); ++i) {
