@@ -102,17 +102,39 @@ bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef end
   return true;
 }
 
-/// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends.
+/// Squared XZ distance from `pos` to a box (0 inside).
+float distSqXZToBox(const Aabb& box, const Vec3& pos) {
+  const float dx = std::max({box.min.x - pos.x, 0.0f, pos.x - box.max.x});
+  const float dz = std::max({box.min.z - pos.z, 0.0f, pos.z - box.max.z});
+  return dx * dx + dz * dz;
+}
+
+/// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
+/// (ties: the lower node index). The node whose entry point lies nearest the goal is measured
+/// first, so that its distance lets the XZ bounds (the tile's box, the polygon's box and shape)
+/// skip most other nodes before their polygon is read.
 uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
-  uint32_t best = 0;
-  float bestDistSq = std::numeric_limits<float>::max();
-  for (uint32_t i = 0; i < nodes.size(); ++i) {
-    const PolyView p = view(snapshot, nodes[i].ref);
-    if (distSqXZToPoly(p, goal, bestDistSq) >= bestDistSq) continue;  // cannot be closer in 3D either
+  auto distSqOf = [&](const PolyView& p) {
     bool overPoly = false;
     const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
-    const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
-    if (distSq < bestDistSq) {
+    return d.x * d.x + d.y * d.y + d.z * d.z;
+  };
+  uint32_t seed = 0;
+  for (uint32_t i = 1; i < nodes.size(); ++i) {
+    if (geo::distSqXZ(nodes[i].pos, goal) < geo::distSqXZ(nodes[seed].pos, goal)) seed = i;
+  }
+  uint32_t best = seed;
+  float bestDistSq = distSqOf(view(snapshot, nodes[seed].ref));
+  auto cannotWin = [&](float lowerBoundSq, uint32_t i) {
+    return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
+  };
+  for (uint32_t i = 0; i < nodes.size(); ++i) {
+    if (i == seed) continue;
+    const PolyView p = view(snapshot, nodes[i].ref);
+    if (cannotWin(distSqXZToBox(p.tile->bounds, goal), i)) continue;
+    if (cannotWin(distSqXZToPoly(p, goal, bestDistSq), i)) continue;  // cannot be closer in 3D either
+    const float distSq = distSqOf(p);
+    if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
       bestDistSq = distSq;
       best = i;
     }
