@@ -25,6 +25,10 @@ using Clock = std::chrono::steady_clock;
 /// Bumped whenever the mesh half's output for the same input changes.
 constexpr uint32_t kInputHashVersion = 1;
 
+/// zstd level of the tile blobs. Level 3 compresses about 3x faster than 9 on our tiles for
+/// files a few percent larger (docs/benchmarks.md, "Speed work").
+constexpr int kZstdLevel = 3;
+
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -120,7 +124,7 @@ TileOutcome processTile(const RasterLevel& level, const BakeConfig& config, cons
     return out;
   }
   const auto start = Clock::now();
-  out.encoded = compressTile(tile, plan.inputHash);
+  out.encoded = compressTile(tile, plan.inputHash, kZstdLevel);
   out.compressMs = millisecondsSince(start);
   return out;
 }
