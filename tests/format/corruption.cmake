@@ -9,6 +9,7 @@ nav_add_test(nav_tests_format_corruption
     corruption_limits.cpp
     corruption_atomic_write.cpp
     corruption_replay.cpp
+    alloc_probe.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/seed_files.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/decode_all.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/reseal.cpp

@@ -1,51 +1,15 @@
 /// @file corruption_limits.cpp
 /// Files that claim huge counts (2^31 tiles, a 4 GB tile, 2^32 vertices) are rejected before
-/// anything of that size is allocated. A replacement global operator new records the largest
-/// single allocation made while a decode runs; it must stay near the size of the input.
+/// anything of that size is allocated. The format tests' AllocationProbe (a replacement global
+/// operator new, alloc_probe.cpp) records the largest single allocation made while a decode
+/// runs; it must stay near the size of the input.
 
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "alloc_probe.h"
 #include "corruption_support.h"
 #include "nav/format/container.h"
 #include "reseal.h"
-
-namespace {
-
-std::atomic<bool> g_trackAllocations{false};
-std::atomic<size_t> g_largestAllocationBytes{0};
-
-}  // namespace
-
-// Replacements of the global allocation functions, every non-aligned form (Catch2 uses the
-// nothrow one): all allocate with malloc and free with free, so sanitizers see matching pairs.
-void* operator new(std::size_t bytes) {
-  if (g_trackAllocations.load(std::memory_order_relaxed)) {
-    size_t seen = g_largestAllocationBytes.load(std::memory_order_relaxed);
-    while (bytes > seen && !g_largestAllocationBytes.compare_exchange_weak(seen, bytes)) {
-    }
-  }
-  if (void* memory = std::malloc(bytes == 0 ? 1 : bytes)) return memory;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t bytes) { return ::operator new(bytes); }
-void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept {
-  try {
-    return ::operator new(bytes);
-  } catch (const std::bad_alloc&) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t bytes, const std::nothrow_t& tag) noexcept { return ::operator new(bytes, tag); }
-void operator delete(void* memory) noexcept { std::free(memory); }
-void operator delete[](void* memory) noexcept { std::free(memory); }
-void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
-void operator delete[](void* memory, std::size_t) noexcept { std::free(memory); }
-void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
-void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
 
 namespace {
 
@@ -58,14 +22,12 @@ constexpr int kTileCountFields = 6;
 // Generous bound on any single allocation while decoding a few-KB input.
 constexpr size_t kSmallAllocationBytes = 1u << 20;
 
-/// The largest single allocation `decode` makes.
+/// The largest single allocation `decode` makes (AllocationProbe, alloc_probe.h).
 template <class Decode>
 size_t largestAllocationDuring(Decode&& decode) {
-  g_largestAllocationBytes = 0;
-  g_trackAllocations = true;
+  const nav::test::AllocationProbe probe;
   decode();
-  g_trackAllocations = false;
-  return g_largestAllocationBytes.load();
+  return probe.largestBytes();
 }
 
 size_t headerBytes(const std::vector<uint8_t>& file) { return readU32(file, nav::seed::kHeaderSizeOffset); }
