@@ -185,10 +185,11 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
       }
       const PolyView p = view(snapshot, currentRef);
       const float currentCostMul = filter.costOf(p.poly->area);
+      const uint32_t parent = scratch.nodes[current].parent;
+      const PolyRef parentRef = parent != UINT32_MAX ? scratch.nodes[parent].ref : PolyRef{};
       forEachNeighbour(snapshot, currentRef, p, [&](PolyRef next, int, const Vec3& a, const Vec3& b) {
-        if (outcome.budgetHit) return;
+        if (outcome.budgetHit || next == parentRef) return;
         const SearchNode& from = scratch.nodes[current];
-        if (from.parent != UINT32_MAX && scratch.nodes[from.parent].ref == next) return;
         const PolyAndDense n = polyAndDense(snapshot, next);
         if (!filter.passes(*n.poly)) return;
         const Vec3 entry = entryPoint(a, b, from.pos, endPos);

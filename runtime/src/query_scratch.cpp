@@ -26,55 +26,55 @@ uint32_t NavQuery::Scratch::addNode(uint32_t dense, PolyRef ref) {
 }
 
 void NavQuery::Scratch::push(uint32_t node) {
-  nodes[node].heapIndex = static_cast<uint32_t>(heap.size());
-  heap.push_back(node);
+  heap.push_back(HeapEntry{nodes[node].totalM, node});
   siftUp(heap.size() - 1);
 }
 
 uint32_t NavQuery::Scratch::pop() {
-  const uint32_t top = heap.front();
+  const uint32_t top = heap.front().node;
   nodes[top].heapIndex = UINT32_MAX;
-  const uint32_t last = heap.back();
+  const HeapEntry last = heap.back();
   heap.pop_back();
   if (!heap.empty()) {
     heap.front() = last;
-    nodes[last].heapIndex = 0;
     siftDown(0);
   }
   return top;
 }
 
-void NavQuery::Scratch::decreased(uint32_t node) { siftUp(nodes[node].heapIndex); }
+void NavQuery::Scratch::decreased(uint32_t node) {
+  const uint32_t position = nodes[node].heapIndex;
+  heap[position].totalM = nodes[node].totalM;
+  siftUp(position);
+}
 
 void NavQuery::Scratch::siftUp(size_t position) {
-  const uint32_t node = heap[position];
-  const float key = nodes[node].totalM;
+  const HeapEntry entry = heap[position];
   while (position > 0) {
     const size_t parent = (position - 1) / 2;
-    if (nodes[heap[parent]].totalM <= key) break;
+    if (heap[parent].totalM <= entry.totalM) break;
     heap[position] = heap[parent];
-    nodes[heap[position]].heapIndex = static_cast<uint32_t>(position);
+    nodes[heap[position].node].heapIndex = static_cast<uint32_t>(position);
     position = parent;
   }
-  heap[position] = node;
-  nodes[node].heapIndex = static_cast<uint32_t>(position);
+  heap[position] = entry;
+  nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
 }
 
 void NavQuery::Scratch::siftDown(size_t position) {
-  const uint32_t node = heap[position];
-  const float key = nodes[node].totalM;
+  const HeapEntry entry = heap[position];
   const size_t count = heap.size();
   while (true) {
     size_t child = 2 * position + 1;
     if (child >= count) break;
-    if (child + 1 < count && nodes[heap[child + 1]].totalM < nodes[heap[child]].totalM) ++child;
-    if (nodes[heap[child]].totalM >= key) break;
+    if (child + 1 < count && heap[child + 1].totalM < heap[child].totalM) ++child;
+    if (heap[child].totalM >= entry.totalM) break;
     heap[position] = heap[child];
-    nodes[heap[position]].heapIndex = static_cast<uint32_t>(position);
+    nodes[heap[position].node].heapIndex = static_cast<uint32_t>(position);
     position = child;
   }
-  heap[position] = node;
-  nodes[node].heapIndex = static_cast<uint32_t>(position);
+  heap[position] = entry;
+  nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
 }
 
 }  // namespace nav::runtime

@@ -2,7 +2,7 @@
 /// @file query_scratch.h
 /// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
 /// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
-/// min-heap on f with decrease-key), and reusable work vectors. Everything grows on demand and
+/// min-heap on f with decrease-key, keys stored in the heap array), and reusable work vectors. Everything grows on demand and
 /// is kept between queries, so warm queries do not allocate.
 
 #include <cstdint>
@@ -26,7 +26,12 @@ struct SearchNode {
 /// Per-query scratch: see the file comment.
 struct NavQuery::Scratch {
   std::vector<SearchNode> nodes;
-  std::vector<uint32_t> heap;        // node indices
+  /// An open-list entry: the node's f beside its index, so sifting reads only the heap array.
+  struct HeapEntry {
+    float totalM;
+    uint32_t node;
+  };
+  std::vector<HeapEntry> heap;
   /// A polygon's node, valid while `stamp` equals the search stamp (one cache line holds 8).
   struct PolySlot {
     uint32_t stamp = 0;
