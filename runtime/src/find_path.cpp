@@ -41,8 +41,9 @@ bool costsValid(const QueryFilter& filter) {
 }
 
 /// Entry points stay this fraction of the portal's length away from its ends. On the five
-/// ../shared levels 0.2 was no worse than midpoints on any level's median or p95 (0 and 0.05
-/// were worse on ctf_inyard and oa_dm5: hugging a portal end overstates the next leg).
+/// ../shared levels 0.2 was no worse than midpoints on any level's median or p95; 0, 0.05 and 0.1
+/// were worse on oa_dm5's p95 (0 also on ctf_inyard's): a point hugging a portal end overstates
+/// the next leg when the path must swing out again (docs/benchmarks.md, "Path quality").
 constexpr float kEntryMargin = 0.2f;
 
 /// Where the search enters a polygon across portal a-b coming from `from`: the point where the
@@ -53,7 +54,7 @@ Vec3 entryPoint(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& goal
   const float edgeX = b.x - a.x, edgeZ = b.z - a.z;
   const float rayX = goal.x - from.x, rayZ = goal.z - from.z;
   const float denominator = edgeX * rayZ - edgeZ * rayX;  // cross(edge, ray)
-  float s = 0.5f;
+  float s = 0;  // parameter along a -> b
   if (std::fabs(denominator) > 1e-9f) {
     s = ((from.x - a.x) * rayZ - (from.z - a.z) * rayX) / denominator;  // cross(from - a, ray) / cross(edge, ray)
   } else {
