@@ -95,6 +95,11 @@ nlohmann::json statsJson(const bake::BakeResult& result, const bake::ImportStats
   json["input_triangles"] = imported.trianglesRead;
   json["excluded_triangles"] = imported.excluded;
   json["output_bytes"] = outputBytes;
+  // What the importer (assimp) gave up on comes first: faces it dropped, data it ignored.
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const std::string& warning : imported.warnings) warnings.push_back(warning);
+  for (const nlohmann::json& warning : json["warnings"]) warnings.push_back(warning);
+  json["warnings"] = warnings;
   nlohmann::json& timings = json["timings_ms"];
   timings["import"] = importMs;
   if (!timings.contains("bake")) timings["bake"] = bakeWallMs;
@@ -164,6 +169,7 @@ int runNavbake(const NavbakeOptions& options) {
   if (!outputBytes.ok()) return fail(kTool, outputBytes.error());
   const double writeMs = writeClock.elapsedMs();
 
+  for (const std::string& warning : level.value().stats.warnings) note(options, "warning: " + warning);
   for (const std::string& warning : baked.value().stats.warnings) note(options, "warning: " + warning);
   const nlohmann::json stats =
       statsJson(baked.value(), level.value().stats, importMs, bakeWallMs, writeMs, outputBytes.value());
