@@ -104,11 +104,13 @@ check_reports() {
   local logs="$1" found
   found=$(find "$logs" -type f -size +0 | sort)
   if [ -n "$found" ]; then
-    note "sanitizer reports in $logs:"
-    for f in $found; do
+    note "$(echo "$found" | wc -l) sanitizer report(s) in $logs; the first three:"
+    for f in $(echo "$found" | head -n 3); do
       echo "----- $f" >&2
       head -n 60 "$f" >&2
     done
+    note "each report's first line:"
+    for f in $found; do echo "  $(basename "$f"): $(grep -m1 -E 'ERROR|runtime error|WARNING' "$f")" >&2; done
     return 1
   fi
 }
