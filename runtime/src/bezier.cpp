@@ -1,17 +1,38 @@
 /// @file bezier.cpp
-/// Quadratic Bezier pieces through polyline corners (see bezier.h). The corner-as-control-point,
-/// midpoint-join construction is the classic way to round a polyline with C1 quadratic pieces.
+/// Quadratic Bezier pieces of the smooth curve through a polyline (see bezier.h). Two quadratic
+/// pieces a span, with control points on the knots' tangents and joined halfway between them,
+/// form a C1 quadratic spline that interpolates every knot.
 
 #include "nav/runtime/bezier.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "poly_geometry.h"
 
 namespace nav::runtime {
 namespace {
 
-Vec3 midpoint(const Vec3& a, const Vec3& b) { return geo::lerp(a, b, 0.5f); }
+/// Below this length a direction (or u + v) counts as zero.
+constexpr float kTinyLength = 1e-3f;
+
+Vec3 add(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3 scale(const Vec3& a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+
+/// a / |a|, or zero when |a| is below kTinyLength.
+Vec3 unitOrZero(const Vec3& a) {
+  const float length = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+  return length < kTinyLength ? Vec3{0, 0, 0} : scale(a, 1.0f / length);
+}
+
+/// Unit incoming and outgoing directions at interior point i.
+std::pair<Vec3, Vec3> turnDirections(std::span<const Vec3> polyline, size_t i) {
+  return {unitOrZero(sub(polyline[i], polyline[i - 1])), unitOrZero(sub(polyline[i + 1], polyline[i]))};
+}
+
+bool isZero(const Vec3& a) { return a.x == 0.0f && a.y == 0.0f && a.z == 0.0f; }
 
 }  // namespace
 
@@ -30,17 +51,20 @@ Vec3 bezierDerivative(const BezierPiece& piece, float t) {
           a * (piece.p1.z - piece.p0.z) + b * (piece.p2.z - piece.p1.z)};
 }
 
-std::vector<BezierPiece> bezierPiecesThroughCorners(std::span<const Vec3> polyline) {
-  std::vector<BezierPiece> pieces;
-  if (polyline.size() < 3) return pieces;
-  const size_t last = polyline.size() - 1;
-  pieces.reserve(last - 1);
-  for (size_t corner = 1; corner < last; ++corner) {
-    const Vec3 start = corner == 1 ? polyline[0] : midpoint(polyline[corner - 1], polyline[corner]);
-    const Vec3 end = corner + 1 == last ? polyline[last] : midpoint(polyline[corner], polyline[corner + 1]);
-    pieces.push_back({start, polyline[corner], end});
-  }
-  return pieces;
+Vec3 curveTangent(std::span<const Vec3> polyline, size_t i) {
+  if (polyline.size() < 2 || i >= polyline.size()) return {0, 0, 0};
+  if (i == 0) return unitOrZero(sub(polyline[1], polyline[0]));
+  if (i + 1 == polyline.size()) return unitOrZero(sub(polyline[i], polyline[i - 1]));
+  const auto [in, out] = turnDirections(polyline, i);
+  if (isZero(in) || isZero(out)) return {0, 0, 0};
+  return unitOrZero(add(in, out));
+}
+
+std::pair<BezierPiece, BezierPiece> spanPieces(const CurveKnot& from, const CurveKnot& to) {
+  const Vec3 controlA = add(from.pos, scale(from.tangent, from.handleM));
+  const Vec3 controlB = sub(to.pos, scale(to.tangent, to.handleM));
+  const Vec3 join = geo::lerp(controlA, controlB, 0.5f);
+  return {BezierPiece{from.pos, controlA, join}, BezierPiece{join, controlB, to.pos}};
 }
 
 std::vector<Vec3> sampleBezier(const BezierPiece& piece, int segments) {

@@ -68,17 +68,52 @@ Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return geo::lerp(a, b, std::fmin(1.0f, std::fmax(0.0f, t)));
 }
 
-/// Samples of `piece` after its start, walked from `cursor`; nothing when one step leaves the mesh.
-std::optional<std::vector<PathPoint>> walkPiece(NavQuery& query, const BezierPiece& piece, int segments,
-                                                PathPoint cursor, const QueryFilter& filter) {
-  const std::vector<Vec3> samples = sampleBezier(piece, segments);
+/// Handle length of a corner, as a share of its shorter adjacent segment (an end point: of its
+/// segment). Below a half, so the two handles of a span never overlap; 0.3 keeps the smoothed
+/// path within a few per cent of the funnel path's length (docs/runtime.md).
+constexpr float kHandleShare = 0.3f;
+/// Rounds in which a failing span's handles are halved before they are set to 0 (corner sharp).
+constexpr int kHandleHalvings = 4;
+
+/// One knot per input point, with its full handle (0 where the curve has no tangent).
+std::vector<CurveKnot> initialKnots(std::span<const PathPoint> path) {
+  std::vector<Vec3> points;
+  points.reserve(path.size());
+  for (const PathPoint& p : path) points.push_back(p.pos);
+  std::vector<CurveKnot> knots(path.size());
+  const size_t last = path.size() - 1;
+  for (size_t i = 0; i <= last; ++i) {
+    const float inM = i > 0 ? geo::dist(points[i - 1], points[i]) : 1e30f;
+    const float outM = i < last ? geo::dist(points[i], points[i + 1]) : 1e30f;
+    const Vec3 tangent = curveTangent(points, i);
+    const bool turnsBack = tangent.x == 0 && tangent.y == 0 && tangent.z == 0;
+    knots[i] = {points[i], tangent, turnsBack ? 0.0f : kHandleShare * std::fmin(inM, outM)};
+  }
+  return knots;
+}
+
+/// The points strictly inside span `span` (from path[span] to path[span + 1]), each walked over
+/// the mesh from the one before; nothing when a step leaves the mesh. A span whose handles are
+/// both 0 is the straight input segment: no points, nothing walked.
+std::optional<std::vector<PathPoint>> walkSpan(NavQuery& query, std::span<const PathPoint> path,
+                                               std::span<const CurveKnot> knots, size_t span, int segments,
+                                               const QueryFilter& filter) {
+  const CurveKnot& from = knots[span];
+  const CurveKnot& to = knots[span + 1];
   std::vector<PathPoint> walked;
-  walked.reserve(samples.size() - 1);
+  if (from.handleM == 0.0f && to.handleM == 0.0f) return walked;
+  const auto [first, second] = spanPieces(from, to);
+  std::vector<Vec3> samples = sampleBezier(first, segments);
+  const std::vector<Vec3> rest = sampleBezier(second, segments);
+  samples.insert(samples.end(), rest.begin() + 1, rest.end());
+  walked.reserve(samples.size());
+  PathPoint cursor = path[span];
   for (size_t k = 1; k < samples.size(); ++k) {
-    const std::optional<PathPoint> next = walkClear(query, cursor, samples[k], filter);
+    const bool end = k + 1 == samples.size();
+    const std::optional<PathPoint> next = walkClear(query, cursor, end ? path[span + 1].pos : samples[k], filter);
     if (!next) return std::nullopt;
     cursor = *next;
-    walked.push_back(cursor);
+    if (!end) walked.push_back(cursor);
   }
   return walked;
 }
@@ -162,32 +197,42 @@ std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> 
   try {
     const int segments = bezierSegmentsFor(quality);
     if (segments == 0 || path.size() < 3) return {path.begin(), path.end()};
-    std::vector<Vec3> corners;
-    corners.reserve(path.size());
-    for (const PathPoint& p : path) corners.push_back(p.pos);
-    const std::vector<BezierPiece> pieces = bezierPiecesThroughCorners(corners);
-
-    out.push_back(path.front());
-    // After a kept corner the next piece starts at the midpoint of the following segment; the
-    // midpoint is emitted only when that piece is smoothed (else it would be a collinear point).
-    std::optional<PathPoint> join;
-    for (size_t i = 0; i < pieces.size(); ++i) {
-      if (auto walked = walkPiece(query, pieces[i], segments, join ? *join : out.back(), filter)) {
-        if (join) out.push_back(*join);
-        out.insert(out.end(), walked->begin(), walked->end());
-        ++counted.piecesSmoothed;
-        join.reset();
-        continue;
+    std::vector<CurveKnot> knots = initialKnots(path);
+    const size_t spans = path.size() - 1;
+    std::vector<std::optional<std::vector<PathPoint>>> walked(spans);
+    std::vector<bool> dirty(spans, true);
+    // Shrink the handles of every span that leaves the mesh until all spans stay on it. Handles
+    // only shrink and a span with both handles 0 always passes, so this ends.
+    for (int round = 0;; ++round) {
+      for (size_t s = 0; s < spans; ++s) {
+        if (dirty[s]) walked[s] = walkSpan(query, path, knots, s, segments, filter);
+        dirty[s] = false;
       }
-      // The curve would leave the mesh: keep the corner (the original polyline there).
-      const PathPoint& corner = path[i + 1];
-      out.push_back(corner);
-      counted.keptCorners.push_back(static_cast<uint32_t>(i + 1));
-      const bool lastPiece = i + 1 == pieces.size();
-      join = lastPiece ? std::nullopt : walkClear(query, corner, pieces[i].p2, filter);
-      if (lastPiece) out.push_back(path.back());
+      std::vector<bool> shrink(knots.size(), false);
+      for (size_t s = 0; s < spans; ++s) {
+        if (!walked[s]) shrink[s] = shrink[s + 1] = true;
+      }
+      bool allClear = true;
+      for (size_t k = 0; k < knots.size(); ++k) {
+        if (!shrink[k]) continue;
+        allClear = false;
+        knots[k].handleM = round < kHandleHalvings ? knots[k].handleM * 0.5f : 0.0f;
+        if (k > 0) dirty[k - 1] = true;
+        if (k < spans) dirty[k] = true;
+      }
+      if (allClear) break;
     }
-    out.back() = path.back();  // the final sample is the end point up to rounding: make it exact
+    out.push_back(path.front());
+    for (size_t s = 0; s < spans; ++s) {
+      if (!walked[s]->empty()) counted.piecesSmoothed += 2;
+      out.insert(out.end(), walked[s]->begin(), walked[s]->end());
+      out.push_back(path[s + 1]);
+    }
+    for (size_t i = 1; i < spans; ++i) {
+      if (knots[i].handleM == 0.0f) counted.keptCorners.push_back(static_cast<uint32_t>(i));
+    }
+    out.front() = path.front();  // the end points are exactly the input's
+    out.back() = path.back();
   } catch (...) {  // std::bad_alloc: an empty path tells the caller (runPathRequest: OutOfMemory)
     return {};
   }

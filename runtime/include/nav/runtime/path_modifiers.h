@@ -6,8 +6,8 @@
 /// - raycast simplification: a waypoint is dropped when the segment that skips it stays on the
 ///   mesh (checked with NavQuery::raycast);
 /// - quadratic Bezier smoothing (bezier.h) with a quality level setting the subdivision; every
-///   smoothed piece is checked with the raycast and, where it would leave the mesh, the original
-///   corner is kept instead.
+///   smoothed segment is checked with the raycast; where the curve would leave the mesh it is
+///   pulled in towards the polyline, and the original corner is kept when even that fails.
 /// Output heights come from the mesh (NavQuery::getPolyHeight).
 ///
 /// Threading: free functions over a caller's NavQuery; they are as thread-safe as that NavQuery
@@ -69,19 +69,19 @@ std::vector<PathPoint> portalMidpointPath(NavQuery& query, std::span<const PolyR
 std::vector<PathPoint> simplifyByRaycast(NavQuery& query, std::span<const PathPoint> path,
                                          const QueryFilter& filter) noexcept;
 
-/// Statistics of one smoothing pass (for tests and tools). After a funnel, corners touch the mesh
-/// boundary and a piece rounding one would cut into the wall, so those corners are kept; pieces
-/// are used where a corner has room around it (portal midpoints, simplified paths).
+/// Statistics of one smoothing pass (for tests and tools).
 struct SmoothStats {
-  uint32_t piecesSmoothed = 0;  ///< Bezier pieces that stayed on the mesh and were used
-  std::vector<uint32_t> keptCorners;  ///< indices into the input path of the corners kept because
-                                      ///< their piece would leave the mesh
+  uint32_t piecesSmoothed = 0;  ///< curved Bezier pieces in the output (two per curved span)
+  std::vector<uint32_t> keptCorners;  ///< indices into the input path of the corners kept sharp
+                                      ///< (handle 0: every rounded version left the mesh)
 };
 
-/// Rounds every corner of `path` with a quadratic Bezier piece (C1 where pieces join) sampled at
-/// `quality`; a piece whose samples are not connected over the mesh by clear raycasts is replaced
-/// by the original corner. Heights of the returned points come from the mesh. Empty only when
-/// memory ran out.
+/// Rounds the corners of `path` with a C1 quadratic Bezier spline (bezier.h) that passes within
+/// 4 mm of every corner on its open side, sampled at `quality` (segments per piece). Every
+/// emitted segment is walked with the raycast; a span that leaves the mesh has its handles halved
+/// (up to 4 times), then set to 0, which keeps its corners sharp (the input polyline there).
+/// Heights of the returned points come from the mesh; the end points are the input's. Empty only
+/// when memory ran out.
 std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> path,
                                     SmoothQuality quality, const QueryFilter& filter,
                                     SmoothStats* stats = nullptr) noexcept;
