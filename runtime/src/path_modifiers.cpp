@@ -110,7 +110,10 @@ std::optional<std::vector<PathPoint>> walkSpan(NavQuery& query, std::span<const 
   PathPoint cursor = path[span];
   for (size_t k = 1; k < samples.size(); ++k) {
     const bool end = k + 1 == samples.size();
-    const std::optional<PathPoint> next = walkClear(query, cursor, end ? path[span + 1].pos : samples[k], filter);
+    // A sample's own height interpolates the corners' and can be metres off a hilly surface
+    // between them; the surface under the previous sample is the better guess of its storey.
+    const Vec3 target = end ? path[span + 1].pos : Vec3{samples[k].x, cursor.pos.y, samples[k].z};
+    const std::optional<PathPoint> next = walkClear(query, cursor, target, filter);
     if (!next) return std::nullopt;
     cursor = *next;
     if (!end) walked.push_back(cursor);

@@ -3,7 +3,9 @@
 
 #include "service_fixture.h"
 
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "nav/format/container.h"
@@ -13,6 +15,11 @@ namespace nav::test {
 bool GridLevel::walkable(int x, int z) const {
   if (z < 0 || z >= static_cast<int>(rows.size()) || x < 0 || x >= static_cast<int>(rows[z].size())) return false;
   return rows[z][x] == '.';
+}
+
+float GridLevel::floorY(float x) const {
+  const float widthM = static_cast<float>(rows.at(0).size()) * cellM;
+  return slopeYPerX * x + humpM * std::sin(std::numbers::pi_v<float> * x / widthM);
 }
 
 namespace {
@@ -27,7 +34,7 @@ struct TileBuilder {
     auto [it, fresh] = vertexAt.try_emplace({cx, cz}, static_cast<uint16_t>(tile.verts.size()));
     if (fresh) {
       const float x = static_cast<float>(cx) * level.cellM, z = static_cast<float>(cz) * level.cellM;
-      tile.verts.push_back({x, level.slopeYPerX * x, z});
+      tile.verts.push_back({x, level.floorY(x), z});
       tile.bounds.expand(tile.verts.back());
     }
     return it->second;
@@ -115,7 +122,7 @@ bool writeGridNav(const GridLevel& level, const std::filesystem::path& path) {
 
 Vec3 cellCenter(const GridLevel& level, int x, int z) {
   const float cx = (static_cast<float>(x) + 0.5f) * level.cellM, cz = (static_cast<float>(z) + 0.5f) * level.cellM;
-  return {cx, level.slopeYPerX * cx, cz};
+  return {cx, level.floorY(cx), cz};
 }
 
 }  // namespace nav::test

@@ -20,6 +20,10 @@ struct GridLevel {
   float cellM = 1.0f;             ///< cell width, metres
   int tileCells = 4;              ///< tile width in cells
   float slopeYPerX = 0.0f;        ///< floor height = slopeYPerX * x (a ramp along +x), metres
+  float humpM = 0.0f;             ///< plus a hill along x: humpM * sin(pi * x / level width), metres
+
+  /// Floor height at x (it depends on x only, so every cell's quad stays planar), metres.
+  float floorY(float x) const;
 
   /// Columns and rows of tiles covering the drawing.
   int tilesX() const { return (static_cast<int>(rows.at(0).size()) + tileCells - 1) / tileCells; }

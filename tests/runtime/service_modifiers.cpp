@@ -237,6 +237,28 @@ TEST_CASE("funnel + smooth rounds the corners of an L, a U-turn and a block", "[
   }
 }
 
+TEST_CASE("funnel + smooth over a 3 m hill: samples follow the surface, not the chord", "[runtime][service][smooth]") {
+  GridLevel level = lCorridor();
+  level.humpM = 3.0f;  // the chord from the start to the corner runs up to ~2 m under the hilltop
+  auto mesh = test::buildGridMesh(level);
+  REQUIRE(mesh);
+  NavQuery query(*mesh);
+  PathRequest request;
+  request.start = {0.5f, 0, 0.5f};
+  request.end = {7.5f, 0, 7.5f};
+  const std::vector<PathPoint> funnelled = funnelPath(query, request);
+  SmoothStats stats;
+  const std::vector<PathPoint> smoothed = smoothBezier(query, funnelled, SmoothQuality::High, QueryFilter{}, &stats);
+  CHECK(stats.keptCorners.empty());
+  CHECK(smoothed.size() > funnelled.size());
+  for (const PathPoint& p : smoothed) {  // the mesh is linear across each cell
+    const float x0 = std::floor(p.pos.x), share = p.pos.x - x0;
+    const float meshY = (1 - share) * level.floorY(x0) + share * level.floorY(x0 + 1);
+    CHECK(p.pos.y == Approx(meshY).margin(0.002f));
+  }
+  requireOnMesh(query, smoothed);
+}
+
 TEST_CASE("a corner with no room on its open side is kept sharp", "[runtime][service][smooth]") {
   auto mesh = test::buildGridMesh(lCorridor());
   REQUIRE(mesh);
