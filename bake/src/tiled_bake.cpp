@@ -7,9 +7,11 @@
 #include "tiled_bake.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -238,14 +240,21 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
     h.value(v);
   }
   h.value(uint64_t(triangles.size()));
+  // FNV-1a runs byte by byte, so feeding each triangle's 37 bytes in one call gives the same
+  // digest as feeding its ten fields one by one, without ten calls per triangle.
+  constexpr size_t kTriangleBytes = 9 * sizeof(float) + sizeof(uint8_t);
+  std::array<uint8_t, kTriangleBytes> record;
   for (uint32_t t : triangles) {
+    uint8_t* out = record.data();
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = mesh.verts[mesh.indices[3 * size_t(t) + size_t(k)]];
-      h.value(v.x);
-      h.value(v.y);
-      h.value(v.z);
+      for (const float coordinate : {v.x, v.y, v.z}) {
+        std::memcpy(out, &coordinate, sizeof(float));
+        out += sizeof(float);
+      }
     }
-    h.value(mesh.triAreas[t]);
+    *out = mesh.triAreas[t];
+    h.bytes(record.data(), record.size());
   }
   return h.digest();
 }
