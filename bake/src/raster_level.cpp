@@ -4,6 +4,7 @@
 /// per-tile raster sequence: voxelize -> filters -> compact -> erode -> distance -> watershed.
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -177,13 +178,18 @@ class EmbreeRasterLevel final : public RasterLevel {
     bucketsZ_ = std::max(1, static_cast<int32_t>(std::ceil((mesh_.bounds.max.z - mesh_.bounds.min.z) / bucketM)) + 1);
     const size_t bucketCount = static_cast<size_t>(bucketsX_) * static_cast<size_t>(bucketsZ_);
     bucketStart_.assign(bucketCount + 1, 0);
+    // Each triangle's bucket range (x0, x1, z0, z1), worked out once for both passes.
+    std::vector<std::array<int32_t, 4>> ranges(triangleBoxes_.size());
+    for (size_t t = 0; t < triangleBoxes_.size(); ++t) {
+      const Aabb& box = triangleBoxes_[t];
+      ranges[t] = {bucketOf(box.min.x, mesh_.bounds.min.x, bucketsX_), bucketOf(box.max.x, mesh_.bounds.min.x, bucketsX_),
+                   bucketOf(box.min.z, mesh_.bounds.min.z, bucketsZ_), bucketOf(box.max.z, mesh_.bounds.min.z, bucketsZ_)};
+    }
     // Two passes (count, then fill) keep the index in two flat arrays.
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<uint32_t> cursor(bucketStart_.begin(), bucketStart_.end() - 1);
       for (size_t t = 0; t < triangleBoxes_.size(); ++t) {
-        const Aabb& box = triangleBoxes_[t];
-        const int32_t bx0 = bucketOf(box.min.x, mesh_.bounds.min.x, bucketsX_), bx1 = bucketOf(box.max.x, mesh_.bounds.min.x, bucketsX_);
-        const int32_t bz0 = bucketOf(box.min.z, mesh_.bounds.min.z, bucketsZ_), bz1 = bucketOf(box.max.z, mesh_.bounds.min.z, bucketsZ_);
+        const auto [bx0, bx1, bz0, bz1] = ranges[t];
         for (int32_t bz = bz0; bz <= bz1; ++bz) {
           for (int32_t bx = bx0; bx <= bx1; ++bx) {
             const size_t b = static_cast<size_t>(bx + bz * bucketsX_);
