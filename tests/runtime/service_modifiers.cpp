@@ -313,9 +313,6 @@ TEST_CASE("courtyard: long funnelled paths smooth and stay on the mesh", "[runti
     if (smooth.points.size() > funnel.points.size()) ++changed;
     for (const Vec3& corner : funnel.points) {
       INFO("corner " << corner.x << " " << corner.y << " " << corner.z);
-      std::string near;
-      for (const Vec3& p : smooth.points) if (std::hypot(p.x - corner.x, p.z - corner.z) < 0.05f) near += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "; ";
-      INFO(near);
       CHECK(distanceToPolyline(smooth.points, corner) < 0.01f);
     }
     requireOnMesh(query, smooth.points, smooth.polys);

@@ -76,12 +76,12 @@ struct SmoothStats {
                                       ///< (handle 0: every rounded version left the mesh)
 };
 
-/// Rounds the corners of `path` with a C1 quadratic Bezier spline (bezier.h) that passes within
-/// 4 mm of every corner on its open side, sampled at `quality` (segments per piece). Every
-/// emitted segment is walked with the raycast; a span that leaves the mesh has its handles halved
-/// (up to 4 times), then set to 0, which keeps its corners sharp (the input polyline there).
-/// Heights of the returned points come from the mesh; the end points are the input's. Empty only
-/// when memory ran out.
+/// Rounds the corners of `path` with a C1 quadratic Bezier spline (bezier.h) through every point
+/// of `path`, bulging to the open side of each turn, sampled at `quality` (segments per piece).
+/// Every emitted segment is walked with the raycast; a span that leaves the mesh has its handles
+/// halved (up to 4 times), then set to 0, which keeps its corners sharp (the input polyline
+/// there). Heights of the returned points come from the mesh; the input points are kept exactly.
+/// Empty only when memory ran out.
 std::vector<PathPoint> smoothBezier(NavQuery& query, std::span<const PathPoint> path,
                                     SmoothQuality quality, const QueryFilter& filter,
                                     SmoothStats* stats = nullptr) noexcept;
