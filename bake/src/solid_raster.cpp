@@ -64,6 +64,13 @@ void emitPiece(const ClipPolygon& piece, uint32_t column, float cellHeightM, std
   out.push_back(span);
 }
 
+/// Lowest x of a polygon's vertices.
+float rowMinX(const ClipPolygon& polygon) {
+  float minX = polygon.verts[0].x;
+  for (int i = 1; i < polygon.count; ++i) minX = std::min(minX, polygon.verts[i].x);
+  return minX;
+}
+
 /// Rasterizes one triangle (field-local coordinates: x, z from the field origin, y above base).
 void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& field, std::vector<ColumnSpan>& out) {
   float minX = triangle.verts[0].x, maxX = minX, minZ = triangle.verts[0].z, maxZ = minZ;
@@ -103,8 +110,12 @@ void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& fiel
       emitPiece(row, static_cast<uint32_t>(x0 + cz * field.width), field.cellHeightM, out);
       continue;
     }
-    splitPolygon<0>(row, static_cast<float>(x0) * cs, discard, cellsLeft);
-    for (int32_t cx = x0; cx <= x1 && cellsLeft.count > 0; ++cx) {
+    // A row of a slanted triangle covers only part of x0..x1. Cells more than one to the left
+    // of the row's lowest x hold nothing of it (their splits would return the row unchanged),
+    // so the walk starts there; the extra cell keeps pieces touching a cell edge exactly.
+    const int32_t rowX0 = std::max(x0, static_cast<int32_t>(std::floor(rowMinX(row) / cs)) - 1);
+    splitPolygon<0>(row, static_cast<float>(rowX0) * cs, discard, cellsLeft);
+    for (int32_t cx = rowX0; cx <= x1 && cellsLeft.count > 0; ++cx) {
       if (cx == x1 && insideX) {
         emitPiece(cellsLeft, static_cast<uint32_t>(cx + cz * field.width), field.cellHeightM, out);
         break;
