@@ -47,24 +47,8 @@ struct TileOutcome {
 };
 
 void hashConfig(Hasher& h, const BakeConfig& c) {
-  h.value(c.cellSizeM);
-  h.value(c.cellHeightM);
-  h.value(c.agentHeightM);
-  h.value(c.agentRadiusM);
-  h.value(c.agentClimbM);
-  h.value(c.maxSlopeDeg);
-  h.value(c.maxEdgeLengthM);
-  h.value(c.maxEdgeErrorCells);
-  h.value(c.regionMinSizeCells);
-  h.value(c.regionMergeSizeCells);
-  h.value(c.maxVertsPerPoly);
-  h.value(c.detailSampleDistCells);
-  h.value(c.detailMaxErrorCellHeights);
-  h.value(c.tileSizeCells);
-  h.value(uint8_t(c.filterLowHangingObstacles));
-  h.value(uint8_t(c.filterLedgeSpans));
-  h.value(uint8_t(c.filterLowHeightSpans));
-  h.value(uint8_t(c.partition));
+  const std::vector<uint8_t> bytes = encodeBakeConfig(c);
+  h.bytes(bytes.data(), bytes.size());
 }
 
 /// The previous file's tile at the same place, if its input hash and checksum still match.

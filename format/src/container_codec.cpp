@@ -71,6 +71,16 @@ void writeConfig(ByteWriter& out, const BakeConfig& c) {
   out.u8(static_cast<uint8_t>(c.partition));
 }
 
+}  // namespace
+
+std::vector<uint8_t> encodeBakeConfig(const BakeConfig& config) {
+  ByteWriter out;
+  writeConfig(out, config);
+  return out.bytes();
+}
+
+namespace {
+
 // Reads a flag byte; anything but 0 or 1 marks `ok` false.
 bool readFlag(ByteReader& in, bool& ok) {
   uint8_t v = in.u8();

@@ -285,3 +285,32 @@ TEST_CASE("a full area table and negative tile coordinates round trip", "[format
   header.areas.push_back({2, "one too many"});
   CHECK_FALSE(encodeNavFile(header, {}).ok());
 }
+
+TEST_CASE("encodeBakeConfig: every field reaches the bytes that input hashes cover", "[format][config]") {
+  const nav::BakeConfig base;
+  const std::vector<uint8_t> baseBytes = nav::encodeBakeConfig(base);
+  CHECK(baseBytes == nav::encodeBakeConfig(nav::paperPreset()));
+  std::vector<nav::BakeConfig> variants(18, base);
+  variants[0].cellSizeM = 0.2f;
+  variants[1].cellHeightM = 0.2f;
+  variants[2].agentHeightM = 1.8f;
+  variants[3].agentRadiusM = 0.6f;
+  variants[4].agentClimbM = 0.4f;
+  variants[5].maxSlopeDeg = 40.0f;
+  variants[6].maxEdgeLengthM = 12.0f;
+  variants[7].maxEdgeErrorCells = 1.1f;
+  variants[8].regionMinSizeCells = 9;
+  variants[9].regionMergeSizeCells = 21;
+  variants[10].maxVertsPerPoly = 5;
+  variants[11].detailSampleDistCells = 5.0f;
+  variants[12].detailMaxErrorCellHeights = 2.0f;
+  variants[13].tileSizeCells = 64;
+  variants[14].filterLowHangingObstacles = false;
+  variants[15].filterLedgeSpans = false;
+  variants[16].filterLowHeightSpans = false;
+  variants[17] = nav::recastDemoPreset();
+  for (size_t i = 0; i < variants.size(); ++i) {
+    INFO("variant " << i);
+    CHECK(nav::encodeBakeConfig(variants[i]) != baseBytes);
+  }
+}

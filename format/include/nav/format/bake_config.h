@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "nav/format/result.h"
 #include "nav/format/tile.h"
@@ -47,5 +48,8 @@ BakeConfig paperPreset();
 BakeConfig recastDemoPreset();
 /// Checks every field against its documented limits; the message names the field.
 Status validate(const BakeConfig& config);
+/// The config's bytes exactly as the .nav header stores them (docs/format.md); also what input
+/// hashes cover, so a new field is hashed as soon as it is written.
+std::vector<uint8_t> encodeBakeConfig(const BakeConfig& config);
 
 }  // namespace nav
