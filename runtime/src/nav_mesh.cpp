@@ -3,6 +3,11 @@
 /// snapshot (copy-on-write, see snapshot_builder.h); the publish is one pointer store under
 /// publishMutex_, which readers hold only to copy that pointer. Readers therefore never wait for
 /// a writer's work, and a tile lives as long as any snapshot holding it (shared_ptr ownership).
+/// The replaced snapshot goes to retired_, so the last reference a reader drops is never the one
+/// that frees it: writers free retired snapshots once retired_ holds the only reference (no
+/// reader can take a new one: readers copy only current_). The writer's final decrement is an
+/// acquire-release operation on the count the reader's release decremented, so every read the
+/// reader made happens before the free.
 
 #include "nav/runtime/nav_mesh.h"
 
@@ -56,6 +61,7 @@ Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noex
     if (Status s = change(builder); !s.ok()) return s;
     std::shared_ptr<const Snapshot> next = builder.finish();
     const uint64_t version = next->version();
+    retired_.reserve(retired_.size() + 1);  // so the push below cannot throw after the publish
     std::shared_ptr<const Snapshot> old;
     {
       std::lock_guard publish(publishMutex_);
@@ -63,14 +69,25 @@ Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noex
       current_ = std::move(next);
       version_.store(version, std::memory_order_release);
     }
-    // `old` is released here, outside the publish lock; tiles only it held are freed now,
-    // unless a reader still holds that snapshot (then the reader frees them later).
+    retired_.push_back(std::move(old));
+    reclaimLocked();
     return {};
   } catch (const std::bad_alloc&) {
     return makeError(ErrorKind::Limit, "navmesh update: out of memory");
   } catch (...) {
     return makeError(ErrorKind::Internal, "navmesh update: unexpected failure");
   }
+}
+
+size_t NavMesh::reclaimLocked() noexcept {
+  // use_count() == 1: only retired_ holds it, and no reader can obtain it again.
+  std::erase_if(retired_, [](const std::shared_ptr<const Snapshot>& s) { return s.use_count() == 1; });
+  return retired_.size();
+}
+
+size_t NavMesh::reclaim() noexcept {
+  std::lock_guard writer(writerMutex_);
+  return reclaimLocked();
 }
 
 Status NavMesh::addTile(TileData tile, uint64_t contentHash) noexcept {

@@ -1,6 +1,7 @@
 /// @file core_alloc_tests.cpp
-/// Warm NavQuery calls do not allocate: this test binary's global operator new counts the
-/// allocations made while a window is open (every other allocation passes straight through).
+/// Warm NavQuery calls do not allocate, and a reader dropping a replaced snapshot frees nothing:
+/// this test binary's global operator new / delete count what happens while a window is open
+/// (every other allocation passes straight through).
 
 #include <catch2/catch.hpp>
 
@@ -14,6 +15,13 @@ namespace {
 
 std::atomic<bool> countingAllocations{false};
 std::atomic<size_t> allocationsCounted{0};
+std::atomic<bool> countingFrees{false};
+std::atomic<size_t> freesCounted{0};
+
+void release(void* p) noexcept {
+  if (p && countingFrees.load(std::memory_order_relaxed)) freesCounted.fetch_add(1, std::memory_order_relaxed);
+  std::free(p);
+}
 
 void* allocate(size_t bytes) {
   if (countingAllocations.load(std::memory_order_relaxed)) allocationsCounted.fetch_add(1, std::memory_order_relaxed);
@@ -29,12 +37,12 @@ void* operator new(size_t bytes) {
 void* operator new[](size_t bytes) { return operator new(bytes); }
 void* operator new(size_t bytes, const std::nothrow_t&) noexcept { return allocate(bytes); }
 void* operator new[](size_t bytes, const std::nothrow_t&) noexcept { return allocate(bytes); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-void operator delete[](void* p, size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete[](void* p) noexcept { release(p); }
+void operator delete(void* p, size_t) noexcept { release(p); }
+void operator delete[](void* p, size_t) noexcept { release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
 
 using namespace nav;
 using namespace nav::runtime;
@@ -81,4 +89,28 @@ TEST_CASE("warm queries do not allocate", "[runtime][core][alloc]") {
   countingAllocations = false;
   CHECK(pathsFound == 16);
   CHECK(allocationsCounted.load() == 0);
+}
+
+TEST_CASE("a reader dropping a replaced snapshot frees nothing; the writer frees it", "[runtime][core][alloc][swap]") {
+  nav::test::GridSpec spec;
+  spec.walkable = [](int, int) { return true; };
+  NavMesh mesh(nav::test::gridParams(spec));
+  for (int x = 0; x < 2; ++x) {
+    spec.tileX = x;
+    REQUIRE(mesh.addTile(nav::test::makeGridTile(spec)).ok());
+  }
+  std::shared_ptr<const Snapshot> held = mesh.snapshot();  // a reader mid-query
+  spec.tileX = 1;
+  spec.walkable = [](int i, int) { return i != 3; };
+  REQUIRE(mesh.replaceTile(nav::test::makeGridTile(spec)).ok());
+  CHECK(mesh.reclaim() == 1);  // the reader still holds the old snapshot: nothing freed yet
+  CHECK(held->tileAt({1, 0, 0}) != nullptr);
+
+  // The reader lets go of the last reference: the old snapshot, its slot table and the old
+  // tile must not be freed on the reader's thread (a free there is a latency spike mid-query).
+  countingFrees = true;
+  held.reset();
+  countingFrees = false;
+  CHECK(freesCounted.load() == 0);
+  CHECK(mesh.reclaim() == 0);  // the writer side frees it now
 }

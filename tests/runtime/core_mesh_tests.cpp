@@ -126,7 +126,7 @@ TEST_CASE("refs into a replaced or removed tile are stale; held snapshots stay v
   CHECK(mesh.snapshot()->check(b2.ref) == QueryStatus::StaleRef);
 }
 
-TEST_CASE("a swapped-out tile is freed when the last snapshot holding it goes", "[runtime][core][stale]") {
+TEST_CASE("a swapped-out tile is freed once no snapshot holder is left, by the writer side", "[runtime][core][stale]") {
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
   std::weak_ptr<const Snapshot> firstWeak = mesh.snapshot();
@@ -134,13 +134,18 @@ TEST_CASE("a swapped-out tile is freed when the last snapshot holding it goes", 
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
   CHECK_FALSE(firstWeak.expired());  // a reader still holds it
   held.reset();
+  CHECK_FALSE(firstWeak.expired());  // retired: readers never free, the writer side does
+  CHECK(mesh.reclaim() == 0);
   CHECK(firstWeak.expired());
   NavQuery query(mesh);
   CHECK(query.findNearestPoly({1, 0, 1}, {}).status == QueryStatus::Ok);
   std::weak_ptr<const Snapshot> pinned = query.snapshot();
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
   CHECK_FALSE(pinned.expired());  // the query pins the snapshot of its last call
+  CHECK(mesh.reclaim() == 1);     // ... so reclaim keeps it
+  CHECK_FALSE(pinned.expired());
   query.release();
+  REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());  // a write reclaims too
   CHECK(pinned.expired());
 }
 

@@ -12,8 +12,10 @@
 /// Threading: every NavMesh member function is safe to call from any thread at any time.
 /// Writers (addTile, replaceTile, removeTile, updateFrom, addTileFromFile) are serialised among
 /// themselves; readers (snapshot(), NavQuery) never wait for a writer's work, only for a pointer
-/// copy. A Snapshot is immutable and may be read by any number of threads; a swapped-out tile is
-/// freed when the last Snapshot holding it is released (by whichever thread releases it).
+/// copy. A Snapshot is immutable and may be read by any number of threads. Readers never free
+/// tile memory: a replaced snapshot is retired to a list that only writers walk, and a writer
+/// frees each retired snapshot (with the tiles and link tables only it held) once no reader
+/// holds it any more: on its next change, or in reclaim().
 
 #include <atomic>
 #include <cstdint>
@@ -182,15 +184,21 @@ class NavMesh {
   /// Makes the mesh match `newer`: replaces exactly the tiles whose content hash differs, adds
   /// new ones, removes missing ones, all published as one snapshot.
   Result<UpdateReport> updateFrom(const NavFile& newer) noexcept;
+  /// Frees every retired snapshot no reader holds any more (writers also do this on each
+  /// change); returns how many retired snapshots readers still hold. Serialised with writers.
+  size_t reclaim() noexcept;
 
  private:
   // Runs `change` on a builder of the next snapshot under the writer lock; publishes on success.
   Status edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept;
+  // Frees the retired snapshots only retired_ holds; caller holds writerMutex_.
+  size_t reclaimLocked() noexcept;
 
   NavMeshParams params_;
   std::mutex writerMutex_;               // serialises writers (held while building)
   mutable std::mutex publishMutex_;      // guards current_ (held for a pointer copy only)
   std::shared_ptr<const Snapshot> current_;
+  std::vector<std::shared_ptr<const Snapshot>> retired_;  // replaced snapshots (writerMutex_)
   std::atomic<uint64_t> version_{1};
 };
 
