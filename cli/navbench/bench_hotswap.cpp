@@ -1,20 +1,23 @@
 /// @file bench_hotswap.cpp
 /// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: N threads run
 /// random path queries (random start and end points, then nearest + A* + straight path through
-/// runPathRequest) on A for S seconds. During the first half the mesh is at rest; during the
+/// runPathRequest, all on one snapshot) on A for S seconds. During the first half the mesh is at rest; during the
 /// second a writer thread swaps the tiles that differ in B in and out (replace, add, remove one
 /// tile at a time, B's versions then A's again) as fast as it can. Tiles are decoded before the
 /// clock starts. Every response is checked: a status other than ok/partial, or a polygon ref that
 /// is not valid in the snapshot the query ran on, counts as failed.
 /// JSON (a contract, issue 5): {"queries", "failed", "swaps", "median_us", "p99_us",
 /// "p99_us_while_swapping", "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
-/// time of one tile swap; plus "changed_tiles", "threads", "seconds", "swaps_per_s".
+/// time of one tile swap; plus "changed_tiles", "threads", "seconds", "swaps_per_s", and
+/// "failed_by" (reason -> count: a status name, "invalid_ref", or "random_point_<status>").
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <string>
 #include <memory>
 #include <thread>
 
@@ -104,7 +107,16 @@ bool responseValid(const runtime::PathResponse& response, const runtime::NavQuer
 struct ReaderResult {
   std::vector<double> restUs, swappingUs;
   uint64_t queries = 0, failed = 0;
+  std::map<std::string, uint64_t> failedBy;  // reason -> count ("random_point", a status, "invalid_ref")
 };
+
+/// Why `response` failed, or "" when it is a valid path on the snapshot `query` ran on.
+std::string failureOf(const runtime::PathResponse& response, const runtime::NavQuery& query) {
+  if (response.status != runtime::QueryStatus::Ok && response.status != runtime::QueryStatus::Partial) {
+    return runtime::toString(response.status);
+  }
+  return responseValid(response, query) ? "" : "invalid_ref";
+}
 
 void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<int>& phase, ReaderResult& out) {
   runtime::NavQuery query(mesh);
@@ -113,10 +125,16 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
   out.restUs.reserve(1u << 20);
   out.swappingUs.reserve(1u << 20);
   for (int current = phase.load(); current < 2; current = phase.load()) {
+    // The end points are drawn from the snapshot the path then runs on (runPathRequest keeps
+    // the hold and ends it): a point drawn before a swap can lie on an island the new tile no
+    // longer has, and "no polygon near the start" would be the right answer, not a failure.
+    query.hold();
     const runtime::RandomPoint from = query.findRandomPoint(request.filter, rng);
     const runtime::RandomPoint to = query.findRandomPoint(request.filter, rng);
     if (from.status != runtime::QueryStatus::Ok || to.status != runtime::QueryStatus::Ok) {
       ++out.failed;  // the mesh always holds A's unchanged tiles: a random point must exist
+      ++out.failedBy[std::string("random_point_") + runtime::toString(from.status != runtime::QueryStatus::Ok ? from.status : to.status)];
+      query.unhold();
       continue;
     }
     request.start = from.point;
@@ -126,7 +144,10 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
     const double us = microsecondsBetween(start, std::chrono::steady_clock::now());
     (current == 0 ? out.restUs : out.swappingUs).push_back(us);
     ++out.queries;
-    if (!responseValid(response, query)) ++out.failed;
+    if (const std::string why = failureOf(response, query); !why.empty()) {
+      ++out.failed;
+      ++out.failedBy[why];
+    }
   }
 }
 
@@ -183,10 +204,12 @@ int runBenchHotswap(const BenchHotswapOptions& options) {
   for (ReaderResult& r : readers) {
     total.queries += r.queries;
     total.failed += r.failed;
+    for (const auto& [why, count] : r.failedBy) total.failedBy[why] += count;
     total.restUs.insert(total.restUs.end(), r.restUs.begin(), r.restUs.end());
     total.swappingUs.insert(total.swappingUs.end(), r.swappingUs.begin(), r.swappingUs.end());
   }
   const size_t swaps = swapUs.size();
+  if (failedSwaps != 0) total.failedBy["swap_status"] = failedSwaps;
   const nlohmann::json out = {{"queries", total.queries},
                               {"failed", total.failed + failedSwaps},
                               {"swaps", swaps},
@@ -196,6 +219,7 @@ int runBenchHotswap(const BenchHotswapOptions& options) {
                               {"swap_p99_us", percentile(swapUs, 0.99)},
                               {"swaps_per_s", static_cast<double>(swaps) / (options.seconds / 2)},
                               {"changed_tiles", tiles.value().size()},
+                              {"failed_by", total.failedBy},
                               {"threads", options.threads},
                               {"seconds", options.seconds}};
   if (options.json) {
