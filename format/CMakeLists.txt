@@ -1,6 +1,7 @@
 # nav::format: the .nav container and tile blob codec. Depends on zstd only.
 add_library(nav_format STATIC
   src/bake_config.cpp
+  src/config_fields.cpp
   src/container_codec.cpp
   src/file_io.cpp
   src/hash.cpp

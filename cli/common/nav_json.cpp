@@ -6,6 +6,10 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <type_traits>
+#include <variant>
+
+#include "nav/format/config_fields.h"
 
 namespace nav::cli {
 
@@ -22,24 +26,16 @@ nlohmann::json boundsToJson(const Aabb& box) {
 }
 
 nlohmann::json configToJson(const BakeConfig& c) {
-  nlohmann::json j;
-  j["cell_size_m"] = jsonFloat(c.cellSizeM);
-  j["cell_height_m"] = jsonFloat(c.cellHeightM);
-  j["agent_height_m"] = jsonFloat(c.agentHeightM);
-  j["agent_radius_m"] = jsonFloat(c.agentRadiusM);
-  j["agent_climb_m"] = jsonFloat(c.agentClimbM);
-  j["max_slope_deg"] = jsonFloat(c.maxSlopeDeg);
-  j["max_edge_length_m"] = jsonFloat(c.maxEdgeLengthM);
-  j["max_edge_error_cells"] = jsonFloat(c.maxEdgeErrorCells);
-  j["region_min_size_cells"] = c.regionMinSizeCells;
-  j["region_merge_size_cells"] = c.regionMergeSizeCells;
-  j["max_verts_per_poly"] = c.maxVertsPerPoly;
-  j["detail_sample_dist_cells"] = jsonFloat(c.detailSampleDistCells);
-  j["detail_max_error_cell_heights"] = jsonFloat(c.detailMaxErrorCellHeights);
-  j["tile_size_cells"] = c.tileSizeCells;
-  j["filter_low_hanging_obstacles"] = c.filterLowHangingObstacles;
-  j["filter_ledge_spans"] = c.filterLedgeSpans;
-  j["filter_low_height_spans"] = c.filterLowHeightSpans;
+  nlohmann::json j = nlohmann::json::object();
+  for (const ConfigField& field : configFields()) {
+    std::visit([&](auto member) {
+      if constexpr (std::is_same_v<decltype(member), float BakeConfig::*>) {
+        j[field.jsonKey] = jsonFloat(c.*member);
+      } else {
+        j[field.jsonKey] = c.*member;
+      }
+    }, field.member);
+  }
   j["partition"] = "watershed";
   return j;
 }

@@ -16,23 +16,15 @@
 
 #include "nav/bake/bake.h"
 #include "nav/format/bake_config.h"
+#include "nav/format/config_fields.h"
 #include "nav/format/result.h"
 
 namespace nav::bake {
 
-/// One numeric or boolean BakeConfig field: its JSON key, its command-line flag and its help.
-struct ConfigField {
-  const char* fieldName;  ///< the C++ member name validate() reports, e.g. "cellSizeM"
-  const char* jsonKey;  ///< snake_case key with unit, e.g. "cell_size_m"
-  const char* flag;     ///< long flag, e.g. "--cell-size"; a bool field's flag turns it off
-  const char* help;     ///< one line: what it does, unit and limits
-  /// The field it reads and writes.
-  std::variant<float BakeConfig::*, int32_t BakeConfig::*, bool BakeConfig::*> member;
-};
-
-/// Every numeric and boolean field of BakeConfig, in declaration order ("partition" is the
-/// only field not listed: it is a string key handled by configToJson/applyConfigJson).
-std::span<const ConfigField> configFields();
+/// The BakeConfig field table lives in nav::format (nav/format/config_fields.h); these names
+/// keep it reachable as nav::bake::ConfigField / nav::bake::configFields().
+using nav::ConfigField;
+using nav::configFields;
 
 /// The config as a JSON object with every key of configFields() plus "partition".
 nlohmann::json configToJson(const BakeConfig& config);
