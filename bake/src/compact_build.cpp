@@ -5,6 +5,7 @@
 /// free space at least the agent height).
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <limits>
 
@@ -17,8 +18,12 @@ constexpr int32_t kMaxClearance = 0xffff;
 
 void copyWalkableSpans(const SolidHeightfield& field, CompactHeightfield& out) {
   out.cells.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), CompactCell{});
+  size_t walkable = 0;
+  for (const SolidSpan& span : field.spans) walkable += span.area != kAreaNull ? 1 : 0;
   out.spans.clear();
   out.areas.clear();
+  out.spans.reserve(walkable);
+  out.areas.reserve(walkable);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const std::span<const SolidSpan> column = field.column(cx, cz);
@@ -54,18 +59,31 @@ uint8_t findNeighbourLayer(const CompactHeightfield& field, const CompactSpan& s
   return kNoNeighbour;
 }
 
+/// Fills neighbourLayer and linkedSpans of every span.
 void linkNeighbours(CompactHeightfield& field, const AgentCells& agent) {
+  field.linkedSpans.assign(field.spans.size(), {-1, -1, -1, -1});
+  std::array<int32_t, 4> cellStep{};  // index offset of the neighbour cell per direction
+  for (int dir = 0; dir < 4; ++dir) cellStep[dir] = kDirOffsetX[dir] + kDirOffsetZ[dir] * field.width;
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
-      const CompactCell& cell = field.cells[static_cast<size_t>(field.cellIndex(cx, cz))];
+      const int32_t c = field.cellIndex(cx, cz);
+      const CompactCell& cell = field.cells[static_cast<size_t>(c)];
+      if (cell.spanCount == 0) continue;
+      const std::array<bool, 4> inField = {cx > 0, cz + 1 < field.depth, cx + 1 < field.width, cz > 0};
       for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
         CompactSpan& span = field.spans[s];
         for (int dir = 0; dir < 4; ++dir) {
-          const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
           span.neighbourLayer[dir] = kNoNeighbour;
-          if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) continue;
-          const CompactCell& neighbour = field.cells[static_cast<size_t>(field.cellIndex(nx, nz))];
-          span.neighbourLayer[dir] = findNeighbourLayer(field, span, neighbour, agent);
+          if (!inField[dir]) continue;
+          const CompactCell& neighbour = field.cells[static_cast<size_t>(c + cellStep[dir])];
+          if (neighbour.spanCount == 0) continue;
+          // Between two one-span columns the link test is symmetric: towards -x and -z the
+          // neighbour (already linked) holds the answer in the opposite direction.
+          const bool reverseKnown = (dir == 0 || dir == 3) && cell.spanCount == 1 && neighbour.spanCount == 1;
+          const uint8_t layer = reverseKnown ? field.spans[neighbour.firstSpan].neighbourLayer[(dir + 2) & 3]
+                                             : findNeighbourLayer(field, span, neighbour, agent);
+          span.neighbourLayer[dir] = layer;
+          if (layer != kNoNeighbour) field.linkedSpans[s][dir] = static_cast<int32_t>(neighbour.firstSpan + layer);
         }
       }
     }

@@ -57,6 +57,10 @@ struct CompactHeightfield {
   std::vector<uint8_t> areas;       ///< per span: area id (kAreaNull = not walkable)
   std::vector<uint16_t> distances;  ///< per span: distance to the nearest boundary (filled by the distance stage)
   std::vector<uint16_t> regions;    ///< per span: region id (filled by the watershed stage)
+  /// per span and direction: index in spans of the linked neighbour span, or -1; the same links
+  /// as neighbourLayer, resolved once by buildCompactHeightfield so the raster stages after it
+  /// skip the cell lookup (empty in fields that tests build by hand for the mesh stages)
+  std::vector<std::array<int32_t, 4>> linkedSpans;
   uint16_t maxDistance = 0;         ///< largest value in distances
   uint16_t regionCount = 0;         ///< region ids used are 1 .. regionCount (plus border bit)
 

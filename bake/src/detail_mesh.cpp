@@ -35,8 +35,11 @@ struct HeightPatch {
   std::vector<int32_t> heights;
 };
 
-int32_t pickSpanHeight(const CompactHeightfield& chf, int32_t cx, int32_t cz, uint16_t region, double targetY) {
-  const CompactCell& cell = chf.cells[chf.cellIndex(cx, cz)];
+/// Floor of the span of `region` in `cell` nearest `targetY`, or kUnsetHeight.
+int32_t pickSpanHeight(const CompactHeightfield& chf, const CompactCell& cell, uint16_t region, double targetY) {
+  if (cell.spanCount == 1) {  // the common case: one floor in the column
+    return chf.regions[cell.firstSpan] == region ? chf.spans[cell.firstSpan].floorY : kUnsetHeight;
+  }
   int32_t best = kUnsetHeight;
   double bestDistance = 0;
   for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
@@ -47,9 +50,12 @@ int32_t pickSpanHeight(const CompactHeightfield& chf, int32_t cx, int32_t cz, ui
   return best;
 }
 
-/// Fills unset cells from the nearest set cell (breadth first from every set cell at once).
+/// Fills unset cells from the nearest set cell (breadth first from every set cell at once, in
+/// index order; neighbours in direction order -x, +z, +x, -z).
 void fillGaps(HeightPatch& patch, int32_t fallback) {
+  const int32_t width = patch.width, depth = patch.depth;
   std::vector<int32_t> queue;
+  queue.reserve(patch.heights.size());
   for (int32_t i = 0; i < int32_t(patch.heights.size()); ++i) {
     if (patch.heights[size_t(i)] != kUnsetHeight) queue.push_back(i);
   }
@@ -57,16 +63,19 @@ void fillGaps(HeightPatch& patch, int32_t fallback) {
     std::fill(patch.heights.begin(), patch.heights.end(), fallback);
     return;
   }
-  for (size_t head = 0; head < queue.size(); ++head) {
-    const int32_t x = queue[head] % patch.width, z = queue[head] / patch.width;
-    for (int dir = 0; dir < 4; ++dir) {
-      const int32_t nx = x + kDirOffsetX[dir], nz = z + kDirOffsetZ[dir];
-      if (nx < 0 || nz < 0 || nx >= patch.width || nz >= patch.depth) continue;
-      int32_t& h = patch.heights[size_t(nx + nz * patch.width)];
-      if (h != kUnsetHeight) continue;
-      h = patch.heights[size_t(queue[head])];
-      queue.push_back(nx + nz * patch.width);
-    }
+  int32_t* heights = patch.heights.data();
+  auto visit = [&](int32_t from, int32_t to) {
+    if (heights[to] != kUnsetHeight) return;
+    heights[to] = heights[from];
+    queue.push_back(to);
+  };
+  for (size_t head = 0; head < queue.size() && queue.size() < patch.heights.size(); ++head) {  // stop once all set
+    const int32_t i = queue[head];
+    const int32_t z = i / width, x = i - z * width;
+    if (x > 0) visit(i, i - 1);
+    if (z + 1 < depth) visit(i, i + width);
+    if (x + 1 < width) visit(i, i + 1);
+    if (z > 0) visit(i, i - width);
   }
 }
 
@@ -90,12 +99,13 @@ HeightPatch readHeightPatch(const CompactHeightfield& chf, const PolyMesh& mesh,
   patch.width = std::max(patch.width, 1);
   patch.depth = std::max(patch.depth, 1);
   patch.heights.assign(size_t(patch.width) * patch.depth, kUnsetHeight);
-  for (int32_t z = 0; z < patch.depth; ++z) {
-    for (int32_t x = 0; x < patch.width; ++x) {
-      const int32_t cx = patch.minX + x, cz = patch.minZ + z;
-      if (cx >= chf.width || cz >= chf.depth) continue;
-      patch.heights[x + z * patch.width] = pickSpanHeight(chf, cx, cz, poly.region, meanY);
-    }
+  // Cells past the heightfield's edge stay unset.
+  const int32_t readWidth = std::min(patch.width, chf.width - patch.minX);
+  const int32_t readDepth = std::min(patch.depth, chf.depth - patch.minZ);
+  for (int32_t z = 0; z < readDepth; ++z) {
+    const CompactCell* row = chf.cells.data() + chf.cellIndex(patch.minX, patch.minZ + z);
+    int32_t* heights = patch.heights.data() + size_t(z) * patch.width;
+    for (int32_t x = 0; x < readWidth; ++x) heights[x] = pickSpanHeight(chf, row[x], poly.region, meanY);
   }
   fillGaps(patch, int32_t(std::lround(meanY)));
   return patch;

@@ -13,10 +13,9 @@ namespace {
 
 constexpr uint16_t kFar = std::numeric_limits<uint16_t>::max() - 8;
 
-bool onWalkableBoundary(const CompactHeightfield& field, int32_t cx, int32_t cz, uint32_t s) {
+bool onWalkableBoundary(const CompactHeightfield& field, uint32_t s) {
   if (field.areas[s] == kAreaNull) return true;
-  for (int dir = 0; dir < 4; ++dir) {
-    const int64_t a = field.neighbourSpan(cx, cz, s, dir);
+  for (const int32_t a : field.linkedSpans[s]) {
     if (a < 0 || field.areas[a] == kAreaNull) return true;
   }
   return false;
@@ -27,13 +26,8 @@ bool onWalkableBoundary(const CompactHeightfield& field, int32_t cx, int32_t cz,
 void erodeWalkableArea(CompactHeightfield& field, int32_t radiusCells) {
   if (radiusCells <= 0) return;
   std::vector<uint16_t> distances(field.spans.size(), kFar);
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
-      const CompactCell& cell = field.cells[static_cast<size_t>(field.cellIndex(cx, cz))];
-      for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
-        if (onWalkableBoundary(field, cx, cz, s)) distances[s] = 0;
-      }
-    }
+  for (uint32_t s = 0; s < distances.size(); ++s) {
+    if (onWalkableBoundary(field, s)) distances[s] = 0;
   }
   chamferDistances(field, distances);
   const int64_t threshold = int64_t{radiusCells} * 2;  // 2 distance units per cell

@@ -37,6 +37,8 @@ void measureNeighbour(std::span<const SolidSpan> neighbour, int32_t floorY, int3
   }
   for (size_t j = 0; j < neighbour.size(); ++j) {
     const int32_t neighbourFloor = neighbour[j].maxY;
+    // Floors rise with j: from here on no gap leaves the agent its height below ceilingY.
+    if (neighbourFloor >= ceilingY - heightCells) break;
     const int32_t neighbourCeiling = ceilingAbove(neighbour, j);
     if (std::min(ceilingY, neighbourCeiling) - std::max(floorY, neighbourFloor) <= heightCells) continue;
     drop.lowestStep = std::min(drop.lowestStep, neighbourFloor - floorY);
@@ -57,9 +59,10 @@ bool isLedge(const SolidHeightfield& field, int32_t cx, int32_t cz, std::span<co
     const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
     if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) {
       drop.lowestStep = std::min(drop.lowestStep, -climbCells - floorY);
-      continue;
+    } else {
+      measureNeighbour(field.column(nx, nz), floorY, ceilingY, heightCells, climbCells, drop);
     }
-    measureNeighbour(field.column(nx, nz), floorY, ceilingY, heightCells, climbCells, drop);
+    if (drop.lowestStep < -climbCells) return true;  // a drop: the other neighbours cannot undo it
   }
   return drop.lowestStep < -climbCells || drop.reachableMax - drop.reachableMin > climbCells;
 }

@@ -37,13 +37,9 @@ bool containsSorted(const std::vector<uint16_t>& set, uint16_t value) {
 class WatershedBuilder {
  public:
   explicit WatershedBuilder(CompactHeightfield& field) : field_(field) {
-    spanCell_.resize(field.spans.size());
-    for (int32_t c = 0; c < field.width * field.depth; ++c) {
-      const CompactCell& cell = field.cells[static_cast<size_t>(c)];
-      for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) spanCell_[s] = c;
-    }
     field.regions.assign(field.spans.size(), kNoRegion);
     growDistance_.assign(field.spans.size(), 0);
+    frontierMark_.assign(field.spans.size(), 0);
   }
 
   /// Paints the four tile-border strips, each its own region with kBorderRegionBit.
@@ -70,20 +66,32 @@ class WatershedBuilder {
       while (uncovered < byDistance_.size() && field_.distances[byDistance_[uncovered]] >= level) {
         pending_.push_back(byDistance_[uncovered++]);
       }
-      std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(oldCount), pending_.end());
-      std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(oldCount), pending_.end());
-      growRegions(kExpandIterationsPerLevel);
+      mergeUncoveredRuns(oldCount);
+      growRegions(kExpandIterationsPerLevel, level);
       seedRegions(level);
     }
-    growRegions(0);
+    growRegions(0, 0);
   }
 
   uint16_t nextRegionId() const { return nextRegion_; }
 
  private:
-  int32_t cellX(uint32_t s) const { return spanCell_[s] % field_.width; }
-  int32_t cellZ(uint32_t s) const { return spanCell_[s] / field_.width; }
-  int64_t neighbour(uint32_t s, int dir) const { return field_.neighbourSpan(cellX(s), cellZ(s), s, dir); }
+  /// pending_[oldCount..] holds one run per distance value, each by span index (byDistance_'s
+  /// order): merges those runs, then the result into the sorted pending_[..oldCount].
+  void mergeUncoveredRuns(size_t oldCount) {
+    const auto at = [&](size_t i) { return pending_.begin() + static_cast<std::ptrdiff_t>(i); };
+    size_t runStart = oldCount;
+    while (runStart < pending_.size()) {
+      const uint16_t distance = field_.distances[pending_[runStart]];
+      size_t runEnd = runStart + 1;
+      while (runEnd < pending_.size() && field_.distances[pending_[runEnd]] == distance) ++runEnd;
+      std::inplace_merge(at(oldCount), at(runStart), at(runEnd));
+      runStart = runEnd;
+    }
+    std::inplace_merge(pending_.begin(), at(oldCount), pending_.end());
+  }
+
+  int32_t neighbour(uint32_t s, int dir) const { return field_.linkedSpans[s][dir]; }
 
   void paintRect(int32_t x0, int32_t x1, int32_t z0, int32_t z1) {
     const uint16_t id = static_cast<uint16_t>(nextRegion_ | kBorderRegionBit);
@@ -117,27 +125,41 @@ class WatershedBuilder {
 
   /// Grows existing (non-border) regions into the pending spans, one ring a pass (every pass
   /// reads the previous state, so the order of spans never matters). 0 iterations = no limit.
-  void growRegions(int maxIterations) {
+  /// The first pass looks at every pending span; a later pass only at the pending neighbours of
+  /// the spans the pass before it painted, as nothing else around the others changed.
+  void growRegions(int maxIterations, int32_t level) {
     pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
                                   [&](uint32_t s) { return field_.regions[s] != kNoRegion; }),
                    pending_.end());
-    for (int iteration = 0; !pending_.empty(); ++iteration) {
-      if (maxIterations > 0 && iteration >= maxIterations) break;
-      updates_.clear();
-      size_t kept = 0;
-      for (const uint32_t s : pending_) {
-        const GrowUpdate update = bestGrowth(s);
-        if (update.region != kNoRegion) {
-          updates_.push_back(update);
-        } else {
-          pending_[kept++] = s;
-        }
-      }
-      if (updates_.empty()) break;
-      pending_.resize(kept);
+    updates_.clear();
+    for (const uint32_t s : pending_) addGrowth(s);
+    for (int iteration = 1; !updates_.empty(); ++iteration) {
       for (const GrowUpdate& u : updates_) {
         field_.regions[u.span] = u.region;
         growDistance_[u.span] = u.distance;
+      }
+      if (maxIterations > 0 && iteration >= maxIterations) break;
+      collectFrontier(level);
+      updates_.clear();
+      for (const uint32_t s : frontier_) addGrowth(s);
+    }
+    // pending_ may still list spans painted above; seedRegions and the next call skip them.
+  }
+
+  void addGrowth(uint32_t s) {
+    const GrowUpdate update = bestGrowth(s);
+    if (update.region != kNoRegion) updates_.push_back(update);
+  }
+
+  /// frontier_ = the pending spans (unassigned, uncovered at `level`) next to a span in updates_.
+  void collectFrontier(int32_t level) {
+    ++frontierStamp_;
+    frontier_.clear();
+    for (const GrowUpdate& u : updates_) {
+      for (const int32_t a : field_.linkedSpans[u.span]) {
+        if (a < 0 || frontierMark_[a] == frontierStamp_ || !unassigned(static_cast<uint32_t>(a), level)) continue;
+        frontierMark_[a] = frontierStamp_;
+        frontier_.push_back(static_cast<uint32_t>(a));
       }
     }
   }
@@ -151,7 +173,7 @@ class WatershedBuilder {
   GrowUpdate bestGrowth(uint32_t s) const {
     GrowUpdate best{s, kNoRegion, 0xffff};
     for (int dir = 0; dir < 4; ++dir) {
-      const int64_t a = neighbour(s, dir);
+      const int32_t a = neighbour(s, dir);
       if (a < 0 || field_.areas[a] != field_.areas[s]) continue;
       const uint16_t region = field_.regions[a];
       if (region == kNoRegion || isBorderRegion(region)) continue;
@@ -174,11 +196,11 @@ class WatershedBuilder {
   /// region other than `region`: `s` then stays unassigned so two regions never fuse.
   bool touchesOtherRegion(uint32_t s, uint16_t region) const {
     for (int dir = 0; dir < 4; ++dir) {
-      const int64_t a = neighbour(s, dir);
+      const int32_t a = neighbour(s, dir);
       if (a < 0 || field_.areas[a] != field_.areas[s]) continue;
       const uint16_t r = field_.regions[a];
       if (r != kNoRegion && r != region && !isBorderRegion(r)) return true;
-      const int64_t diagonal = neighbour(static_cast<uint32_t>(a), (dir + 1) & 3);
+      const int32_t diagonal = neighbour(static_cast<uint32_t>(a), (dir + 1) & 3);
       if (diagonal < 0 || field_.areas[diagonal] != field_.areas[s]) continue;
       const uint16_t rd = field_.regions[diagonal];
       if (rd != kNoRegion && rd != region && !isBorderRegion(rd)) return true;
@@ -203,7 +225,7 @@ class WatershedBuilder {
       }
       ++painted;
       for (int dir = 0; dir < 4; ++dir) {
-        const int64_t a = neighbour(s, dir);
+        const int32_t a = neighbour(s, dir);
         if (a < 0 || field_.areas[a] != area || field_.distances[a] < lowest || field_.regions[a] != kNoRegion) continue;
         field_.regions[a] = region;
         growDistance_[a] = 0;
@@ -214,11 +236,13 @@ class WatershedBuilder {
   }
 
   CompactHeightfield& field_;
-  std::vector<int32_t> spanCell_;
   std::vector<uint16_t> growDistance_;  ///< steps from the flooded core, for growth priority
   std::vector<uint32_t> byDistance_;  ///< unassigned walkable spans, highest distance first
   std::vector<uint32_t> pending_;     ///< uncovered spans still without a region, by index
   std::vector<GrowUpdate> updates_;
+  std::vector<uint32_t> frontier_;      ///< spans a growth pass looks at after the first
+  std::vector<uint32_t> frontierMark_;  ///< per span: frontierStamp_ when in frontier_
+  uint32_t frontierStamp_ = 0;
   std::vector<uint32_t> stack_;
   uint16_t nextRegion_ = 1;
 };
@@ -309,21 +333,21 @@ class RegionMerger {
       for (int32_t cx = 0; cx < field_.width; ++cx) {
         const CompactCell& cell = field_.cells[static_cast<size_t>(field_.cellIndex(cx, cz))];
         for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
-          collectSpan(cx, cz, s);
+          collectSpan(s);
           collectFloors(cell, s);
         }
       }
     }
   }
 
-  void collectSpan(int32_t cx, int32_t cz, uint32_t s) {
+  void collectSpan(uint32_t s) {
     const uint16_t r = field_.regions[s];
     if (r == kNoRegion || isBorderRegion(r)) return;
     RegionInfo& region = regions_[r];
     ++region.spanCount;
     region.area = field_.areas[s];
     for (int dir = 0; dir < 4; ++dir) {
-      const int64_t a = field_.neighbourSpan(cx, cz, s, dir);
+      const int32_t a = field_.linkedSpans[s][dir];
       const uint16_t other = a < 0 ? kNoRegion : field_.regions[a];
       if (other != r) insertSorted(region.neighbours, other);
     }
