@@ -34,13 +34,33 @@ Aabb polyBounds(const TileData& tile, uint32_t polyIndex) {
   return box;
 }
 
-/// The best polygon so far of a nearest-polygon search.
+/// The best polygon so far of a nearest-polygon search. Polygons the point lies over are measured
+/// at once (their distance needs the surface height at the point); polygons it lies beside wait
+/// in a short list with a lower bound (XZ distance to the boundary, height range of their box) and
+/// need a height lookup only when that bound still beats the best found: usually a polygon the
+/// point lies over wins first and none of them does.
 struct NearestSearch {
+  /// A polygon the point lies beside, its closest boundary point in XZ (height not yet looked up).
+  struct Beside {
+    uint32_t slot;
+    uint32_t polyIndex;
+    Vec3 point;           // closest boundary point, y interpolated along the edge
+    double lowerBoundSq;  // <= its squared 3D distance
+  };
+  /// Beside polygons that wait (more are measured at once).
+  static constexpr int kMaxBeside = 16;
+
+  NearestSearch(const Snapshot& snapshotIn, const QueryFilter& filterIn, const Vec3& centerIn, const Vec3& halfExtents)
+      : snapshot(snapshotIn), filter(filterIn), center(centerIn), min(geo::sub(centerIn, halfExtents)),
+        max(geo::madd(centerIn, halfExtents, 1.0f)) {}
+
   const Snapshot& snapshot;
   const QueryFilter& filter;
   Vec3 center, min, max;
   NearestPoly best;
   double bestDistSq = std::numeric_limits<double>::infinity();
+  Beside beside[kMaxBeside];  // beside[0 .. besideCount) wait for finish(); left uninitialised
+  int besideCount = 0;
 
   /// A lower bound of the distance measure below for any polygon inside `box`.
   double lowerBoundSq(const Aabb& box) const {
@@ -49,6 +69,26 @@ struct NearestSearch {
     const double dz = std::max({double{box.min.z} - center.z, 0.0, double{center.z} - box.max.z});
     const double aboveM = std::max(0.0, dy - snapshot.params().linkClimbM);
     return std::min(dx * dx + dy * dy + dz * dz, aboveM * aboveM);
+  }
+
+  /// Makes `point` on polygon `polyIndex` of `slot` the best when it is nearer than the best.
+  void offer(uint32_t slot, uint32_t polyIndex, const Vec3& point, bool overPoly) {
+    const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;
+    // Over a polygon, a height difference within the climb counts as on it (as Detour does).
+    const double aboveM = std::max(0.0, std::fabs(dy) - snapshot.params().linkClimbM);
+    const double distSq = overPoly ? aboveM * aboveM : dx * dx + dy * dy + dz * dz;
+    if (distSq >= bestDistSq) return;
+    bestDistSq = distSq;
+    const detail::SlotEntry& entry = snapshot.slots()[slot];
+    best = NearestPoly{QueryStatus::Ok, encodePolyRef(entry.salt, slot, polyIndex), point, overPoly};
+  }
+
+  /// Looks up the surface height at a beside polygon's boundary point and offers it.
+  void measureBeside(const Beside& b) {
+    Vec3 point = b.point;
+    float heightM = 0;
+    if (geo::surfaceHeight(snapshot.slots()[b.slot].tile->data, b.polyIndex, point.x, point.z, heightM)) point.y = heightM;
+    offer(b.slot, b.polyIndex, point, false);
   }
 
   /// Considers polygon `polyIndex` of `slot`, whose box (polygon and detail vertices) is `box`.
@@ -61,22 +101,29 @@ struct NearestSearch {
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, poly, verts);
     float heightM = 0;
-    const bool overPoly = geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
-                          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM);
-    Vec3 point{center.x, heightM, center.z};
-    if (!overPoly) {
-      point = geo::closestOnPolyBoundaryXZ(verts, count, center);
-      const double bx = double{point.x} - center.x, bz = double{point.z} - center.z;
-      if (bx * bx + bz * bz >= bestDistSq) return;  // cannot win, whatever its height
-      if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM)) point.y = heightM;
+    if (geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
+        geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM)) {
+      offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
+      return;
     }
-    const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;
-    // Over a polygon, a height difference within the climb counts as on it (as Detour does).
-    const double aboveM = std::max(0.0, std::fabs(dy) - snapshot.params().linkClimbM);
-    const double distSq = overPoly ? aboveM * aboveM : dx * dx + dy * dy + dz * dz;
-    if (distSq >= bestDistSq) return;
-    bestDistSq = distSq;
-    best = NearestPoly{QueryStatus::Ok, encodePolyRef(entry.salt, slot, polyIndex), point, overPoly};
+    Beside b{slot, polyIndex, geo::closestOnPolyBoundaryXZ(verts, count, center), 0};
+    const double bx = double{b.point.x} - center.x, bz = double{b.point.z} - center.z;
+    const double dy = std::max({double{box.min.y} - center.y, 0.0, double{center.y} - box.max.y});
+    b.lowerBoundSq = bx * bx + bz * bz + dy * dy;  // the boundary point's height lies inside the box
+    if (b.lowerBoundSq >= bestDistSq) return;      // cannot win, whatever its height
+    if (besideCount < kMaxBeside) {
+      beside[besideCount++] = b;
+    } else {
+      measureBeside(b);
+    }
+  }
+
+  /// Measures the waiting beside polygons that can still win (in the order they were found).
+  void finish() {
+    for (int i = 0; i < besideCount; ++i) {
+      if (beside[i].lowerBoundSq < bestDistSq) measureBeside(beside[i]);
+    }
+    besideCount = 0;
   }
 
   void searchTile(uint32_t slot) {
@@ -159,13 +206,27 @@ NearestPoly NavQuery::findNearestPoly(const Vec3& center, const Vec3& halfExtent
   }
   if (!scratch_) return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};
   const Snapshot& snapshot = acquire();
-  NearestSearch search{snapshot, filter, center, geo::sub(center, halfExtents), geo::madd(center, halfExtents, 1.0f), {}};
+  NearestSearch search(snapshot, filter, center, halfExtents);
   try {
     forEachTileIn(snapshot, search.min, search.max, scratch_->work, [&](uint32_t slot) { search.searchTile(slot); });
+    search.finish();
   } catch (const std::bad_alloc&) {
     return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};
   }
+  if (search.best.status == QueryStatus::Ok) rememberSurfacePoint(search.best.ref, search.best.point);
   return search.best;
+}
+
+void NavQuery::rememberSurfacePoint(PolyRef ref, const Vec3& point) noexcept {
+  surfacePoints_[nextSurfacePoint_] = SurfacePoint{ref, point};
+  nextSurfacePoint_ ^= 1u;
+}
+
+bool NavQuery::isSurfacePoint(PolyRef ref, const Vec3& point) const noexcept {
+  for (const SurfacePoint& known : surfacePoints_) {
+    if (known.ref == ref && known.point.x == point.x && known.point.y == point.y && known.point.z == point.z) return true;
+  }
+  return false;
 }
 
 PolyPoint NavQuery::closestPointOnPoly(PolyRef ref, const Vec3& pos) noexcept {

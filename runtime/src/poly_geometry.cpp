@@ -48,61 +48,76 @@ float distSqToSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p) {
 }
 
 Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p) {
-  Vec3 best = verts[0];
-  float bestDistSq = std::numeric_limits<float>::max();
+  // Find the nearest edge and its parameter first; interpolate the point (and its y) only once.
+  float bestDistSq = std::numeric_limits<float>::max(), bestT = 0;
+  int bestEdge = 0;
   for (int i = 0, j = count - 1; i < count; j = i++) {
-    float t = 0;
-    const Vec3 q = closestOnSegmentXZ(verts[j], verts[i], p, t);
-    const float d = distSqXZ(q, p);
-    if (d < bestDistSq) {
-      bestDistSq = d;
-      best = q;
+    const Vec3& a = verts[j];
+    const float dx = verts[i].x - a.x, dz = verts[i].z - a.z;
+    const float lengthSq = dx * dx + dz * dz;
+    float t = lengthSq > 0 ? ((p.x - a.x) * dx + (p.z - a.z) * dz) / lengthSq : 0.0f;
+    t = std::clamp(t, 0.0f, 1.0f);
+    const float ex = a.x + dx * t - p.x, ez = a.z + dz * t - p.z;
+    const float distSq = ex * ex + ez * ez;
+    if (distSq < bestDistSq) {
+      bestDistSq = distSq;
+      bestT = t;
+      bestEdge = i;
     }
   }
-  return best;
+  return lerp(verts[bestEdge == 0 ? count - 1 : bestEdge - 1], verts[bestEdge], bestT);
 }
 
 namespace {
 
-/// Height at (x, z) on triangle abc when (x, z) lies inside it (with a small tolerance).
+/// Barycentric tolerance of the inside test: a point this far outside an edge (as a fraction of
+/// the triangle) still counts as inside, so that no point falls between two triangles.
+constexpr float kInsideTolerance = 1e-4f;
+
+/// Height at (x, z) on triangle abc when (x, z) lies inside it (within kInsideTolerance).
+/// The weights are tested unnormalised (orient * sign against the tolerance times |area|), one
+/// edge at a time, so a miss costs no division and usually one or two edges.
 bool triangleHeight(const Vec3& a, const Vec3& b, const Vec3& c, float x, float z, float& heightM) {
   const float area = orient(a, b, c);
-  if (std::fabs(area) < 1e-12f) return false;
+  const float sign = area >= 0 ? 1.0f : -1.0f;
+  const float areaAbs = area * sign;
+  if (areaAbs < 1e-12f) return false;
+  const float slack = -kInsideTolerance * areaAbs;
   const Vec3 p{x, 0, z};
-  const float wa = orient(b, c, p) / area;
-  const float wb = orient(c, a, p) / area;
-  const float wc = 1.0f - wa - wb;
-  constexpr float kTolerance = -1e-4f;
-  if (wa < kTolerance || wb < kTolerance || wc < kTolerance) return false;
-  heightM = wa * a.y + wb * b.y + wc * c.y;
+  const float wa = orient(b, c, p) * sign;
+  if (wa < slack) return false;
+  const float wb = orient(c, a, p) * sign;
+  if (wb < slack) return false;
+  const float wc = areaAbs - wa - wb;
+  if (wc < slack) return false;
+  heightM = (wa * a.y + wb * b.y + wc * c.y) / areaAbs;
   return true;
 }
 
-/// Vertex `index` of a detail triangle of polygon `poly` (see DetailTri).
-bool detailVertex(const TileData& tile, const Poly& poly, const DetailSubMesh& mesh, uint8_t index, Vec3& out) {
-  if (index < poly.vertCount) {
-    out = tile.verts[poly.verts[index]];
-    return true;
+/// The vertices a polygon's detail triangles index (see DetailTri): index i below the polygon's
+/// vertex count names the polygon's vertex i, a higher one the sub-mesh's extra vertex.
+/// Holds plain pointers so that the triangle loop reads no vector or struct field twice.
+struct DetailVertices {
+  const Vec3* tileVerts;       ///< TileData::verts
+  const uint16_t* polyVerts;   ///< Poly::verts
+  const Vec3* extraVerts;      ///< the sub-mesh's first extra vertex in TileData::detailVerts
+  uint32_t polyVertCount;      ///< Poly::vertCount
+
+  const Vec3& operator[](uint8_t index) const {
+    return index < polyVertCount ? tileVerts[polyVerts[index]] : extraVerts[index - polyVertCount];
   }
-  const size_t extra = mesh.vertBase + (index - poly.vertCount);
-  if (extra >= tile.detailVerts.size()) return false;
-  out = tile.detailVerts[extra];
-  return true;
-}
+};
 
+/// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in range).
 bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM) {
   const Poly& poly = tile.polys[polyIndex];
   const DetailSubMesh& mesh = tile.detailMeshes[polyIndex];
-  for (uint32_t t = 0; t < mesh.triCount; ++t) {
-    const size_t triIndex = mesh.triBase + t;
-    if (triIndex >= tile.detailTris.size()) return false;
-    const DetailTri& tri = tile.detailTris[triIndex];
-    Vec3 a, b, c;
-    if (!detailVertex(tile, poly, mesh, tri.v[0], a) || !detailVertex(tile, poly, mesh, tri.v[1], b) ||
-        !detailVertex(tile, poly, mesh, tri.v[2], c)) {
-      return false;
-    }
-    if (triangleHeight(a, b, c, x, z, heightM)) return true;
+  const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
+  const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
+  const uint32_t triCount = mesh.triCount;
+  for (uint32_t t = 0; t < triCount; ++t) {
+    const DetailTri& tri = tris[t];
+    if (triangleHeight(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]], x, z, heightM)) return true;
   }
   return false;
 }

@@ -55,7 +55,8 @@ float distSqToSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p);
 /// Closest point to p on the polygon boundary in XZ (y interpolated along the edge).
 Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p);
 /// Height of the surface of polygon `polyIndex` at (x, z): detail triangles when present, else
-/// the polygon's own fan. False when (x, z) lies outside every triangle.
+/// the polygon's own fan. False when (x, z) lies outside every triangle. The tile must have
+/// passed validateTile (every NavMesh tile has): detail indices are not checked again.
 bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM);
 
 }  // namespace nav::runtime::geo

@@ -61,9 +61,14 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     }
   }
   Scratch& scratch = *scratch_;
-  bool overPoly = false;
-  const Vec3 start = closestPointOn(view(snapshot, corridor.front()), startPos, overPoly);
-  const Vec3 end = closestPointOn(view(snapshot, corridor.back()), endPos, overPoly);
+  // Clamp the end points onto the first and last polygons; a point findNearestPoly just returned
+  // for that polygon is on it already (the usual nearest -> findPath -> straight path sequence).
+  auto clampOnto = [&](PolyRef ref, const Vec3& pos) {
+    bool overPoly = false;
+    return isSurfacePoint(ref, pos) ? pos : closestPointOn(view(snapshot, ref), pos, overPoly);
+  };
+  const Vec3 start = clampOnto(corridor.front(), startPos);
+  const Vec3 end = clampOnto(corridor.back(), endPos);
   // Portals: 0 = the start point, i = between corridor[i-1] and corridor[i], n = the end point.
   const size_t n = corridor.size();
   try {

@@ -181,10 +181,24 @@ class NavQuery {
   struct Scratch;
   const Snapshot& acquire() noexcept;
 
+  /// A point findNearestPoly returned: on its polygon, at the surface height, so its own closest
+  /// point on the polygon (added by q2). Tiles are immutable and a replaced tile's refs go stale,
+  /// so the pair stays true while `ref` is valid.
+  struct SurfacePoint {
+    PolyRef ref;  // the polygon (null = empty entry)
+    Vec3 point;   // a point of the polygon's surface
+  };
+  /// Remembers a point on the surface of `ref` (findNearestPoly's result).
+  void rememberSurfacePoint(PolyRef ref, const Vec3& point) noexcept;
+  /// True when `point` is one of the last two remembered points of `ref` (a valid ref).
+  bool isSurfacePoint(PolyRef ref, const Vec3& point) const noexcept;
+
   const NavMesh* mesh_;
   std::shared_ptr<const Snapshot> snapshot_;
   std::unique_ptr<Scratch> scratch_;
   bool held_ = false;  // hold(): acquire() keeps snapshot_
+  SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
+  uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next
 };
 
 }  // namespace nav::runtime
