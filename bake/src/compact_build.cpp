@@ -17,29 +17,28 @@ namespace {
 constexpr int32_t kMaxClearance = 0xffff;
 
 void copyWalkableSpans(const SolidHeightfield& field, CompactHeightfield& out) {
-  out.cells.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), CompactCell{});
+  const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
+  out.cells.assign(cellCount, CompactCell{});
   size_t walkable = 0;
   for (const SolidSpan& span : field.spans) walkable += span.area != kAreaNull ? 1 : 0;
-  out.spans.clear();
-  out.areas.clear();
-  out.spans.reserve(walkable);
-  out.areas.reserve(walkable);
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
-      const std::span<const SolidSpan> column = field.column(cx, cz);
-      CompactCell& cell = out.cells[static_cast<size_t>(out.cellIndex(cx, cz))];
-      cell.firstSpan = static_cast<uint32_t>(out.spans.size());
-      for (size_t i = 0; i < column.size(); ++i) {
-        if (column[i].area == kAreaNull) continue;
-        CompactSpan span;
-        span.floorY = column[i].maxY;
-        const int64_t ceiling = i + 1 < column.size() ? column[i + 1].minY : int64_t{kMaxClearance} + span.floorY;
-        span.clearance = static_cast<int32_t>(std::clamp<int64_t>(ceiling - span.floorY, 0, kMaxClearance));
-        out.spans.push_back(span);
-        out.areas.push_back(column[i].area);
-      }
-      cell.spanCount = static_cast<uint32_t>(out.spans.size()) - cell.firstSpan;
+  out.spans.resize(walkable);
+  out.areas.resize(walkable);
+  uint32_t next = 0;  // cells in index order (cx + cz * width), as the solid columns
+  for (size_t c = 0; c < cellCount; ++c) {
+    const uint32_t end = field.columnStart[c + 1];
+    out.cells[c].firstSpan = next;
+    for (uint32_t i = field.columnStart[c]; i < end; ++i) {
+      const SolidSpan& solid = field.spans[i];
+      if (solid.area == kAreaNull) continue;
+      CompactSpan& span = out.spans[next];
+      span = CompactSpan{};
+      span.floorY = solid.maxY;
+      const int64_t ceiling = i + 1 < end ? field.spans[i + 1].minY : int64_t{kMaxClearance} + span.floorY;
+      span.clearance = static_cast<int32_t>(std::clamp<int64_t>(ceiling - span.floorY, 0, kMaxClearance));
+      out.areas[next] = solid.area;
+      ++next;
     }
+    out.cells[c].spanCount = next - out.cells[c].firstSpan;
   }
 }
 

@@ -4,6 +4,7 @@
 /// Heights are in cell heights; "free space" of a span runs from its top to the next span's bottom.
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <limits>
 
@@ -19,7 +20,7 @@ int32_t ceilingAbove(std::span<const SolidSpan> column, size_t i) {
   return i + 1 < column.size() ? column[i + 1].minY : kOpenSky;
 }
 
-/// Lowest floor step from `floorY` into neighbour `column` that an agent fits through, and the
+/// Lowest floor step from `floorY` into a neighbour column that an agent fits through, and the
 /// range of neighbour floors within climb; neighbours outside the field count as a drop.
 struct NeighbourDrop {
   int32_t lowestStep = kOpenSky;  ///< min (neighbour floor - floorY) over passable gaps
@@ -27,44 +28,63 @@ struct NeighbourDrop {
   int32_t reachableMax = 0;       ///< highest reachable neighbour floor
 };
 
-void measureNeighbour(std::span<const SolidSpan> neighbour, int32_t floorY, int32_t ceilingY,
-                      int32_t heightCells, int32_t climbCells, NeighbourDrop& drop) {
+/// A walkable span's floor, the bottom of the solid above it, and the agent limits, cells.
+struct LedgeProbe {
+  int32_t floorY = 0;
+  int32_t ceilingY = 0;
+  int32_t heightCells = 0;
+  int32_t climbCells = 0;
+};
+
+/// Measures the neighbour column spans[begin, end) (lowest first) for `probe` into `drop`.
+void measureNeighbour(const SolidSpan* spans, uint32_t begin, uint32_t end, const LedgeProbe& probe,
+                      NeighbourDrop& drop) {
   // The gap below the neighbour's lowest span: treated as a floor just below the drop limit.
-  const int32_t firstCeiling = neighbour.empty() ? kOpenSky : neighbour[0].minY;
-  const int32_t belowFloor = -climbCells;
-  if (std::min(ceilingY, firstCeiling) - std::max(floorY, belowFloor) > heightCells) {
-    drop.lowestStep = std::min(drop.lowestStep, belowFloor - floorY);
+  const int32_t firstCeiling = begin == end ? kOpenSky : spans[begin].minY;
+  const int32_t belowFloor = -probe.climbCells;
+  if (std::min(probe.ceilingY, firstCeiling) - std::max(probe.floorY, belowFloor) > probe.heightCells) {
+    drop.lowestStep = std::min(drop.lowestStep, belowFloor - probe.floorY);
   }
-  for (size_t j = 0; j < neighbour.size(); ++j) {
-    const int32_t neighbourFloor = neighbour[j].maxY;
-    // Floors rise with j: from here on no gap leaves the agent its height below ceilingY.
-    if (neighbourFloor >= ceilingY - heightCells) break;
-    const int32_t neighbourCeiling = ceilingAbove(neighbour, j);
-    if (std::min(ceilingY, neighbourCeiling) - std::max(floorY, neighbourFloor) <= heightCells) continue;
-    drop.lowestStep = std::min(drop.lowestStep, neighbourFloor - floorY);
-    if (std::abs(neighbourFloor - floorY) <= climbCells) {
+  // Floors rise with j: past ceilingY - heightCells no gap leaves the agent its height.
+  const int32_t highestFloor = probe.ceilingY - probe.heightCells;
+  for (uint32_t j = begin; j < end && spans[j].maxY < highestFloor; ++j) {
+    const int32_t neighbourFloor = spans[j].maxY;
+    const int32_t neighbourCeiling = j + 1 < end ? spans[j + 1].minY : kOpenSky;
+    if (std::min(probe.ceilingY, neighbourCeiling) - std::max(probe.floorY, neighbourFloor) <= probe.heightCells) {
+      continue;
+    }
+    drop.lowestStep = std::min(drop.lowestStep, neighbourFloor - probe.floorY);
+    if (std::abs(neighbourFloor - probe.floorY) <= probe.climbCells) {
       drop.reachableMin = std::min(drop.reachableMin, neighbourFloor);
       drop.reachableMax = std::max(drop.reachableMax, neighbourFloor);
     }
   }
 }
 
-bool isLedge(const SolidHeightfield& field, int32_t cx, int32_t cz, std::span<const SolidSpan> column, size_t i,
-             int32_t heightCells, int32_t climbCells) {
-  const int32_t floorY = column[i].maxY;
-  const int32_t ceilingY = ceilingAbove(column, i);
-  NeighbourDrop drop;
-  drop.reachableMin = drop.reachableMax = floorY;
+/// The cell index of column (cx, cz)'s neighbour in each direction, or -1 outside the field.
+std::array<int64_t, 4> neighbourColumns(const SolidHeightfield& field, int32_t cx, int32_t cz) {
+  std::array<int64_t, 4> columns{};
   for (int dir = 0; dir < 4; ++dir) {
     const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
-    if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) {
-      drop.lowestStep = std::min(drop.lowestStep, -climbCells - floorY);
-    } else {
-      measureNeighbour(field.column(nx, nz), floorY, ceilingY, heightCells, climbCells, drop);
-    }
-    if (drop.lowestStep < -climbCells) return true;  // a drop: the other neighbours cannot undo it
+    const bool inField = nx >= 0 && nz >= 0 && nx < field.width && nz < field.depth;
+    columns[dir] = inField ? int64_t{nx} + int64_t{nz} * field.width : -1;
   }
-  return drop.lowestStep < -climbCells || drop.reachableMax - drop.reachableMin > climbCells;
+  return columns;
+}
+
+bool isLedge(const SolidHeightfield& field, const std::array<int64_t, 4>& neighbours, const LedgeProbe& probe) {
+  NeighbourDrop drop;
+  drop.reachableMin = drop.reachableMax = probe.floorY;
+  const uint32_t* columnStart = field.columnStart.data();
+  for (const int64_t n : neighbours) {
+    if (n < 0) {
+      drop.lowestStep = std::min(drop.lowestStep, -probe.climbCells - probe.floorY);
+    } else {
+      measureNeighbour(field.spans.data(), columnStart[n], columnStart[n + 1], probe, drop);
+    }
+    if (drop.lowestStep < -probe.climbCells) return true;  // a drop: the other neighbours cannot undo it
+  }
+  return drop.reachableMax - drop.reachableMin > probe.climbCells;
 }
 
 }  // namespace
@@ -90,12 +110,21 @@ void filterLowHangingObstacles(SolidHeightfield& field, int32_t climbCells) {
 }
 
 void filterLedgeSpans(SolidHeightfield& field, int32_t heightCells, int32_t climbCells) {
+  LedgeProbe probe;
+  probe.heightCells = heightCells;
+  probe.climbCells = climbCells;
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
-      std::span<SolidSpan> column = field.column(cx, cz);
-      for (size_t i = 0; i < column.size(); ++i) {
-        if (column[i].area == kAreaNull) continue;
-        if (isLedge(field, cx, cz, column, i, heightCells, climbCells)) column[i].area = kAreaNull;
+      const size_t c = static_cast<size_t>(cx) + static_cast<size_t>(cz) * static_cast<size_t>(field.width);
+      const uint32_t end = field.columnStart[c + 1];
+      if (field.columnStart[c] == end) continue;
+      const std::array<int64_t, 4> neighbours = neighbourColumns(field, cx, cz);
+      for (uint32_t i = field.columnStart[c]; i < end; ++i) {
+        SolidSpan& span = field.spans[i];
+        if (span.area == kAreaNull) continue;
+        probe.floorY = span.maxY;
+        probe.ceilingY = i + 1 < end ? field.spans[i + 1].minY : kOpenSky;
+        if (isLedge(field, neighbours, probe)) span.area = kAreaNull;  // reads no area: order free
       }
     }
   }
