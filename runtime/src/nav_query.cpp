@@ -36,46 +36,58 @@ Aabb polyBounds(const TileData& tile, uint32_t polyIndex) {
 
 /// The best polygon so far of a nearest-polygon search. Polygons the point lies over are measured
 /// at once (their distance needs the surface height at the point); polygons it lies beside wait
-/// in a short list with a lower bound (XZ distance to the boundary, height range of their box) and
-/// need a height lookup only when that bound still beats the best found: usually a polygon the
-/// point lies over wins first and none of them does.
+/// in a short list with their box distance as a lower bound and are measured (closest boundary
+/// point, then its height) nearest box first, only while that bound still beats the best:
+/// usually a polygon the point lies over wins and none of them is measured.
 struct NearestSearch {
-  /// A polygon the point lies beside, its closest boundary point in XZ (height not yet looked up).
+  /// A polygon the point lies beside, not measured yet.
   struct Beside {
     uint32_t slot;
     uint32_t polyIndex;
-    Vec3 point;           // closest boundary point, y interpolated along the edge
-    double lowerBoundSq;  // <= its squared 3D distance
+    double lowerBoundSq;  // squared 3D distance to its box: <= its squared distance
+    double boxYSq;        // squared height gap to its box: the boundary point's height lies in it
   };
   /// Beside polygons that wait (more are measured at once).
   static constexpr int kMaxBeside = 16;
+  /// A point farther than this outside a polygon's box in XZ lies beside it, metres (the
+  /// point-in-polygon test's own tolerance is far smaller).
+  static constexpr double kOverBoxSlackM = 1e-3;
 
   NearestSearch(const Snapshot& snapshotIn, const QueryFilter& filterIn, const Vec3& centerIn, const Vec3& halfExtents)
       : snapshot(snapshotIn), filter(filterIn), center(centerIn), min(geo::sub(centerIn, halfExtents)),
-        max(geo::madd(centerIn, halfExtents, 1.0f)) {}
+        max(geo::madd(centerIn, halfExtents, 1.0f)), climbM(snapshotIn.params().linkClimbM) {}
 
   const Snapshot& snapshot;
   const QueryFilter& filter;
   Vec3 center, min, max;
+  double climbM;  // a height difference within this counts as on a polygon the point lies over
   NearestPoly best;
   double bestDistSq = std::numeric_limits<double>::infinity();
   Beside beside[kMaxBeside];  // beside[0 .. besideCount) wait for finish(); left uninitialised
   int besideCount = 0;
 
-  /// A lower bound of the distance measure below for any polygon inside `box`.
-  double lowerBoundSq(const Aabb& box) const {
+  /// How far the point lies outside a box: squared in XZ, and in height.
+  struct BoxGap {
+    double xzSq, yM;
+  };
+  BoxGap gapTo(const Aabb& box) const {
     const double dx = std::max({double{box.min.x} - center.x, 0.0, double{center.x} - box.max.x});
     const double dy = std::max({double{box.min.y} - center.y, 0.0, double{center.y} - box.max.y});
     const double dz = std::max({double{box.min.z} - center.z, 0.0, double{center.z} - box.max.z});
-    const double aboveM = std::max(0.0, dy - snapshot.params().linkClimbM);
-    return std::min(dx * dx + dy * dy + dz * dz, aboveM * aboveM);
+    return BoxGap{dx * dx + dz * dz, dy};
+  }
+
+  /// A lower bound of the distance measure below for any polygon inside the box.
+  double lowerBoundSq(const BoxGap& gap) const {
+    const double aboveM = std::max(0.0, gap.yM - climbM);
+    return std::min(gap.xzSq + gap.yM * gap.yM, aboveM * aboveM);
   }
 
   /// Makes `point` on polygon `polyIndex` of `slot` the best when it is nearer than the best.
   void offer(uint32_t slot, uint32_t polyIndex, const Vec3& point, bool overPoly) {
     const double dx = double{point.x} - center.x, dy = double{point.y} - center.y, dz = double{point.z} - center.z;
     // Over a polygon, a height difference within the climb counts as on it (as Detour does).
-    const double aboveM = std::max(0.0, std::fabs(dy) - snapshot.params().linkClimbM);
+    const double aboveM = std::max(0.0, std::fabs(dy) - climbM);
     const double distSq = overPoly ? aboveM * aboveM : dx * dx + dy * dy + dz * dz;
     if (distSq >= bestDistSq) return;
     bestDistSq = distSq;
@@ -83,45 +95,56 @@ struct NearestSearch {
     best = NearestPoly{QueryStatus::Ok, encodePolyRef(entry.salt, slot, polyIndex), point, overPoly};
   }
 
-  /// Looks up the surface height at a beside polygon's boundary point and offers it.
-  void measureBeside(const Beside& b) {
-    Vec3 point = b.point;
+  /// Measures a polygon the point lies beside: its closest boundary point, and that point's
+  /// surface height when the XZ distance alone does not rule it out.
+  void measureBeside(uint32_t slot, uint32_t polyIndex, double boxYSq) {
+    const TileData& tile = snapshot.slots()[slot].tile->data;
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(tile, tile.polys[polyIndex], verts);
+    Vec3 point = geo::closestOnPolyBoundaryXZ(verts, count, center);
+    const double bx = double{point.x} - center.x, bz = double{point.z} - center.z;
+    if (bx * bx + bz * bz + boxYSq >= bestDistSq) return;  // cannot win, whatever its height in the box
     float heightM = 0;
-    if (geo::surfaceHeight(snapshot.slots()[b.slot].tile->data, b.polyIndex, point.x, point.z, heightM)) point.y = heightM;
-    offer(b.slot, b.polyIndex, point, false);
+    if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM)) point.y = heightM;
+    offer(slot, polyIndex, point, false);
   }
 
   /// Considers polygon `polyIndex` of `slot`, whose box (polygon and detail vertices) is `box`.
   void consider(uint32_t slot, uint32_t polyIndex, const Aabb& box) {
-    if (lowerBoundSq(box) >= bestDistSq) return;  // cannot win: skip its geometry
+    const BoxGap gap = gapTo(box);
+    if (lowerBoundSq(gap) >= bestDistSq) return;  // cannot win: skip its geometry
     const detail::SlotEntry& entry = snapshot.slots()[slot];
-    const Poly& poly = entry.tile->data.polys[polyIndex];
-    if (!filter.passes(poly)) return;
     const TileData& tile = entry.tile->data;
-    Vec3 verts[geo::kMaxVerts];
-    const int count = geo::polyVerts(tile, poly, verts);
-    float heightM = 0;
-    if (geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
-        geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM)) {
-      offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
+    const Poly& poly = tile.polys[polyIndex];
+    if (!filter.passes(poly)) return;
+    if (gap.xzSq <= kOverBoxSlackM * kOverBoxSlackM) {  // the point may lie over the polygon
+      Vec3 verts[geo::kMaxVerts];
+      const int count = geo::polyVerts(tile, poly, verts);
+      float heightM = 0;
+      if (geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
+          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM)) {
+        offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
+        return;
+      }
+    }
+    const double boxYSq = gap.yM * gap.yM;
+    const double boxDistSq = gap.xzSq + boxYSq;  // beside: its distance is at least its box's
+    if (boxDistSq >= bestDistSq) return;
+    if (besideCount == kMaxBeside) {
+      measureBeside(slot, polyIndex, boxYSq);
       return;
     }
-    Beside b{slot, polyIndex, geo::closestOnPolyBoundaryXZ(verts, count, center), 0};
-    const double bx = double{b.point.x} - center.x, bz = double{b.point.z} - center.z;
-    const double dy = std::max({double{box.min.y} - center.y, 0.0, double{center.y} - box.max.y});
-    b.lowerBoundSq = bx * bx + bz * bz + dy * dy;  // the boundary point's height lies inside the box
-    if (b.lowerBoundSq >= bestDistSq) return;      // cannot win, whatever its height
-    if (besideCount < kMaxBeside) {
-      beside[besideCount++] = b;
-    } else {
-      measureBeside(b);
-    }
+    // Insertion keeps the list sorted by bound (stable: equal bounds stay in search order).
+    int i = besideCount++;
+    for (; i > 0 && beside[i - 1].lowerBoundSq > boxDistSq; --i) beside[i] = beside[i - 1];
+    beside[i] = Beside{slot, polyIndex, boxDistSq, boxYSq};
   }
 
-  /// Measures the waiting beside polygons that can still win (in the order they were found).
+  /// Measures the waiting beside polygons, nearest box first, while they can still win.
   void finish() {
-    for (int i = 0; i < besideCount; ++i) {
-      if (beside[i].lowerBoundSq < bestDistSq) measureBeside(beside[i]);
+    for (int i = 0; i < besideCount && beside[i].lowerBoundSq < bestDistSq; ++i) {
+      const Beside& b = beside[i];
+      measureBeside(b.slot, b.polyIndex, b.boxYSq);
     }
     besideCount = 0;
   }
