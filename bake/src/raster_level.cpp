@@ -7,7 +7,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -65,10 +67,19 @@ class EmbreeRasterLevel final : public RasterLevel {
     if (device_ != nullptr) rtcReleaseDevice(device_);
   }
 
-  Status init() {
+  /// Builds the triangle facts, then the triangle index and the Embree scene; with two or more
+  /// `buildThreads` the index is built on a thread of its own while Embree builds the scene with
+  /// `buildThreads` threads (neither depends on the other, and neither result on the threads).
+  Status init(int buildThreads) {
     computeTriangleInfo();
-    buildBuckets();
-    return buildScene();
+    if (buildThreads < 2) {
+      buildBuckets();
+      return buildScene(1);
+    }
+    std::thread index([this] { buildBuckets(); });
+    const Status built = buildScene(buildThreads);
+    index.join();
+    return built;
   }
 
   TileCellRect tileRect(int32_t tileX, int32_t tileZ) const override {
@@ -84,21 +95,17 @@ class EmbreeRasterLevel final : public RasterLevel {
   }
 
   std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const override {
-    const float cs = config_.cellSizeM;
-    const float minX = mesh_.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
-    const float minZ = mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
-    const float maxX = minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
-    const float maxZ = minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+    const TileReach reach = tileReach(rect);
     std::vector<uint32_t> found;
-    const int32_t bx0 = bucketOf(minX, mesh_.bounds.min.x, bucketsX_), bx1 = bucketOf(maxX, mesh_.bounds.min.x, bucketsX_);
-    const int32_t bz0 = bucketOf(minZ, mesh_.bounds.min.z, bucketsZ_), bz1 = bucketOf(maxZ, mesh_.bounds.min.z, bucketsZ_);
-    for (int32_t bz = bz0; bz <= bz1; ++bz) {
-      for (int32_t bx = bx0; bx <= bx1; ++bx) {
+    for (int32_t bz = reach.bucketZ0; bz <= reach.bucketZ1; ++bz) {
+      for (int32_t bx = reach.bucketX0; bx <= reach.bucketX1; ++bx) {
         const size_t b = static_cast<size_t>(bx + bz * bucketsX_);
         for (uint32_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k) {
           const uint32_t t = bucketTriangles_[k];
           const Aabb& box = triangleBoxes_[t];
-          if (box.max.x < minX || box.min.x > maxX || box.max.z < minZ || box.min.z > maxZ) continue;
+          if (box.max.x < reach.minX || box.min.x > reach.maxX || box.max.z < reach.minZ || box.min.z > reach.maxZ) {
+            continue;
+          }
           found.push_back(t);
         }
       }
@@ -108,11 +115,24 @@ class EmbreeRasterLevel final : public RasterLevel {
     return found;
   }
 
-  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const override {
+  size_t triangleCountBound(const TileCellRect& rect) const override {
+    const TileReach reach = tileReach(rect);
+    size_t count = 0;
+    for (int32_t bz = reach.bucketZ0; bz <= reach.bucketZ1; ++bz) {
+      const size_t rowStart = static_cast<size_t>(bz * bucketsX_);
+      count += bucketStart_[rowStart + static_cast<size_t>(reach.bucketX1) + 1] -
+               bucketStart_[rowStart + static_cast<size_t>(reach.bucketX0)];
+    }
+    return count;
+  }
+
+  using RasterLevel::rasterizeTile;
+
+  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
+                                           RasterTimings& timings) const override {
     const AgentCells agent = agentCells(config_);
     auto start = std::chrono::steady_clock::now();
     SolidHeightfield solid = emptyField(rect);
-    const std::vector<uint32_t> tileTriangles = trianglesInTile(rect);
     VoxelizeInput input;
     input.scene = scene_;
     input.rayTriangles = rayTriangles_;
@@ -151,6 +171,26 @@ class EmbreeRasterLevel final : public RasterLevel {
   }
 
  private:
+  /// The world XZ box of a tile with its border, and the triangle-index buckets it touches.
+  struct TileReach {
+    float minX = 0, minZ = 0, maxX = 0, maxZ = 0;  ///< world metres
+    int32_t bucketX0 = 0, bucketX1 = 0, bucketZ0 = 0, bucketZ1 = 0;  ///< inclusive bucket range
+  };
+
+  TileReach tileReach(const TileCellRect& rect) const {
+    const float cs = config_.cellSizeM;
+    TileReach reach;
+    reach.minX = mesh_.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
+    reach.minZ = mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
+    reach.maxX = reach.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
+    reach.maxZ = reach.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+    reach.bucketX0 = bucketOf(reach.minX, mesh_.bounds.min.x, bucketsX_);
+    reach.bucketX1 = bucketOf(reach.maxX, mesh_.bounds.min.x, bucketsX_);
+    reach.bucketZ0 = bucketOf(reach.minZ, mesh_.bounds.min.z, bucketsZ_);
+    reach.bucketZ1 = bucketOf(reach.maxZ, mesh_.bounds.min.z, bucketsZ_);
+    return reach;
+  }
+
   SolidHeightfield emptyField(const TileCellRect& rect) const {
     SolidHeightfield field;
     field.width = rect.widthCells + 2 * rect.borderCells;
@@ -230,8 +270,9 @@ class EmbreeRasterLevel final : public RasterLevel {
     }
   }
 
-  Status buildScene() {
-    device_ = rtcNewDevice("threads=1");
+  Status buildScene(int threads) {
+    const std::string deviceConfig = "threads=" + std::to_string(threads);
+    device_ = rtcNewDevice(deviceConfig.c_str());
     if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
@@ -283,7 +324,8 @@ class EmbreeRasterLevel final : public RasterLevel {
 
 }  // namespace
 
-Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config) {
+Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,
+                                                         int buildThreads) {
   if (mesh.triangleCount() == 0) return makeError(ErrorKind::InvalidInput, "no triangles to bake");
   if (mesh.triAreas.size() != mesh.triangleCount()) {
     return makeError(ErrorKind::InvalidInput, "mesh has " + std::to_string(mesh.triAreas.size()) + " area ids for " +
@@ -304,7 +346,7 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();
   auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);
-  const Status built = level->init();
+  const Status built = level->init(std::max(buildThreads, 1));
   if (!built.ok()) return built.error();
   return std::unique_ptr<RasterLevel>(std::move(level));
 }

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "compact_heightfield.h"
 #include "nav/bake/input_mesh.h"
@@ -43,8 +45,10 @@ struct RasterTimings {
 /// triangles. Created once per bake.
 class RasterLevel {
  public:
-  /// Builds the Embree scene and triangle index for `mesh` (which must outlive the RasterLevel).
-  static Result<std::unique_ptr<RasterLevel>> create(const InputMesh& mesh, const BakeConfig& config);
+  /// Builds the Embree scene and triangle index for `mesh` (which must outlive the RasterLevel),
+  /// on up to `buildThreads` threads (the result is the same for any count).
+  static Result<std::unique_ptr<RasterLevel>> create(const InputMesh& mesh, const BakeConfig& config,
+                                                     int buildThreads = 1);
   virtual ~RasterLevel() = default;
   /// The cell rect of tile (tileX, tileZ), border from the config (agent radius + 3 cells).
   virtual TileCellRect tileRect(int32_t tileX, int32_t tileZ) const = 0;
@@ -52,9 +56,20 @@ class RasterLevel {
   /// (the input hash of an incremental bake is computed over these). Overlap is tested on the
   /// triangles' XZ bounding boxes (conservative: a few triangles just outside may be listed).
   virtual std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const = 0;
-  /// Runs voxelize .. watershed for one tile. Deterministic: the result depends only on the mesh,
-  /// the config and the rect.
-  virtual Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const = 0;
+  /// An upper bound of trianglesInTile(rect).size() from the triangle index alone (no per-triangle
+  /// test, no sort): 0 means the tile has no triangle. Cheap enough to call for every tile when
+  /// ordering them by expected cost.
+  virtual size_t triangleCountBound(const TileCellRect& rect) const = 0;
+  /// Runs voxelize .. watershed for one tile on `tileTriangles` (== trianglesInTile(rect), which
+  /// the caller has already gathered). Deterministic: the result depends only on the mesh, the
+  /// config and the rect.
+  virtual Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
+                                                   RasterTimings& timings) const = 0;
+  /// Runs voxelize .. watershed for one tile, gathering its triangles first.
+  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const {
+    const std::vector<uint32_t> tileTriangles = trianglesInTile(rect);
+    return rasterizeTile(rect, tileTriangles, timings);
+  }
 };
 
 }  // namespace nav::bake

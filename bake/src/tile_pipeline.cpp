@@ -51,9 +51,10 @@ BakedTile bakeTileMesh(const CompactHeightfield& chf, const TileCellRect& rect, 
   return out;
 }
 
-Result<BakedTile> bakeTile(const RasterLevel& level, const TileCellRect& rect, const BakeConfig& config) {
+Result<BakedTile> bakeTile(const RasterLevel& level, const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
+                           const BakeConfig& config) {
   RasterTimings rasterTimings;
-  Result<CompactHeightfield> chf = level.rasterizeTile(rect, rasterTimings);
+  Result<CompactHeightfield> chf = level.rasterizeTile(rect, tileTriangles, rasterTimings);
   if (!chf.ok()) return chf.error();
   BakedTile out = bakeTileMesh(chf.value(), rect, config);
   out.timings.raster = rasterTimings;

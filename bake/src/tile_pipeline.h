@@ -7,6 +7,8 @@
 /// Threading: bakeTile() may run on many threads at once against one RasterLevel; each call owns
 /// its heightfield and frees it before returning.
 
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,8 +36,10 @@ struct BakedTile {
   TileTimings timings;                ///< per-stage times
 };
 
-/// Runs every stage for the tile at `rect`.
-Result<BakedTile> bakeTile(const RasterLevel& level, const TileCellRect& rect, const BakeConfig& config);
+/// Runs every stage for the tile at `rect`, whose triangles (level.trianglesInTile(rect)) the
+/// caller has gathered.
+Result<BakedTile> bakeTile(const RasterLevel& level, const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
+                           const BakeConfig& config);
 
 /// Runs the mesh half (contours .. assemble) on an already rasterized tile heightfield.
 BakedTile bakeTileMesh(const CompactHeightfield& chf, const TileCellRect& rect, const BakeConfig& config);

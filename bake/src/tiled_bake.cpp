@@ -43,6 +43,7 @@ struct TileOutcome {
   std::vector<std::string> warnings;      ///< from the stages
   TileTimings timings;                    ///< per-stage times (baked tiles only)
   double compressMs = 0;                  ///< compressTile time
+  double totalMs = 0;                     ///< the whole tile, gathering to compression (baked tiles only)
   std::optional<Error> error;             ///< a stage failed
 };
 
@@ -70,32 +71,26 @@ std::optional<EncodedTile> reusableTile(const NavFile* previous, bool configMatc
 
 /// What the planning pass learns about a grid tile before anything is baked.
 struct TilePlan {
-  TileCellRect rect;           ///< cells of the tile
-  size_t triangleCount = 0;    ///< triangles reaching the tile and its border (0 = nothing to bake)
-  uint64_t inputHash = 0;      ///< tileInputHash of those triangles
+  TileCellRect rect;              ///< cells of the tile
+  size_t triangleCountBound = 0;  ///< RasterLevel::triangleCountBound (0 = nothing to bake)
 };
 
-TilePlan planTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config, int32_t tileX,
-                  int32_t tileZ) {
-  TilePlan plan;
-  plan.rect = level.tileRect(tileX, tileZ);
-  const std::vector<uint32_t> triangles = level.trianglesInTile(plan.rect);
-  plan.triangleCount = triangles.size();
-  if (!triangles.empty()) plan.inputHash = tileInputHash(mesh, config, plan.rect, triangles);
-  return plan;
-}
-
-/// Bakes or reuses one planned tile that has geometry.
-TileOutcome processTile(const RasterLevel& level, const BakeConfig& config, const BakeOptions& options,
-                        bool configMatches, const TilePlan& plan) {
+/// Gathers the tile's triangles, then bakes or reuses it. A tile no triangle reaches has no
+/// geometry (the plan's bound only over-estimates).
+TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
+                        const BakeOptions& options, bool configMatches, const TileCellRect& rect) {
+  const auto tileStart = Clock::now();
   TileOutcome out;
+  const std::vector<uint32_t> triangles = level.trianglesInTile(rect);
+  if (triangles.empty()) return out;
   out.hasGeometry = true;
-  if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, plan.rect, plan.inputHash)) {
+  const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles);
+  if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, rect, inputHash)) {
     out.reused = true;
     out.encoded = std::move(reused);
     return out;
   }
-  Result<BakedTile> baked = bakeTile(level, plan.rect, config);
+  Result<BakedTile> baked = bakeTile(level, rect, triangles, config);
   if (!baked.ok()) {
     out.error = baked.error();
     return out;
@@ -103,15 +98,17 @@ TileOutcome processTile(const RasterLevel& level, const BakeConfig& config, cons
   out.warnings = std::move(baked.value().warnings);
   out.timings = baked.value().timings;
   const TileData& tile = baked.value().tile;
-  if (tile.polys.empty()) return out;
-  if (Status valid = validateTile(tile); !valid.ok()) {
-    out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
-                                                   ") failed validation: " + valid.error().message);
-    return out;
+  if (!tile.polys.empty()) {
+    if (Status valid = validateTile(tile); !valid.ok()) {
+      out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
+                                                     ") failed validation: " + valid.error().message);
+      return out;
+    }
+    const auto start = Clock::now();
+    out.encoded = compressTile(tile, inputHash, kZstdLevel);
+    out.compressMs = millisecondsSince(start);
   }
-  const auto start = Clock::now();
-  out.encoded = compressTile(tile, plan.inputHash, kZstdLevel);
-  out.compressMs = millisecondsSince(start);
+  out.totalMs = millisecondsSince(tileStart);
   return out;
 }
 
@@ -143,23 +140,22 @@ std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& m
   const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
   std::atomic<bool> failed{false};
   std::vector<TilePlan> plans(tileCount);
-  parallelFor(tileCount, threads, failed, [&](size_t index) {
-    plans[index] = planTile(level, mesh, config, int32_t(index % size_t(grid.tilesX)),
-                            int32_t(index / size_t(grid.tilesX)));
-  });
   std::vector<size_t> order;
   for (size_t index = 0; index < tileCount; ++index) {
-    if (plans[index].triangleCount > 0) order.push_back(index);
+    TilePlan& plan = plans[index];
+    plan.rect = level.tileRect(int32_t(index % size_t(grid.tilesX)), int32_t(index / size_t(grid.tilesX)));
+    plan.triangleCountBound = level.triangleCountBound(plan.rect);
+    if (plan.triangleCountBound > 0) order.push_back(index);
   }
   std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return plans[a].triangleCount > plans[b].triangleCount; });
+                   [&](size_t a, size_t b) { return plans[a].triangleCountBound > plans[b].triangleCountBound; });
 
   std::vector<TileOutcome> outcomes(tileCount);
   std::mutex progressMutex;
   int32_t done = 0;
   parallelFor(order.size(), threads, failed, [&](size_t k) {
     const size_t index = order[k];
-    outcomes[index] = processTile(level, config, options, configMatches, plans[index]);
+    outcomes[index] = processTile(level, mesh, config, options, configMatches, plans[index].rect);
     if (outcomes[index].error) failed = true;
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
@@ -272,6 +268,7 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
     if (o.reused) ++stats.tilesReused;
     else ++stats.tilesBaked;
     addTimings(stats.timingsMs, o);
+    stats.slowestTileMs = std::max(stats.slowestTileMs, o.totalMs);
     const std::string where = "tile (" + std::to_string(index % size_t(grid.tilesX)) + ", " +
                               std::to_string(index / size_t(grid.tilesX)) + "): ";
     for (const std::string& w : o.warnings) stats.warnings.push_back(where + w);
@@ -298,10 +295,15 @@ Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, co
     return makeError(ErrorKind::InvalidInput, "the level's area list does not match its triangle count");
   }
   if (Status limit = checkGridLimit(tileGridFor(mesh, config)); !limit.ok()) return limit.error();
-  Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config);
+  const TileGrid grid = tileGridFor(mesh, config);
+  const int threads = workerCount(options, size_t(grid.tilesX) * size_t(grid.tilesZ));
+  Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config, threads);
   if (!level.ok()) return level.error();
+  const double sceneMs = millisecondsSince(start);
   Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options);
-  if (result.ok()) result.value().stats.timingsMs["bake"] = millisecondsSince(start);
+  if (!result.ok()) return result;
+  result.value().stats.timingsMs["scene"] = sceneMs;
+  result.value().stats.timingsMs["bake"] = millisecondsSince(start);
   return result;
 }
 

@@ -2,7 +2,8 @@
 /// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--repeat R] [--json]`:
 /// imports the level once, then bakes it R times and reports the median wall time of the bake
 /// (import excluded), of its process CPU time ("bake_cpu_ms", all threads: on a busy machine the
-/// uncontended cost) and of every per-stage timing. When a Recast reference for the
+/// uncontended cost), of the slowest single tile ("slowest_tile_ms": with "scene" in the timings,
+/// the part of the bake more threads cannot shorten) and of every per-stage timing. When a Recast reference for the
 /// level exists (../reference/<level>_<preset>.json beside the level's folder, or --reference),
 /// its solo bake time, polygon count and walkable area are reported beside ours.
 
@@ -45,6 +46,7 @@ struct BakeSample {
   double bakeMs = 0;
   double cpuMs = 0;  // process CPU time (all threads): the uncontended cost on a busy machine
   std::map<std::string, double> timingsMs;
+  double slowestTileMs = 0;  // the longest single tile: the floor of a many-threaded bake
 };
 
 double median(std::vector<double> values) {
@@ -108,14 +110,15 @@ int runBenchBake(const BenchBakeOptions& options) {
     const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const double cpuMs = 1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     if (!baked.ok()) return fail(kTool, baked.error());
-    samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs});
+    samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs, baked.value().stats.slowestTileMs});
     lastStats = baked.value().stats;
   }
 
-  std::vector<double> bakeMs, cpuMs;
+  std::vector<double> bakeMs, cpuMs, slowestTileMs;
   for (const BakeSample& sample : samples) {
     bakeMs.push_back(sample.bakeMs);
     cpuMs.push_back(sample.cpuMs);
+    slowestTileMs.push_back(sample.slowestTileMs);
   }
   nlohmann::json out = {{"level", fs::path(options.levelPath).stem().string()},
                         {"preset", options.preset},
@@ -128,6 +131,7 @@ int runBenchBake(const BenchBakeOptions& options) {
                         {"import_ms", importMs},
                         {"bake_ms", median(bakeMs)},
                         {"bake_cpu_ms", median(cpuMs)},
+                        {"slowest_tile_ms", median(slowestTileMs)},
                         {"timings_ms", medianTimings(samples)}};
   addReferenceFields(out, loadReference(options));
   if (options.json) {

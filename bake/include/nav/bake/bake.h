@@ -37,7 +37,12 @@ struct BakeStats {
   double walkableAreaM2 = 0;     ///< walkable area over all tiles, XZ-projected, m^2
   int64_t droppedTriangles = 0;  ///< input triangles dropped (NaN/Inf, zero area)
   std::vector<std::string> warnings;       ///< everything the bake gave up on, one line each
-  std::map<std::string, double> timingsMs; ///< "bake" (wall) and one entry per stage summed over tiles
+  /// "bake" (wall), "scene" (the level-wide Embree scene and triangle index, wall) and one entry
+  /// per tile stage summed over tiles, ms.
+  std::map<std::string, double> timingsMs;
+  /// Wall time of the slowest baked tile (gathering its triangles to its compressed blob), ms:
+  /// with "bake" it shows how far one tile bounds a many-threaded bake.
+  double slowestTileMs = 0;
 };
 
 /// A finished bake: the header and the encoded tiles, sorted by (z, x, layer).

@@ -1,0 +1,6 @@
+# Level-wide bake work and tile scheduling (tag [bake][schedule]): the triangle-count bound that
+# orders the tiles, the scene built on several threads, the critical-path figures of bakeLevel().
+nav_add_test(nav_tests_bake_schedule
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/schedule_tests.cpp
+  LIBS nav::bake)
+target_include_directories(nav_tests_bake_schedule PRIVATE ${PROJECT_SOURCE_DIR}/bake/src)
