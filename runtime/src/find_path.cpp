@@ -22,24 +22,6 @@ namespace nav::runtime {
 
 namespace {
 
-/// The cheapest cost multiplier a filter can apply: scales the heuristic to stay admissible.
-float cheapestCost(const QueryFilter& filter) {
-  float cheapest = std::numeric_limits<float>::max();
-  for (int area = 0; area < kAreaCount; ++area) {
-    const uint64_t bit = 1ull << area;
-    const bool usable = (filter.includeAreaMask & bit) != 0 && (filter.excludeAreaMask & bit) == 0;
-    if (usable) cheapest = std::min(cheapest, filter.areaCost[area]);
-  }
-  return cheapest == std::numeric_limits<float>::max() ? 1.0f : cheapest;
-}
-
-bool costsValid(const QueryFilter& filter) {
-  for (const float cost : filter.areaCost) {
-    if (!(cost > 0) || !std::isfinite(cost)) return false;
-  }
-  return true;
-}
-
 /// Entry points stay this fraction of the portal's length away from its ends. On the five
 /// ../shared levels 0.2 was no worse than midpoints on any level's median or p95; 0, 0.05 and 0.1
 /// were worse on oa_dm5's p95 (0 also on ctf_inyard's): a point hugging a portal end overstates
@@ -70,6 +52,105 @@ struct SearchOutcome {
   bool budgetHit = false;
 };
 
+/// One A* search over a snapshot's polygons towards (endRef, endPos), in a SearchPool.
+/// Not thread-safe (it writes the pool); lives for one findPath call.
+class PathSearch {
+ public:
+  PathSearch(const Snapshot& snapshot, SearchPool& pool, const QueryFilter& filter, float heuristicScale,
+             PolyRef endRef, const Vec3& endPos, uint32_t maxNodes)
+      : snapshot_(snapshot), pool_(pool), filter_(filter), heuristicScale_(heuristicScale), endRef_(endRef),
+        endPos_(endPos), maxNodes_(maxNodes) {}
+
+  /// Searches from startPos on startRef; the nodes stay in the pool. Throws std::bad_alloc when
+  /// the pool cannot grow.
+  SearchOutcome run(PolyRef startRef, const Vec3& startPos) {
+    pool_.beginSearch(snapshot_.polygonCount());
+    const uint32_t start = pool_.addNode(snapshot_.denseIndexOf(startRef), startRef);
+    pool_.nodes[start].pos = startPos;
+    pool_.push(start, geo::dist(startPos, endPos_) * heuristicScale_);
+    SearchOutcome outcome;
+    outcome.lastNode = start;
+    while (!pool_.openEmpty() && !budgetHit_) {
+      const uint32_t current = pool_.pop();
+      if (pool_.nodes[current].ref == endRef_) {
+        outcome.lastNode = current;
+        outcome.reached = true;
+        break;
+      }
+      expand(current);
+    }
+    outcome.budgetHit = budgetHit_;
+    return outcome;
+  }
+
+ private:
+  /// The node being expanded, copied out (relaxing may grow the pool and move it).
+  struct From {
+    Vec3 pos;
+    float costM = 0;
+    float costMul = 1;  // area cost of its polygon
+    uint32_t node = 0;
+    PolyRef parentRef;  // its parent's polygon (null for the start): never worth going back to
+  };
+
+  void expand(uint32_t current) {
+    const SearchNode& node = pool_.nodes[current];
+    const detail::SlotEntry& entry = snapshot_.slots()[slotOf(node.ref)];
+    from_.pos = node.pos;
+    from_.costM = node.costM;
+    from_.costMul = filter_.costOf(entry.tile->data.polys[polyIndexOf(node.ref)].area);
+    from_.node = current;
+    from_.parentRef = node.parent != UINT32_MAX ? pool_.nodes[node.parent].ref : PolyRef{};
+    forEachNeighbourPoly(snapshot_, entry, node.ref,
+                         [this](PolyRef next, const Poly& poly, uint32_t dense, int, const Vec3& a, const Vec3& b) {
+                           if (next != from_.parentRef && filter_.passes(poly)) relax(next, poly, dense, a, b);
+                         });
+  }
+
+  /// Offers polygon `next` (its Poly and dense index), entered across a-b from the node being
+  /// expanded: a new node, or a cheaper way to a known one.
+  void relax(PolyRef next, const Poly& poly, uint32_t dense, const Vec3& a, const Vec3& b) {
+    if (budgetHit_) return;
+    const Vec3 entry = entryPoint(a, b, from_.pos, endPos_);
+    float costM = from_.costM + geo::dist(from_.pos, entry) * from_.costMul;
+    const float toGoalM = geo::dist(entry, endPos_);
+    float heuristicM = toGoalM * heuristicScale_;
+    if (next == endRef_) {
+      costM += toGoalM * filter_.costOf(poly.area);
+      heuristicM = 0;
+    }
+    uint32_t node = pool_.nodeOf(dense);
+    if (node == UINT32_MAX) {
+      if (maxNodes_ != 0 && pool_.nodes.size() >= maxNodes_) {
+        budgetHit_ = true;
+        return;
+      }
+      node = pool_.addNode(dense, next);
+    } else if (costM >= pool_.nodes[node].costM) {
+      return;
+    }
+    SearchNode& target = pool_.nodes[node];
+    target.pos = entry;
+    target.costM = costM;
+    target.parent = from_.node;
+    if (target.heapIndex == UINT32_MAX) {
+      pool_.push(node, costM + heuristicM);
+    } else {
+      pool_.decreased(node, costM + heuristicM);
+    }
+  }
+
+  const Snapshot& snapshot_;
+  SearchPool& pool_;
+  const QueryFilter& filter_;
+  const float heuristicScale_;
+  const PolyRef endRef_;
+  const Vec3 endPos_;
+  const uint32_t maxNodes_;
+  From from_;
+  bool budgetHit_ = false;
+};
+
 /// Walks parents back from `last` and writes the corridor from the start (a prefix when the
 /// span is too small).
 void writeCorridor(const std::vector<SearchNode>& nodes, std::vector<uint32_t>& chain, uint32_t last,
@@ -81,6 +162,19 @@ void writeCorridor(const std::vector<SearchNode>& nodes, std::vector<uint32_t>& 
   result.polysNeeded = chain.size();
   result.polyCount = std::min(chain.size(), corridor.size());
   for (size_t i = 0; i < result.polyCount; ++i) corridor[i] = nodes[chain[chain.size() - 1 - i]].ref;
+}
+
+/// True when every node on the way back from `last` was entered on the XZ line start -> end
+/// (within 0.1 mm a metre): the corridor then holds the straight path already.
+bool enteredOnStraightLine(const std::vector<SearchNode>& nodes, uint32_t last, const Vec3& startPos,
+                           const Vec3& endPos) {
+  const float lengthSq = geo::distSqXZ(startPos, endPos);
+  const float limitSq = 1e-8f * lengthSq * lengthSq;  // (|line| x 1e-4 |line|)^2
+  for (uint32_t node = last; node != UINT32_MAX; node = nodes[node].parent) {
+    const float offLine = geo::orient(startPos, endPos, nodes[node].pos);  // |line| x distance off it
+    if (offLine * offLine > limitSq) return false;
+  }
+  return true;
 }
 
 /// Midpoint A* may pick a corridor whose funnelled path bends where a straight line would do
@@ -110,30 +204,41 @@ float distSqXZToBox(const Aabb& box, const Vec3& pos) {
   return dx * dx + dz * dz;
 }
 
+/// Lower bounds are shrunk by this factor before they skip a polygon, so that float rounding
+/// in a bound never skips the polygon that ties or wins.
+constexpr float kBoundSlack = 0.9999f;
+
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
-/// (ties: the lower node index). The node whose entry point lies nearest the goal is measured
-/// first, so that its distance lets the XZ bounds (the tile's box, the polygon's box and shape)
-/// skip most other nodes before their polygon is read.
+/// (ties: the lower node index). The node whose entry point lies nearest the goal (3D) is measured
+/// first, so that its distance lets the lower bounds (the tile's XZ box, then the polygon's box,
+/// surface heights and shape) skip most other nodes before their closest point is worked out.
 uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
   auto distSqOf = [&](const PolyView& p) {
     bool overPoly = false;
     const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
     return d.x * d.x + d.y * d.y + d.z * d.z;
   };
+  auto entryDistSq = [&](uint32_t i) {
+    const Vec3 d = geo::sub(nodes[i].pos, goal);
+    return d.x * d.x + d.y * d.y + d.z * d.z;
+  };
   uint32_t seed = 0;
+  float seedDistSq = entryDistSq(0);
   for (uint32_t i = 1; i < nodes.size(); ++i) {
-    if (geo::distSqXZ(nodes[i].pos, goal) < geo::distSqXZ(nodes[seed].pos, goal)) seed = i;
+    const float distSq = entryDistSq(i);
+    if (distSq < seedDistSq) seed = i, seedDistSq = distSq;
   }
   uint32_t best = seed;
   float bestDistSq = distSqOf(view(snapshot, nodes[seed].ref));
   auto cannotWin = [&](float lowerBoundSq, uint32_t i) {
+    lowerBoundSq *= kBoundSlack;
     return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
   };
   for (uint32_t i = 0; i < nodes.size(); ++i) {
     if (i == seed) continue;
     const PolyView p = view(snapshot, nodes[i].ref);
     if (cannotWin(distSqXZToBox(p.tile->bounds, goal), i)) continue;
-    if (cannotWin(distSqXZToPoly(p, goal, bestDistSq), i)) continue;  // cannot be closer in 3D either
+    if (cannotWin(surfaceDistSqBound(p, goal, bestDistSq / kBoundSlack), i)) continue;
     const float distSq = distSqOf(p);
     if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
       bestDistSq = distSq;
@@ -149,11 +254,14 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
                               const QueryFilter& filter, std::span<PolyRef> corridor,
                               const PathOptions& options) noexcept {
   PathResult result;
-  if (!geo::finite(startPos) || !geo::finite(endPos) || !costsValid(filter)) return result;
+  if (!geo::finite(startPos) || !geo::finite(endPos)) return result;
   if (!scratch_) {
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
+  Scratch& scratch = *scratch_;
+  const FilterTerms& terms = scratch.termsOf(filter);
+  if (!terms.costsValid) return result;
   const Snapshot& snapshot = acquire();
   for (const PolyRef ref : {startRef, endRef}) {
     if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
@@ -165,70 +273,14 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     result.status = QueryStatus::NoPath;
     return result;
   }
-  Scratch& scratch = *scratch_;
   SearchOutcome outcome;
   try {
-    scratch.beginSearch(snapshot.polygonCount());
-    const float heuristicScale = cheapestCost(filter);
-    const uint32_t start = scratch.addNode(snapshot.denseIndexOf(startRef), startRef);
-    scratch.nodes[start].pos = startPos;
-    scratch.nodes[start].totalM = geo::dist(startPos, endPos) * heuristicScale;
-    scratch.push(start);
-    outcome.lastNode = start;
-    while (!scratch.openEmpty()) {
-      const uint32_t current = scratch.pop();
-      scratch.nodes[current].closed = true;
-      const PolyRef currentRef = scratch.nodes[current].ref;
-      if (currentRef == endRef) {
-        outcome.lastNode = current;
-        outcome.reached = true;
-        break;
-      }
-      const PolyView p = view(snapshot, currentRef);
-      const float currentCostMul = filter.costOf(p.poly->area);
-      const uint32_t parent = scratch.nodes[current].parent;
-      const PolyRef parentRef = parent != UINT32_MAX ? scratch.nodes[parent].ref : PolyRef{};
-      forEachNeighbour(snapshot, currentRef, p, [&](PolyRef next, int, const Vec3& a, const Vec3& b) {
-        if (outcome.budgetHit || next == parentRef) return;
-        const SearchNode& from = scratch.nodes[current];
-        const PolyAndDense n = polyAndDense(snapshot, next);
-        if (!filter.passes(*n.poly)) return;
-        const Vec3 entry = entryPoint(a, b, from.pos, endPos);
-        float costM = from.costM + geo::dist(from.pos, entry) * currentCostMul;
-        const float toGoalM = geo::dist(entry, endPos);
-        float heuristicM = toGoalM * heuristicScale;
-        if (next == endRef) {
-          costM += toGoalM * filter.costOf(n.poly->area);
-          heuristicM = 0;
-        }
-        const uint32_t dense = n.dense;
-        uint32_t node = scratch.nodeOf(dense);
-        if (node == UINT32_MAX) {
-          if (options.maxNodes != 0 && scratch.nodes.size() >= options.maxNodes) {
-            outcome.budgetHit = true;
-            return;
-          }
-          node = scratch.addNode(dense, next);
-        } else if (costM >= scratch.nodes[node].costM) {
-          return;
-        }
-        SearchNode& target = scratch.nodes[node];
-        target.pos = entry;
-        target.costM = costM;
-        target.totalM = costM + heuristicM;
-        target.parent = current;
-        target.closed = false;
-        if (target.heapIndex == UINT32_MAX) {
-          scratch.push(node);
-        } else {
-          scratch.decreased(node);
-        }
-      });
-      if (outcome.budgetHit) break;
-    }
+    PathSearch search(snapshot, scratch, filter, terms.heuristicScale, endRef, endPos, options.maxNodes);
+    outcome = search.run(startRef, startPos);
     if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
-    const bool shortcut = outcome.reached && tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
-                                                                  scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
+    const bool shortcut = outcome.reached && !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, endPos) &&
+                          tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
+                                              scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
     if (shortcut) {
       result.polysNeeded = scratch.shortcut.size();
       result.polyCount = std::min(scratch.shortcut.size(), corridor.size());

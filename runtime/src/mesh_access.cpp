@@ -18,19 +18,39 @@ Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly) {
   return boundary;
 }
 
-float distSqXZToPoly(const PolyView& p, const Vec3& pos, float skipAtSq) {
-  Vec3 verts[geo::kMaxVerts];
-  const int count = geo::polyVerts(*p.tile, *p.poly, verts);
-  float minX = verts[0].x, maxX = verts[0].x, minZ = verts[0].z, maxZ = verts[0].z;
-  for (int i = 1; i < count; ++i) {
-    minX = std::min(minX, verts[i].x), maxX = std::max(maxX, verts[i].x);
-    minZ = std::min(minZ, verts[i].z), maxZ = std::max(maxZ, verts[i].z);
+namespace {
+
+/// Squared distance from v to the interval [lo, hi] (0 inside).
+float gapSq(float v, float lo, float hi) {
+  const float gap = std::max({lo - v, 0.0f, v - hi});
+  return gap * gap;
+}
+
+}  // namespace
+
+float surfaceDistSqBound(const PolyView& p, const Vec3& pos, float skipAtSq) {
+  const TileData& tile = *p.tile;
+  const Poly& poly = *p.poly;
+  const int count = std::min<int>(poly.vertCount, geo::kMaxVerts);
+  Aabb box;
+  for (int i = 0; i < count; ++i) box.expand(tile.verts[poly.verts[i]]);
+  const float boxDistSqXZ = gapSq(pos.x, box.min.x, box.max.x) + gapSq(pos.z, box.min.z, box.max.z);
+  if (boxDistSqXZ >= skipAtSq) return boxDistSqXZ;
+  // The surface (detail triangles, else the polygon's fan) lies within the heights of the
+  // polygon's vertices and its detail vertices; closestPointOn's point lies on it, or on an edge.
+  if (p.index < tile.detailMeshes.size()) {
+    const DetailSubMesh& detail = tile.detailMeshes[p.index];
+    for (uint32_t i = 0; i < detail.vertCount; ++i) {
+      const float y = tile.detailVerts[detail.vertBase + i].y;
+      box.min.y = std::min(box.min.y, y), box.max.y = std::max(box.max.y, y);
+    }
   }
-  const float boxX = std::max({minX - pos.x, 0.0f, pos.x - maxX}), boxZ = std::max({minZ - pos.z, 0.0f, pos.z - maxZ});
-  const float boxDistSq = boxX * boxX + boxZ * boxZ;  // a lower bound of the polygon's distance
-  if (boxDistSq >= skipAtSq) return boxDistSq;
-  if (geo::pointInPolyXZ(verts, count, p.winding, pos)) return 0;
-  return geo::distSqXZ(geo::closestOnPolyBoundaryXZ(verts, count, pos), pos);
+  const float heightGapSq = gapSq(pos.y, box.min.y, box.max.y);
+  if (boxDistSqXZ + heightGapSq >= skipAtSq) return boxDistSqXZ + heightGapSq;
+  Vec3 verts[geo::kMaxVerts];
+  geo::polyVerts(tile, poly, verts);
+  if (geo::pointInPolyXZ(verts, count, p.winding, pos)) return heightGapSq;
+  return heightGapSq + geo::distSqXZ(geo::closestOnPolyBoundaryXZ(verts, count, pos), pos);
 }
 
 float heightOn(const PolyView& p, const Vec3& pos) {

@@ -33,19 +33,6 @@ inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
                   static_cast<float>(entry.tile->winding[index])};
 }
 
-/// A valid ref's polygon and dense index (Snapshot::denseIndexOf) from one slot-table read.
-struct PolyAndDense {
-  const Poly* poly = nullptr;  ///< the polygon
-  uint32_t dense = 0;          ///< dense polygon index
-};
-
-/// The polygon and dense index of a valid ref (the A* inner loop's lookup).
-inline PolyAndDense polyAndDense(const Snapshot& snapshot, PolyRef ref) {
-  const detail::SlotEntry& entry = snapshot.slots()[slotOf(ref)];
-  const uint32_t index = polyIndexOf(ref);
-  return PolyAndDense{&entry.tile->data.polys[index], entry.polyBase + index};
-}
-
 /// Snapshot::crossLinksOf without its validity check (the ref was checked already).
 inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& snapshot, PolyRef ref) {
   const detail::TileLinks& links = *snapshot.slots()[slotOf(ref)].links;
@@ -55,42 +42,61 @@ inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& sn
       .subspan(links.firstByPoly[poly], links.firstByPoly[poly + 1] - links.firstByPoly[poly]);
 }
 
-/// Calls fn(neighbourRef, edge, a, b) for every polygon reachable across an edge of `p`;
-/// a-b is the shared part of the edge, in the direction of the polygon's own edge
-/// (verts[edge] -> verts[edge + 1]). Internal neighbours come from the tile's neighbour codes,
-/// cross-tile ones from the snapshot's link tables.
+/// Calls fn(neighbourRef, neighbourPoly, neighbourDense, edge, a, b) for every polygon reachable
+/// across an edge of the polygon `ref` (valid), which lies in slot entry `entry`: its ref, its
+/// Poly, its dense index (Snapshot::denseIndexOf), the edge of `ref`'s polygon it lies across,
+/// and a-b, the shared part of that edge in the edge's direction (verts[edge] -> verts[edge + 1]).
+/// Internal neighbours come from the tile's neighbour codes with no slot-table read (the A*
+/// inner loop), cross-tile ones from the snapshot's link tables.
 template <class Fn>
-void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, Fn&& fn) {
-  const Poly& poly = *p.poly;
-  const TileData& tile = *p.tile;
+void forEachNeighbourPoly(const Snapshot& snapshot, const detail::SlotEntry& entry, PolyRef ref, Fn&& fn) {
+  const TileData& tile = entry.tile->data;
+  const Poly& poly = tile.polys[polyIndexOf(ref)];
+  const int count = poly.vertCount;
+  const uint64_t tileBits = ref.value & ~uint64_t{(1u << kPolyRefPolyBits) - 1};  // salt and slot
   bool hasPortal = false;
-  for (int e = 0; e < poly.vertCount; ++e) {
+  for (int e = 0; e < count; ++e) {
     const uint16_t code = poly.neighbours[e];
+    if (code == kEdgeWall) continue;
     if (isPortal(code)) {
       hasPortal = true;
-    } else if (code != kEdgeWall) {
-      const Vec3& a = tile.verts[poly.verts[e]];
-      const Vec3& b = tile.verts[poly.verts[(e + 1) % poly.vertCount]];
-      fn(encodePolyRef(p.salt, p.slot, code - 1u), e, a, b);
+      continue;
     }
+    const uint32_t index = code - 1u;
+    fn(PolyRef{tileBits | index}, tile.polys[index], entry.polyBase + index, e, tile.verts[poly.verts[e]],
+       tile.verts[poly.verts[e + 1 == count ? 0 : e + 1]]);
   }
   if (!hasPortal) return;
   for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, ref)) {
+    const detail::SlotEntry& target = snapshot.slots()[slotOf(link.target)];
+    const uint32_t index = polyIndexOf(link.target);
     const int e = static_cast<int>(link.edge);
     const Vec3& a = tile.verts[poly.verts[e]];
-    const Vec3& b = tile.verts[poly.verts[(e + 1) % poly.vertCount]];
-    fn(link.target, e, geo::lerp(a, b, link.tMin), geo::lerp(a, b, link.tMax));
+    const Vec3& b = tile.verts[poly.verts[e + 1 == count ? 0 : e + 1]];
+    fn(link.target, target.tile->data.polys[index], target.polyBase + index, e, geo::lerp(a, b, link.tMin),
+       geo::lerp(a, b, link.tMax));
   }
+}
+
+/// Calls fn(neighbourRef, edge, a, b) for every polygon reachable across an edge of `p` (the
+/// view of `ref`); a-b as in forEachNeighbourPoly.
+template <class Fn>
+void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, Fn&& fn) {
+  forEachNeighbourPoly(snapshot, snapshot.slots()[p.slot], ref,
+                       [&](PolyRef next, const Poly&, uint32_t, int edge, const Vec3& a, const Vec3& b) {
+                         fn(next, edge, a, b);
+                       });
 }
 
 /// The point of the polygon closest to `pos`: over the polygon, pos at the surface height;
 /// else the closest boundary point. `overPoly` tells which.
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 
-/// Squared XZ distance from pos to the polygon (0 inside): a lower bound of the 3D distance to
-/// closestPointOn, cheap enough to skip polygons that cannot win. Returns at once (with a
-/// value >= `skipAtSq`) when the polygon's XZ box already lies that far away.
-float distSqXZToPoly(const PolyView& p, const Vec3& pos, float skipAtSq = INFINITY);
+/// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), cheap enough to
+/// skip polygons that cannot win: the XZ distance to the polygon plus the height gap to the
+/// range of its surface (polygon and detail vertices). Returns early, with a bound already
+/// >= `skipAtSq`, when the polygon's box lies that far away.
+float surfaceDistSqBound(const PolyView& p, const Vec3& pos, float skipAtSq = INFINITY);
 
 /// The surface height of the polygon at (pos.x, pos.z), or the height of the closest boundary
 /// point when (x, z) lies just outside (numerical slivers).

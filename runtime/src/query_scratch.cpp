@@ -1,13 +1,45 @@
 /// @file query_scratch.cpp
-/// The node pool and binary-heap open list of NavQuery (a textbook indexed min-heap).
+/// The node pool and binary-heap open list of NavQuery (a textbook indexed min-heap), and the
+/// cached filter terms of findPath.
 
 #include "query_scratch.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace nav::runtime {
 
-void NavQuery::Scratch::beginSearch(uint32_t polygonCount) {
+namespace {
+
+bool costsValid(const QueryFilter& filter) {
+  for (const float cost : filter.areaCost) {
+    if (!(cost > 0) || !std::isfinite(cost)) return false;
+  }
+  return true;
+}
+
+/// The cheapest cost multiplier a filter can apply: scales the heuristic to stay admissible.
+float cheapestCost(const QueryFilter& filter) {
+  float cheapest = std::numeric_limits<float>::max();
+  for (int area = 0; area < kAreaCount; ++area) {
+    const uint64_t bit = 1ull << area;
+    const bool usable = (filter.includeAreaMask & bit) != 0 && (filter.excludeAreaMask & bit) == 0;
+    if (usable) cheapest = std::min(cheapest, filter.areaCost[area]);
+  }
+  return cheapest == std::numeric_limits<float>::max() ? 1.0f : cheapest;
+}
+
+/// True when a and b have the same terms: the same area costs (bit for bit) and area masks.
+bool sameTerms(const QueryFilter& a, const QueryFilter& b) {
+  return a.includeAreaMask == b.includeAreaMask && a.excludeAreaMask == b.excludeAreaMask &&
+         std::memcmp(a.areaCost.data(), b.areaCost.data(), sizeof(a.areaCost)) == 0;
+}
+
+}  // namespace
+
+void SearchPool::beginSearch(uint32_t polygonCount) {
   if (polyNodes.size() < polygonCount) polyNodes.resize(polygonCount);
   if (++stamp == 0) {  // wrapped: old stamps could alias, clear them once
     std::fill(polyNodes.begin(), polyNodes.end(), PolySlot{});
@@ -17,51 +49,16 @@ void NavQuery::Scratch::beginSearch(uint32_t polygonCount) {
   heap.clear();
 }
 
-uint32_t NavQuery::Scratch::addNode(uint32_t dense, PolyRef ref) {
-  const auto index = static_cast<uint32_t>(nodes.size());
-  SearchNode& node = nodes.emplace_back();
-  node.ref = ref;
-  polyNodes[dense] = PolySlot{stamp, index};
-  return index;
+const FilterTerms& SearchPool::termsOf(const QueryFilter& filter) {
+  if (termsKnown_ && sameTerms(filter, termsFilter_)) return terms_;
+  termsFilter_ = filter;
+  terms_.costsValid = costsValid(filter);
+  terms_.heuristicScale = cheapestCost(filter);
+  termsKnown_ = true;
+  return terms_;
 }
 
-void NavQuery::Scratch::push(uint32_t node) {
-  heap.push_back(HeapEntry{nodes[node].totalM, node});
-  siftUp(heap.size() - 1);
-}
-
-uint32_t NavQuery::Scratch::pop() {
-  const uint32_t top = heap.front().node;
-  nodes[top].heapIndex = UINT32_MAX;
-  const HeapEntry last = heap.back();
-  heap.pop_back();
-  if (!heap.empty()) {
-    heap.front() = last;
-    siftDown(0);
-  }
-  return top;
-}
-
-void NavQuery::Scratch::decreased(uint32_t node) {
-  const uint32_t position = nodes[node].heapIndex;
-  heap[position].totalM = nodes[node].totalM;
-  siftUp(position);
-}
-
-void NavQuery::Scratch::siftUp(size_t position) {
-  const HeapEntry entry = heap[position];
-  while (position > 0) {
-    const size_t parent = (position - 1) / 2;
-    if (heap[parent].totalM <= entry.totalM) break;
-    heap[position] = heap[parent];
-    nodes[heap[position].node].heapIndex = static_cast<uint32_t>(position);
-    position = parent;
-  }
-  heap[position] = entry;
-  nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
-}
-
-void NavQuery::Scratch::siftDown(size_t position) {
+void SearchPool::siftDown(size_t position) {
   const HeapEntry entry = heap[position];
   const size_t count = heap.size();
   while (true) {

@@ -2,8 +2,11 @@
 /// @file query_scratch.h
 /// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
 /// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
-/// min-heap on f with decrease-key, keys stored in the heap array), and reusable work vectors. Everything grows on demand and
-/// is kept between queries, so warm queries do not allocate.
+/// min-heap on f with decrease-key, keys stored in the heap array), the terms findPath derives
+/// from the last filter it saw, and reusable work vectors. Everything grows on demand and is kept
+/// between queries, so warm queries do not allocate.
+///
+/// Threading: owned by one NavQuery, used by one thread at a time (like the NavQuery).
 
 #include <cstdint>
 #include <vector>
@@ -12,19 +15,24 @@
 
 namespace nav::runtime {
 
-/// One A* node: a polygon reached at `pos` (entry point on its portal).
+/// One A* node: a polygon reached at `pos` (entry point on its portal). 32 bytes, the fields the
+/// search reads together side by side.
 struct SearchNode {
-  PolyRef ref;                 ///< polygon
-  Vec3 pos;                    ///< where the search entered the polygon
-  float costM = 0;             ///< g: cost from the start
-  float totalM = 0;            ///< f = g + heuristic
-  uint32_t parent = UINT32_MAX;  ///< parent node index, UINT32_MAX for the start
+  Vec3 pos;                         ///< where the search entered the polygon
+  float costM = 0;                  ///< g: cost from the start
+  PolyRef ref;                      ///< polygon
+  uint32_t parent = UINT32_MAX;     ///< parent node index, UINT32_MAX for the start
   uint32_t heapIndex = UINT32_MAX;  ///< position in the open heap, UINT32_MAX when not in it
-  bool closed = false;         ///< expanded
 };
 
-/// Per-query scratch: see the file comment.
-struct NavQuery::Scratch {
+/// What findPath needs to know about a filter beyond its per-polygon test.
+struct FilterTerms {
+  bool costsValid = false;      ///< every area cost is > 0 and finite
+  float heuristicScale = 1.0f;  ///< the cheapest cost of a usable area (keeps A*'s heuristic admissible)
+};
+
+/// The A* node pool and open list (a search's state; NavQuery::Scratch holds one).
+struct SearchPool {
   std::vector<SearchNode> nodes;
   /// An open-list entry: the node's f beside its index, so sifting reads only the heap array.
   struct HeapEntry {
@@ -39,9 +47,6 @@ struct NavQuery::Scratch {
   };
   std::vector<PolySlot> polyNodes;   // by dense polygon index
   uint32_t stamp = 0;
-  std::vector<uint32_t> work;        // path reconstruction, BFS queues
-  std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
-  std::vector<Vec3> portalLeft, portalRight;  // funnel portals
 
   /// Starts a search over `polygonCount` polygons: empties the pool (O(1) amortised).
   void beginSearch(uint32_t polygonCount);
@@ -50,18 +55,68 @@ struct NavQuery::Scratch {
     const PolySlot& slot = polyNodes[dense];
     return slot.stamp == stamp ? slot.node : UINT32_MAX;
   }
-  /// Creates the node of dense polygon `dense`.
-  uint32_t addNode(uint32_t dense, PolyRef ref);
+  /// Creates the node of dense polygon `dense` (not in the open list).
+  uint32_t addNode(uint32_t dense, PolyRef ref) {
+    const auto index = static_cast<uint32_t>(nodes.size());
+    nodes.push_back(SearchNode{{}, 0, ref, UINT32_MAX, UINT32_MAX});
+    polyNodes[dense] = PolySlot{stamp, index};
+    return index;
+  }
 
-  /// Open list operations (min-heap on totalM).
-  void push(uint32_t node);
-  uint32_t pop();
-  void decreased(uint32_t node);
+  /// FilterTerms of `filter`, worked out again only when its area costs or masks changed since
+  /// the last call (a query loop usually passes the same filter every time).
+  const FilterTerms& termsOf(const QueryFilter& filter);
+
+  /// Open list operations (min-heap on f = totalM).
+  void push(uint32_t node, float totalM) {
+    heap.push_back(HeapEntry{totalM, node});
+    siftUp(heap.size() - 1);
+  }
+  /// Removes and returns the node of least f.
+  uint32_t pop() {
+    const uint32_t top = heap.front().node;
+    nodes[top].heapIndex = UINT32_MAX;
+    const HeapEntry last = heap.back();
+    heap.pop_back();
+    if (!heap.empty()) {
+      heap.front() = last;
+      siftDown(0);
+    }
+    return top;
+  }
+  /// Lowers the f of a node in the open list.
+  void decreased(uint32_t node, float totalM) {
+    const uint32_t position = nodes[node].heapIndex;
+    heap[position].totalM = totalM;
+    siftUp(position);
+  }
   bool openEmpty() const { return heap.empty(); }
 
  private:
-  void siftUp(size_t position);
+  void siftUp(size_t position) {
+    const HeapEntry entry = heap[position];
+    while (position > 0) {
+      const size_t parent = (position - 1) / 2;
+      if (heap[parent].totalM <= entry.totalM) break;
+      heap[position] = heap[parent];
+      nodes[heap[position].node].heapIndex = static_cast<uint32_t>(position);
+      position = parent;
+    }
+    heap[position] = entry;
+    nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
+  }
   void siftDown(size_t position);
+
+  QueryFilter termsFilter_;  // the filter terms_ belongs to (area costs and masks compared)
+  FilterTerms terms_;
+  bool termsKnown_ = false;
+};
+
+/// Per-query scratch: see the file comment.
+struct NavQuery::Scratch : SearchPool {
+  std::vector<uint32_t> work;        // path reconstruction, BFS queues
+  std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
+  std::vector<Vec3> portalLeft, portalRight;  // funnel portals
 };
 
 }  // namespace nav::runtime
