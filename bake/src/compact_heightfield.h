@@ -66,8 +66,10 @@ struct CompactHeightfield {
 
   /// Index of cell (cx, cz).
   int32_t cellIndex(int32_t cx, int32_t cz) const { return cx + cz * width; }
-  /// Index of the neighbour of span `spanIndex` (in cell cx, cz) in direction `dir`, or -1.
+  /// Index of the neighbour of span `spanIndex` (in cell cx, cz) in direction `dir`, or -1
+  /// (read from linkedSpans when buildCompactHeightfield filled it).
   int64_t neighbourSpan(int32_t cx, int32_t cz, uint32_t spanIndex, int dir) const {
+    if (!linkedSpans.empty()) return linkedSpans[spanIndex][dir];
     const uint8_t layer = spans[spanIndex].neighbourLayer[dir];
     if (layer == kNoNeighbour) return -1;
     const CompactCell& cell = cells[cellIndex(cx + kDirOffsetX[dir], cz + kDirOffsetZ[dir])];

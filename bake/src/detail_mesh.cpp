@@ -51,25 +51,37 @@ int32_t pickSpanHeight(const CompactHeightfield& chf, const CompactCell& cell, u
 }
 
 /// Fills unset cells from the nearest set cell (breadth first from every set cell at once, in
-/// index order; neighbours in direction order -x, +z, +x, -z).
+/// index order; neighbours in direction order -x, +z, +x, -z). Set cells with no unset
+/// neighbour would spread nothing, so the queue starts with the others only.
 void fillGaps(HeightPatch& patch, int32_t fallback) {
   const int32_t width = patch.width, depth = patch.depth;
+  int32_t* heights = patch.heights.data();
+  const auto unset = [&](int32_t i) { return heights[i] == kUnsetHeight; };
   std::vector<int32_t> queue;
-  queue.reserve(patch.heights.size());
-  for (int32_t i = 0; i < int32_t(patch.heights.size()); ++i) {
-    if (patch.heights[size_t(i)] != kUnsetHeight) queue.push_back(i);
+  size_t unsetCount = 0;
+  for (int32_t z = 0; z < depth; ++z) {
+    for (int32_t x = 0; x < width; ++x) {
+      const int32_t i = x + z * width;
+      if (unset(i)) {
+        ++unsetCount;
+      } else if ((x > 0 && unset(i - 1)) || (z + 1 < depth && unset(i + width)) ||
+                 (x + 1 < width && unset(i + 1)) || (z > 0 && unset(i - width))) {
+        queue.push_back(i);
+      }
+    }
   }
-  if (queue.empty()) {
+  if (unsetCount == patch.heights.size()) {
     std::fill(patch.heights.begin(), patch.heights.end(), fallback);
     return;
   }
-  int32_t* heights = patch.heights.data();
+  size_t filled = 0;
   auto visit = [&](int32_t from, int32_t to) {
-    if (heights[to] != kUnsetHeight) return;
+    if (!unset(to)) return;
     heights[to] = heights[from];
+    ++filled;
     queue.push_back(to);
   };
-  for (size_t head = 0; head < queue.size() && queue.size() < patch.heights.size(); ++head) {  // stop once all set
+  for (size_t head = 0; head < queue.size() && filled < unsetCount; ++head) {
     const int32_t i = queue[head];
     const int32_t z = i / width, x = i - z * width;
     if (x > 0) visit(i, i - 1);
