@@ -9,12 +9,6 @@
 
 namespace nav::runtime::geo {
 
-int polyVerts(const TileData& tile, const Poly& poly, Vec3 (&out)[kMaxVerts]) {
-  const int count = std::min<int>(poly.vertCount, kMaxVerts);
-  for (int i = 0; i < count; ++i) out[i] = tile.verts[poly.verts[i]];
-  return count;
-}
-
 float signedAreaXZ(const Vec3* verts, int count) {
   float twiceArea = 0;
   for (int i = 1; i + 1 < count; ++i) twiceArea += orient(verts[0], verts[i], verts[i + 1]);
@@ -23,15 +17,8 @@ float signedAreaXZ(const Vec3* verts, int count) {
 
 float windingSign(const Vec3* verts, int count) { return signedAreaXZ(verts, count) >= 0 ? 1.0f : -1.0f; }
 
-bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p) { return pointInPolyXZ(verts, count, 0.0f, p); }
-
-bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p) {
-  const float sign = winding != 0 ? winding : windingSign(verts, count);
-  constexpr float kEpsilon = 1e-6f;
-  for (int i = 0, j = count - 1; i < count; j = i++) {
-    if (orient(verts[j], verts[i], p) * sign < -kEpsilon) return false;
-  }
-  return true;
+bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p) {
+  return pointInPolyXZ(verts, count, windingSign(verts, count), p);
 }
 
 Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t) {

@@ -38,8 +38,13 @@ inline float orient(const Vec3& a, const Vec3& b, const Vec3& c) {
 /// True when every coordinate is finite.
 inline bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-/// The vertices of `poly` copied out (returns the count).
-int polyVerts(const TileData& tile, const Poly& poly, Vec3 (&out)[kMaxVerts]);
+/// The vertices of `poly` copied out (returns the count). Inline: every query calls it per polygon.
+inline int polyVerts(const TileData& tile, const Poly& poly, Vec3 (&out)[kMaxVerts]) {
+  const int count = poly.vertCount < kMaxVerts ? poly.vertCount : kMaxVerts;
+  const Vec3* tileVerts = tile.verts.data();
+  for (int i = 0; i < count; ++i) out[i] = tileVerts[poly.verts[i]];
+  return count;
+}
 /// +1 when the polygon winds counter-clockwise in the (x, z) frame, -1 otherwise.
 float windingSign(const Vec3* verts, int count);
 /// Signed XZ area of a polygon (positive when counter-clockwise in the (x, z) frame).
@@ -47,7 +52,15 @@ float signedAreaXZ(const Vec3* verts, int count);
 /// True when p lies inside or on the convex polygon in XZ (either winding).
 bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p);
 /// pointInPolyXZ for a polygon whose windingSign is known (+1 / -1; 0 = unknown, computed).
-bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p);
+/// Inline: the queries' inner loops call it with the precomputed winding.
+inline bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p) {
+  const float sign = winding != 0 ? winding : windingSign(verts, count);
+  constexpr float kEpsilon = 1e-6f;  // on an edge (within rounding) counts as inside
+  for (int i = 0, j = count - 1; i < count; j = i++) {
+    if (orient(verts[j], verts[i], p) * sign < -kEpsilon) return false;
+  }
+  return true;
+}
 /// Closest point to p on segment a-b in XZ; `t` receives its parameter 0..1; y interpolated.
 Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t);
 /// Squared XZ distance from p to segment a-b.

@@ -135,9 +135,11 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
                                               std::span<const PolyRef> corridor,
                                               std::vector<PathCorner>& corners) noexcept {
   try {
-    if (corners.size() < corridor.size() + 2) corners.resize(corridor.size() + 2);
-    StraightPathResult result = findStraightPath(startPos, endPos, corridor, std::span<PathCorner>(corners));
-    corners.resize(result.cornerCount);
+    // The funnel writes into a buffer kept between calls (a straight path has at most one corner
+    // per portal plus the end points); only the corners found are copied out.
+    if (cornerScratch_.size() < corridor.size() + 2) cornerScratch_.resize(corridor.size() + 2);
+    StraightPathResult result = findStraightPath(startPos, endPos, corridor, std::span<PathCorner>(cornerScratch_));
+    corners.assign(cornerScratch_.begin(), cornerScratch_.begin() + static_cast<std::ptrdiff_t>(result.cornerCount));
     return result;
   } catch (const std::bad_alloc&) {
     StraightPathResult result;

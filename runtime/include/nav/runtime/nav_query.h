@@ -199,6 +199,7 @@ class NavQuery {
   bool held_ = false;  // hold(): acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
   uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next
+  std::vector<PathCorner> cornerScratch_;  // findStraightPath into a vector: funnel output, kept
 };
 
 }  // namespace nav::runtime
