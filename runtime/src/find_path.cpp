@@ -13,6 +13,9 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#if defined(__SSE__)
+#include <immintrin.h>
+#endif
 
 #include "mesh_access.h"
 #include "nav/runtime/nav_query.h"
@@ -21,6 +24,19 @@
 namespace nav::runtime {
 
 namespace {
+
+/// 3D distance (geo::dist), with the square root as the bare SSE instruction where there is one:
+/// GCC keeps std::sqrt's errno-setting library call in this file's search loop although a sum of
+/// squares is never negative (same correctly rounded result either way).
+float distM(const Vec3& a, const Vec3& b) {
+  const Vec3 d = geo::sub(a, b);
+  const float lengthSq = d.x * d.x + d.y * d.y + d.z * d.z;
+#if defined(__SSE__)
+  return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(lengthSq)));
+#else
+  return std::sqrt(lengthSq);
+#endif
+}
 
 /// Entry points stay this fraction of the portal's length away from its ends. On the five
 /// ../shared levels 0.2 was no worse than midpoints on any level's median or p95; 0, 0.05 and 0.1
@@ -67,7 +83,7 @@ class PathSearch {
     pool_.beginSearch(snapshot_.polygonCount());
     const uint32_t start = pool_.addNode(snapshot_.denseIndexOf(startRef), startRef);
     pool_.nodes[start].pos = startPos;
-    pool_.push(start, geo::dist(startPos, endPos_) * heuristicScale_);
+    pool_.push(start, distM(startPos, endPos_) * heuristicScale_);
     SearchOutcome outcome;
     outcome.lastNode = start;
     while (!pool_.openEmpty() && !budgetHit_) {
@@ -112,8 +128,8 @@ class PathSearch {
   void relax(PolyRef next, const Poly& poly, uint32_t dense, const Vec3& a, const Vec3& b) {
     if (budgetHit_) return;
     const Vec3 entry = entryPoint(a, b, from_.pos, endPos_);
-    float costM = from_.costM + geo::dist(from_.pos, entry) * from_.costMul;
-    const float toGoalM = geo::dist(entry, endPos_);
+    float costM = from_.costM + distM(from_.pos, entry) * from_.costMul;
+    const float toGoalM = distM(entry, endPos_);
     float heuristicM = toGoalM * heuristicScale_;
     if (next == endRef_) {
       costM += toGoalM * filter_.costOf(poly.area);
@@ -306,14 +322,18 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
 PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
                               const QueryFilter& filter, std::vector<PolyRef>& corridor,
                               const PathOptions& options) noexcept {
+  if (!scratch_) return findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>{}, options);
   try {
-    if (corridor.size() < 256) corridor.resize(256);
-    PathResult result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(corridor), options);
+    // The search writes into a scratch buffer that keeps its size between calls, so a warm call
+    // does not fill the caller's vector with null refs first; the corridor is copied over once.
+    std::vector<PolyRef>& buffer = scratch_->corridor;
+    if (buffer.size() < 256) buffer.resize(256);
+    PathResult result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(buffer), options);
     if (result.status == QueryStatus::BufferTooSmall) {
-      corridor.resize(result.polysNeeded);
-      result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(corridor), options);
+      buffer.resize(result.polysNeeded);
+      result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(buffer), options);
     }
-    corridor.resize(result.polyCount);
+    corridor.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(result.polyCount));
     return result;
   } catch (const std::bad_alloc&) {
     PathResult result;

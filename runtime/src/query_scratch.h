@@ -116,6 +116,7 @@ struct SearchPool {
 struct NavQuery::Scratch : SearchPool {
   std::vector<uint32_t> work;        // path reconstruction, BFS queues
   std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
+  std::vector<PolyRef> corridor;     // findPath's corridor before it is copied into a caller's vector
   std::vector<Vec3> portalLeft, portalRight;  // funnel portals
 };
 
