@@ -182,8 +182,8 @@ void legalize(Triangulation& t, int p, std::vector<std::pair<int, int>> edges) {
     const int twin = findTwin(t, u, v, q);
     if (twin < 0) continue;  // a hull edge: never flipped
     if (!insideCircumcircle(t.points[u], t.points[v], t.points[p], t.points[q])) continue;
-    int self = -1;
-    for (size_t i = 0; i < t.tris.size(); ++i) {
+    int self = -1;  // the last triangle u -> v -> p: searched from the back, first hit wins
+    for (size_t i = t.tris.size(); i-- > 0 && self < 0;) {
       const auto& tri = t.tris[i];
       for (int k = 0; k < 3; ++k) {
         if (tri[k] == u && tri[(k + 1) % 3] == v && tri[(k + 2) % 3] == p) self = int(i);
