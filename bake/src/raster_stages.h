@@ -93,6 +93,9 @@ void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> tr
 /// Sorts `spans` by minY and merges overlapping or touching ones in place. When two merged
 /// tops are within `mergeClimbCells`, the top area is the larger id; else the higher top's.
 void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells);
+/// The same on a column held in place: the merged spans end up first in `spans`; returns how
+/// many there are.
+size_t mergeColumnSpans(std::span<SolidSpan> spans, int32_t mergeClimbCells);
 
 /// Low-hanging obstacles: a non-walkable span whose top is at most climbCells above a walkable
 /// span directly below it becomes walkable (curbs, stair edges).

@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
+#include "cell_math.h"
 #include "raster_stages.h"
 
 namespace nav::bake {
@@ -17,8 +20,14 @@ namespace {
 /// A triangle clipped by four axis planes has at most 7 vertices.
 constexpr int kMaxClipVerts = 12;
 
+/// A clipping vertex, field-local metres. Unlike Vec3 it is left uninitialised, so the clip
+/// buffers cost nothing to set up.
+struct ClipVertex {
+  float x, y, z;
+};
+
 struct ClipPolygon {
-  std::array<Vec3, kMaxClipVerts> verts;
+  std::array<ClipVertex, kMaxClipVerts> verts;
   int count = 0;
 };
 
@@ -27,22 +36,26 @@ struct ClipPolygon {
 /// both sides (closed half-planes), which keeps boundary-lying walls in both cells.
 template <int kAxis>
 void splitPolygon(const ClipPolygon& in, float limit, ClipPolygon& below, ClipPolygon& above) {
-  below.count = 0;
-  above.count = 0;
+  const auto offset = [limit](const ClipVertex& v) { return (kAxis == 0 ? v.x : v.z) - limit; };
+  int belowCount = 0, aboveCount = 0;
+  float da = in.count > 0 ? offset(in.verts[0]) : 0;
   for (int i = 0; i < in.count; ++i) {
-    const Vec3& a = in.verts[i];
-    const Vec3& b = in.verts[i + 1 == in.count ? 0 : i + 1];
-    const float da = (kAxis == 0 ? a.x : a.z) - limit, db = (kAxis == 0 ? b.x : b.z) - limit;
-    if (da <= 0) below.verts[below.count++] = a;
-    if (da >= 0) above.verts[above.count++] = a;
+    const ClipVertex& a = in.verts[i];
+    const ClipVertex& b = in.verts[i + 1 == in.count ? 0 : i + 1];
+    const float db = offset(b);
+    if (da <= 0) below.verts[belowCount++] = a;
+    if (da >= 0) above.verts[aboveCount++] = a;
     if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
       const float t = da / (da - db);
-      const Vec3 cut{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
-      below.verts[below.count++] = cut;
-      above.verts[above.count++] = cut;
+      const ClipVertex cut{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+      below.verts[belowCount++] = cut;
+      above.verts[aboveCount++] = cut;
     }
-    if (below.count > kMaxClipVerts - 2 || above.count > kMaxClipVerts - 2) break;  // stay in bounds
+    if (belowCount > kMaxClipVerts - 2 || aboveCount > kMaxClipVerts - 2) break;  // stay in bounds
+    da = db;
   }
+  below.count = belowCount;
+  above.count = aboveCount;
 }
 
 int32_t clampCell(float valueCells, int32_t count) {
@@ -58,73 +71,132 @@ void emitPiece(const ClipPolygon& piece, uint32_t column, float cellHeightM, std
   }
   ColumnSpan span;
   span.column = column;
-  span.span.minY = static_cast<int32_t>(std::floor(minY / cellHeightM));
-  span.span.maxY = std::max(static_cast<int32_t>(std::ceil(maxY / cellHeightM)), span.span.minY + 1);
+  span.span.minY = floorToInt(minY / cellHeightM);
+  span.span.maxY = std::max(ceilToInt(maxY / cellHeightM), span.span.minY + 1);
   span.span.area = kAreaNull;
   out.push_back(span);
 }
 
-/// Lowest x of a polygon's vertices.
-float rowMinX(const ClipPolygon& polygon) {
-  float minX = polygon.verts[0].x;
-  for (int i = 1; i < polygon.count; ++i) minX = std::min(minX, polygon.verts[i].x);
-  return minX;
+/// Lowest and highest x (kAxis 0) or z (kAxis 2) of a polygon's vertices.
+template <int kAxis>
+std::pair<float, float> extent(const ClipPolygon& polygon) {
+  float low = kAxis == 0 ? polygon.verts[0].x : polygon.verts[0].z, high = low;
+  for (int i = 1; i < polygon.count; ++i) {
+    const float value = kAxis == 0 ? polygon.verts[i].x : polygon.verts[i].z;
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  return {low, high};
+}
+
+/// The cells a triangle's XZ box covers (clamped to the field). `insideX` / `insideZ`: the box
+/// lies within the field on that axis, so the last column / row needs no closing split.
+struct CellRange {
+  int32_t x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+  bool insideX = false, insideZ = false;
+};
+
+/// Peels a polygon into the slabs [k * cs, (k + 1) * cs] of one axis, first to last, the way
+/// Recast's dividePoly walk does, reusing three buffers instead of copying polygons.
+///
+/// Only splits that can change something are made: a slab the polygon has not reached yet
+/// (its lowest coordinate is past the slab's far edge) is skipped, and once the polygon ends
+/// inside a slab (its highest coordinate is before the far edge) the rest is that slab's piece.
+/// Both shortcuts give exactly what the split would: a polygon wholly on one side of a line
+/// comes back vertex for vertex. A vertex exactly on a slab edge still reaches both slabs.
+template <int kAxis>
+class SlabWalk {
+ public:
+  /// Starts at slab `first` of [first, last]; `closedEnd`: the polygon ends inside slab `last`.
+  SlabWalk(const ClipPolygon& polygon, int32_t first, int32_t last, bool closedEnd, float cellSizeM)
+      : left_(&polygon), slab_(first), last_(last), closedEnd_(closedEnd), cellSizeM_(cellSizeM) {
+    const auto [low, high] = extent<kAxis>(polygon);
+    low_ = low;
+    high_ = high;
+    const float start = static_cast<float>(first) * cellSizeM;
+    if (low < start && !(first == last && closedEnd)) {  // drop what lies before the first slab
+      ClipPolygon& kept = spare();
+      splitPolygon<kAxis>(polygon, start, piece_, kept);
+      left_ = &kept;
+      if (kept.count > 0) low_ = extent<kAxis>(kept).first;
+    }
+  }
+
+  /// The next non-empty piece and its slab index; false when the polygon is used up.
+  bool next(const ClipPolygon*& piece, int32_t& slab) {
+    while (left_ != nullptr && left_->count > 0 && slab_ <= last_) {
+      slab = slab_++;
+      const float farEdge = static_cast<float>(slab + 1) * cellSizeM_;
+      if ((slab == last_ && closedEnd_) || high_ < farEdge) {
+        piece = left_;  // the rest lies in this slab
+        left_ = nullptr;
+        return true;
+      }
+      if (low_ > farEdge) continue;  // not reached yet: the split would return it unchanged
+      ClipPolygon& rest = spare();
+      splitPolygon<kAxis>(*left_, farEdge, piece_, rest);
+      left_ = &rest;
+      low_ = -std::numeric_limits<float>::infinity();  // unknown after a cut: always split
+      if (piece_.count > 0) {
+        piece = &piece_;
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  /// The one of the two rest buffers that `left_` does not point at.
+  ClipPolygon& spare() { return left_ == &rest_[0] ? rest_[1] : rest_[0]; }
+
+  const ClipPolygon* left_;  ///< what is left of the polygon past the previous slabs
+  int32_t slab_;             ///< the next slab to cut
+  int32_t last_;             ///< the last slab
+  bool closedEnd_;           ///< the last slab takes the rest without a split
+  float cellSizeM_;
+  float low_ = 0;            ///< lowest coordinate of *left_ while nothing has been cut off
+  float high_ = 0;           ///< highest coordinate of the polygon (kept by every split)
+  ClipPolygon piece_;        ///< the piece handed out by next()
+  std::array<ClipPolygon, 2> rest_;
+};
+
+/// Rasterizes one row of a triangle (the part within cell row cz) into its columns.
+void rasterizeRow(const ClipPolygon& row, int32_t cz, const CellRange& cells, const SolidHeightfield& field,
+                  std::vector<ColumnSpan>& out) {
+  const auto rowStart = static_cast<uint32_t>(cz * field.width);
+  if (cells.x0 == cells.x1 && cells.insideX) {
+    emitPiece(row, rowStart + static_cast<uint32_t>(cells.x0), field.cellHeightM, out);
+    return;
+  }
+  // Cells more than one to the left of the row's lowest x hold nothing of it; the extra cell
+  // keeps pieces touching a cell edge exactly.
+  const float cs = field.cellSizeM;
+  const int32_t rowX0 = std::max(cells.x0, static_cast<int32_t>(std::floor(extent<0>(row).first / cs)) - 1);
+  SlabWalk<0> walk(row, rowX0, cells.x1, cells.insideX, cs);
+  const ClipPolygon* cell = nullptr;
+  int32_t cx = 0;
+  while (walk.next(cell, cx)) emitPiece(*cell, rowStart + static_cast<uint32_t>(cx), field.cellHeightM, out);
 }
 
 /// Rasterizes one triangle (field-local coordinates: x, z from the field origin, y above base).
 void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& field, std::vector<ColumnSpan>& out) {
-  float minX = triangle.verts[0].x, maxX = minX, minZ = triangle.verts[0].z, maxZ = minZ;
-  for (int i = 1; i < 3; ++i) {
-    minX = std::min(minX, triangle.verts[i].x);
-    maxX = std::max(maxX, triangle.verts[i].x);
-    minZ = std::min(minZ, triangle.verts[i].z);
-    maxZ = std::max(maxZ, triangle.verts[i].z);
-  }
+  const auto [minX, maxX] = extent<0>(triangle);
+  const auto [minZ, maxZ] = extent<2>(triangle);
   const float cs = field.cellSizeM;
   const float fieldSizeX = cs * static_cast<float>(field.width), fieldSizeZ = cs * static_cast<float>(field.depth);
   if (maxX < 0 || maxZ < 0 || minX > fieldSizeX || minZ > fieldSizeZ) return;
-  const int32_t x0 = clampCell(minX / cs, field.width), x1 = clampCell(maxX / cs, field.width);
-  const int32_t z0 = clampCell(minZ / cs, field.depth), z1 = clampCell(maxZ / cs, field.depth);
-  // The splits at the outer edges of the first/last row and column can only be skipped when the
-  // triangle lies inside them (not clamped at the field's edge).
-  const bool insideX = std::floor(minX / cs) >= 0 && std::floor(maxX / cs) <= static_cast<float>(field.width - 1);
-  const bool insideZ = std::floor(minZ / cs) >= 0 && std::floor(maxZ / cs) <= static_cast<float>(field.depth - 1);
-  // Peel one row (then one cell) off the remaining polygon at a time, as Recast does. A
-  // triangle within one row or one column (axis-aligned walls) skips that axis's splits.
-  ClipPolygon rowsLeft, rowsNext, row, cellsLeft, cellsNext, cell, discard;
-  if (z0 == z1 && insideZ) {
-    rowsLeft = triangle;
-  } else {
-    splitPolygon<2>(triangle, static_cast<float>(z0) * cs, discard, rowsLeft);
-  }
-  for (int32_t cz = z0; cz <= z1 && rowsLeft.count > 0; ++cz) {
-    if (cz == z1 && insideZ) {
-      row = rowsLeft;
-      rowsLeft.count = 0;
-    } else {
-      splitPolygon<2>(rowsLeft, static_cast<float>(cz + 1) * cs, row, rowsNext);
-      std::swap(rowsLeft, rowsNext);
-    }
-    if (row.count == 0) continue;
-    if (x0 == x1 && insideX) {
-      emitPiece(row, static_cast<uint32_t>(x0 + cz * field.width), field.cellHeightM, out);
-      continue;
-    }
-    // A row of a slanted triangle covers only part of x0..x1. Cells more than one to the left
-    // of the row's lowest x hold nothing of it (their splits would return the row unchanged),
-    // so the walk starts there; the extra cell keeps pieces touching a cell edge exactly.
-    const int32_t rowX0 = std::max(x0, static_cast<int32_t>(std::floor(rowMinX(row) / cs)) - 1);
-    splitPolygon<0>(row, static_cast<float>(rowX0) * cs, discard, cellsLeft);
-    for (int32_t cx = rowX0; cx <= x1 && cellsLeft.count > 0; ++cx) {
-      if (cx == x1 && insideX) {
-        emitPiece(cellsLeft, static_cast<uint32_t>(cx + cz * field.width), field.cellHeightM, out);
-        break;
-      }
-      splitPolygon<0>(cellsLeft, static_cast<float>(cx + 1) * cs, cell, cellsNext);
-      std::swap(cellsLeft, cellsNext);
-      if (cell.count > 0) emitPiece(cell, static_cast<uint32_t>(cx + cz * field.width), field.cellHeightM, out);
-    }
-  }
+  CellRange cells;
+  cells.x0 = clampCell(minX / cs, field.width);
+  cells.x1 = clampCell(maxX / cs, field.width);
+  cells.z0 = clampCell(minZ / cs, field.depth);
+  cells.z1 = clampCell(maxZ / cs, field.depth);
+  cells.insideX = std::floor(minX / cs) >= 0 && std::floor(maxX / cs) <= static_cast<float>(field.width - 1);
+  cells.insideZ = std::floor(minZ / cs) >= 0 && std::floor(maxZ / cs) <= static_cast<float>(field.depth - 1);
+  // Peel one row off at a time, then one cell off each row, as Recast does.
+  SlabWalk<2> rows(triangle, cells.z0, cells.z1, cells.insideZ, cs);
+  const ClipPolygon* row = nullptr;
+  int32_t cz = 0;
+  while (rows.next(row, cz)) rasterizeRow(*row, cz, cells, field, out);
 }
 
 }  // namespace
@@ -145,7 +217,11 @@ void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> tr
 }
 
 void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
-  if (spans.size() < 2) return;
+  spans.resize(mergeColumnSpans(std::span<SolidSpan>(spans), mergeClimbCells));
+}
+
+size_t mergeColumnSpans(std::span<SolidSpan> spans, int32_t mergeClimbCells) {
+  if (spans.size() < 2) return spans.size();
   const auto less = [](const SolidSpan& a, const SolidSpan& b) {
     if (a.minY != b.minY) return a.minY < b.minY;
     if (a.maxY != b.maxY) return a.maxY < b.maxY;
@@ -180,7 +256,7 @@ void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
     }
     current.maxY = std::max(current.maxY, next.maxY);
   }
-  spans.resize(kept + 1);
+  return kept + 1;
 }
 
 }  // namespace nav::bake

@@ -16,6 +16,8 @@
 #include <limits>
 #include <vector>
 
+#include "cell_math.h"
+
 namespace nav::bake {
 namespace {
 
@@ -87,13 +89,9 @@ void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitColle
   }
 }
 
-int32_t floorCells(float heightM, float cellHeightM) {
-  return static_cast<int32_t>(std::floor(heightM / cellHeightM));
-}
+int32_t floorCells(float heightM, float cellHeightM) { return floorToInt(heightM / cellHeightM); }
 
-int32_t ceilCells(float heightM, float cellHeightM) {
-  return static_cast<int32_t>(std::ceil(heightM / cellHeightM));
-}
+int32_t ceilCells(float heightM, float cellHeightM) { return ceilToInt(heightM / cellHeightM); }
 
 /// Marks the cells whose centre may lie under a ray triangle (by XZ box): only they cast rays.
 void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
@@ -120,60 +118,97 @@ void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std
   }
 }
 
+/// Spans of every cell of a tile, stored column after column.
+struct ColumnLists {
+  std::vector<SolidSpan> spans;
+  std::vector<uint32_t> columnStart;  ///< cellCount+1 offsets into spans
+
+  /// The spans of one column.
+  std::span<const SolidSpan> of(size_t column) const {
+    return {spans.data() + columnStart[column], spans.data() + columnStart[column + 1]};
+  }
+  /// How many spans one column holds.
+  uint32_t countOf(size_t column) const { return columnStart[column + 1] - columnStart[column]; }
+};
+
 /// Scratch memory reused across tiles by one thread.
 struct VoxelizeScratch {
   std::array<std::vector<ColumnHit>, kPacketSize> laneHits;
-  std::vector<SolidSpan> columnSpans;
-  std::vector<ColumnSpan> rasterSpans;
-  std::vector<uint32_t> rasterColumnStart;
-  std::vector<SolidSpan> rasterByColumn;
+  std::vector<ColumnSpan> rasterPieces;  ///< rasterized steep pieces in generation order
   std::vector<uint8_t> rayCells;
-  std::vector<SolidSpan> centreSpans;        ///< spans of every cell's centre ray
-  std::vector<uint32_t> centreColumnStart;   ///< cellCount+1 offsets into centreSpans
-  std::vector<SolidSpan> edgeSpans;          ///< spans of the floor-edge sub-samples
-  std::vector<uint32_t> edgeColumnStart;     ///< cellCount+1 offsets into edgeSpans
+  ColumnLists raster;                    ///< the rasterized pieces by column
+  ColumnLists centre;                    ///< spans of every cell's centre ray
+  ColumnLists edge;                      ///< spans of the floor-edge sub-samples
 };
 
 /// Sub-sample positions (fractions of a cell) for cells at the edge of a floor: near the four
 /// corners, inset so that a floor ending exactly on a cell edge does not leak into the cell.
 constexpr float kEdgeSamples[4][2] = {{0.05f, 0.05f}, {0.95f, 0.05f}, {0.05f, 0.95f}, {0.95f, 0.95f}};
 
-/// True when a 4-neighbour's centre ray found a walkable floor that this cell's centre ray has
-/// no surface near (within climb): the floor's edge may cross this cell, so it is sub-sampled.
-bool atFloorEdge(const VoxelizeScratch& scratch, const SolidHeightfield& field, int32_t cx, int32_t cz,
-                 int32_t climbCells) {
-  const auto spansOf = [&](int32_t x, int32_t z) {
-    const size_t c = static_cast<size_t>(x + z * field.width);
-    return std::span<const SolidSpan>(scratch.centreSpans.data() + scratch.centreColumnStart[c],
-                                      scratch.centreSpans.data() + scratch.centreColumnStart[c + 1]);
-  };
-  const std::span<const SolidSpan> own = spansOf(cx, cz);
-  for (int dir = 0; dir < 4; ++dir) {
-    const int32_t nx = cx + kDirOffsetX[dir], nz = cz + kDirOffsetZ[dir];
-    if (nx < 0 || nz < 0 || nx >= field.width || nz >= field.depth) continue;
-    for (const SolidSpan& floor : spansOf(nx, nz)) {
-      if (floor.area == kAreaNull) continue;
-      const bool matched = std::any_of(own.begin(), own.end(), [&](const SolidSpan& mine) {
-        return std::abs(mine.maxY - floor.maxY) <= climbCells;
-      });
-      if (!matched) return true;
-    }
+/// True when no span of `own` lies within climb of `top`.
+bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCells) {
+  for (const SolidSpan& mine : own) {
+    if (std::abs(mine.maxY - top) <= climbCells) return false;
   }
-  return false;
+  return true;
 }
 
-/// Counting sort of the rasterized pieces by column into `sorted`; `columnStart` gets
-/// cellCount+1 offsets. Within a column, pieces keep their (deterministic) generation order.
-void bucketByColumn(const std::vector<ColumnSpan>& pieces, size_t cellCount, std::vector<uint32_t>& columnStart,
-                    std::vector<SolidSpan>& sorted) {
+/// True when a 4-neighbour's centre ray found a walkable floor that this cell's centre ray has
+/// no surface near (within climb): the floor's edge may cross this cell, so it is sub-sampled.
+bool atFloorEdge(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
+                 int32_t climbCells) {
+  const auto column = static_cast<size_t>(cx + cz * field.width);
+  const std::span<const SolidSpan> own = centre.of(column);
+  const auto unmatchedFloor = [&](size_t neighbour) {
+    for (const SolidSpan& floor : centre.of(neighbour)) {
+      if (floor.area != kAreaNull && noSurfaceNear(own, floor.maxY, climbCells)) return true;
+    }
+    return false;
+  };
+  const auto width = static_cast<size_t>(field.width);
+  return (cx > 0 && unmatchedFloor(column - 1)) || (cz + 1 < field.depth && unmatchedFloor(column + width)) ||
+         (cx + 1 < field.width && unmatchedFloor(column + 1)) || (cz > 0 && unmatchedFloor(column - width));
+}
+
+/// Counting sort of the rasterized pieces by column into `sorted`. Within a column, pieces keep
+/// their (deterministic) generation order.
+void bucketByColumn(const std::vector<ColumnSpan>& pieces, size_t cellCount, ColumnLists& sorted) {
+  std::vector<uint32_t>& columnStart = sorted.columnStart;
   columnStart.assign(cellCount + 1, 0);
   for (const ColumnSpan& piece : pieces) ++columnStart[piece.column + 1];
   for (size_t c = 0; c < cellCount; ++c) columnStart[c + 1] += columnStart[c];
-  sorted.resize(pieces.size());
+  sorted.spans.resize(pieces.size());
   std::vector<uint32_t>& cursor = columnStart;  // advanced while scattering, restored below
-  for (const ColumnSpan& piece : pieces) sorted[cursor[piece.column]++] = piece.span;
+  for (const ColumnSpan& piece : pieces) sorted.spans[cursor[piece.column]++] = piece.span;
   for (size_t c = cellCount; c > 0; --c) columnStart[c] = columnStart[c - 1];
   columnStart[0] = 0;
+}
+
+/// Appends `from` at `to`; returns the end of the copy. Columns hold a few spans, where a plain
+/// loop beats a library copy call.
+SolidSpan* appendSpans(std::span<const SolidSpan> from, SolidSpan* to) {
+  for (const SolidSpan& span : from) *to++ = span;
+  return to;
+}
+
+/// Pass 3: each column's centre-ray, edge-ray and rasterized spans, sorted and merged, become
+/// the column of `field`.
+void mergeColumns(const VoxelizeScratch& scratch, size_t cellCount, int32_t mergeClimbCells, SolidHeightfield& field) {
+  field.columnStart.resize(cellCount + 1);
+  field.spans.resize(scratch.centre.spans.size() + scratch.edge.spans.size() + scratch.raster.spans.size());
+  SolidSpan* const base = field.spans.data();
+  uint32_t written = 0;
+  for (size_t column = 0; column < cellCount; ++column) {
+    field.columnStart[column] = written;
+    SolidSpan* const first = base + written;
+    SolidSpan* last = appendSpans(scratch.centre.of(column), first);
+    last = appendSpans(scratch.edge.of(column), last);
+    last = appendSpans(scratch.raster.of(column), last);
+    written += static_cast<uint32_t>(
+        mergeColumnSpans(std::span<SolidSpan>(first, static_cast<size_t>(last - first)), mergeClimbCells));
+  }
+  field.columnStart[cellCount] = written;
+  field.spans.resize(written);
 }
 
 }  // namespace
@@ -212,9 +247,9 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   context.rayTriangles = input.rayTriangles.data();
 
   const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
-  scratch.rasterSpans.clear();
-  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterSpans);
-  bucketByColumn(scratch.rasterSpans, cellCount, scratch.rasterColumnStart, scratch.rasterByColumn);
+  scratch.rasterPieces.clear();
+  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterPieces);
+  bucketByColumn(scratch.rasterPieces, cellCount, scratch.raster);
   markRayCells(input, field, scratch.rayCells);
 
   const float originAboveBase = input.rayOriginY - field.origin.y;
@@ -228,72 +263,57 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   const auto worldX = [&](int32_t cx, float fraction) { return field.origin.x + (static_cast<float>(cx) + fraction) * field.cellSizeM; };
   const auto worldZ = [&](int32_t cz, float fraction) { return field.origin.z + (static_cast<float>(cz) + fraction) * field.cellSizeM; };
 
-  // Traces the packet and appends each lane's spans to `spans`, counting them per column in
-  // columnStart[column + 1]. Packets are filled in column order, so spans stay grouped.
-  const auto flushInto = [&](std::vector<SolidSpan>& spans, std::vector<uint32_t>& columnStart) {
+  // Traces the packet and appends each lane's spans to `lists`, lowest first, counting them per
+  // column in columnStart[column + 1]. Packets are filled in column order, so spans stay grouped.
+  const auto flushInto = [&](ColumnLists& lists) {
     castPacket(input.scene, packet, input.rayOriginY, context);
     for (int lane = 0; lane < packet.count; ++lane) {
-      const size_t before = spans.size();
+      const size_t before = lists.spans.size();
       spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
-                          spans);
-      columnStart[packet.columns[lane] + 1] += static_cast<uint32_t>(spans.size() - before);
+                          lists.spans);
+      // The ray runs top down; lowest first leaves the column merge's insertion sort less to do.
+      std::reverse(lists.spans.begin() + static_cast<std::ptrdiff_t>(before), lists.spans.end());
+      lists.columnStart[packet.columns[lane] + 1] += static_cast<uint32_t>(lists.spans.size() - before);
     }
     packet.count = 0;
   };
-  const auto prefixSum = [&](std::vector<uint32_t>& columnStart) {
-    for (size_t c = 0; c < cellCount; ++c) columnStart[c + 1] += columnStart[c];
+  const auto startLists = [&](ColumnLists& lists) {
+    lists.spans.clear();
+    lists.columnStart.assign(cellCount + 1, 0);
+  };
+  const auto prefixSum = [&](ColumnLists& lists) {
+    for (size_t c = 0; c < cellCount; ++c) lists.columnStart[c + 1] += lists.columnStart[c];
   };
 
   // Pass 1: one ray through every cell centre, sixteen cells per packet.
-  scratch.centreSpans.clear();
-  scratch.centreColumnStart.assign(cellCount + 1, 0);
+  startLists(scratch.centre);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
       if (scratch.rayCells[column] == 0) continue;
       addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
-      if (packet.count == kPacketSize) flushInto(scratch.centreSpans, scratch.centreColumnStart);
+      if (packet.count == kPacketSize) flushInto(scratch.centre);
     }
   }
-  if (packet.count > 0) flushInto(scratch.centreSpans, scratch.centreColumnStart);
-  prefixSum(scratch.centreColumnStart);
+  if (packet.count > 0) flushInto(scratch.centre);
+  prefixSum(scratch.centre);
 
   // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
   // conservative raster), four cells per packet.
-  scratch.edgeSpans.clear();
-  scratch.edgeColumnStart.assign(cellCount + 1, 0);
+  startLists(scratch.edge);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      if (scratch.rayCells[column] == 0 || !atFloorEdge(scratch, field, cx, cz, input.mergeClimbCells)) continue;
+      if (scratch.rayCells[column] == 0 || !atFloorEdge(scratch.centre, field, cx, cz, input.mergeClimbCells)) continue;
       for (const auto& sample : kEdgeSamples) addRay(column, worldX(cx, sample[0]), worldZ(cz, sample[1]));
-      if (packet.count == kPacketSize) flushInto(scratch.edgeSpans, scratch.edgeColumnStart);
+      if (packet.count == kPacketSize) flushInto(scratch.edge);
     }
   }
-  if (packet.count > 0) flushInto(scratch.edgeSpans, scratch.edgeColumnStart);
-  prefixSum(scratch.edgeColumnStart);
+  if (packet.count > 0) flushInto(scratch.edge);
+  prefixSum(scratch.edge);
 
   // Pass 3: each column's ray spans plus its rasterized steep pieces, merged.
-  field.columnStart.assign(cellCount + 1, 0);
-  field.spans.clear();
-  for (uint32_t column = 0; column < cellCount; ++column) {
-    const uint32_t centreBegin = scratch.centreColumnStart[column], centreEnd = scratch.centreColumnStart[column + 1];
-    field.columnStart[column] = static_cast<uint32_t>(field.spans.size());
-    if (centreEnd - centreBegin <= 1 && scratch.edgeColumnStart[column] == scratch.edgeColumnStart[column + 1] &&
-        scratch.rasterColumnStart[column] == scratch.rasterColumnStart[column + 1]) {
-      if (centreEnd > centreBegin) field.spans.push_back(scratch.centreSpans[centreBegin]);  // nothing to merge
-      continue;
-    }
-    scratch.columnSpans.assign(scratch.centreSpans.begin() + centreBegin, scratch.centreSpans.begin() + centreEnd);
-    scratch.columnSpans.insert(scratch.columnSpans.end(), scratch.edgeSpans.begin() + scratch.edgeColumnStart[column],
-                               scratch.edgeSpans.begin() + scratch.edgeColumnStart[column + 1]);
-    scratch.columnSpans.insert(scratch.columnSpans.end(),
-                               scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column],
-                               scratch.rasterByColumn.begin() + scratch.rasterColumnStart[column + 1]);
-    mergeColumnSpans(scratch.columnSpans, input.mergeClimbCells);
-    field.spans.insert(field.spans.end(), scratch.columnSpans.begin(), scratch.columnSpans.end());
-  }
-  field.columnStart[cellCount] = static_cast<uint32_t>(field.spans.size());
+  mergeColumns(scratch, cellCount, input.mergeClimbCells, field);
 }
 
 }  // namespace nav::bake
