@@ -229,13 +229,19 @@ class EmbreeRasterLevel final : public RasterLevel {
     }
   }
 
+  /// The bucket of a world coordinate along one axis, clamped into [0, bucketCount). Any
+  /// monotonic mapping keeps the index conservative (the tile query uses the same one); this
+  /// one multiplies by the inverse bucket size and truncates, which equals floor for the
+  /// non-negative offsets that are not clamped to 0 anyway.
   int32_t bucketOf(float worldCoord, float gridMin, int32_t bucketCount) const {
-    const float bucketM = static_cast<float>(kBucketCells) * config_.cellSizeM;
-    return std::clamp(static_cast<int32_t>(std::floor((worldCoord - gridMin) / bucketM)), 0, bucketCount - 1);
+    const float bucket = (worldCoord - gridMin) * inverseBucketM_;
+    if (!(bucket > 0.0f)) return 0;
+    return static_cast<int32_t>(std::min(bucket, static_cast<float>(bucketCount - 1)));
   }
 
   void buildBuckets() {
     const float bucketM = static_cast<float>(kBucketCells) * config_.cellSizeM;
+    inverseBucketM_ = 1.0f / bucketM;
     bucketsX_ = std::max(1, static_cast<int32_t>(std::ceil((mesh_.bounds.max.x - mesh_.bounds.min.x) / bucketM)) + 1);
     bucketsZ_ = std::max(1, static_cast<int32_t>(std::ceil((mesh_.bounds.max.z - mesh_.bounds.min.z) / bucketM)) + 1);
     const size_t bucketCount = static_cast<size_t>(bucketsX_) * static_cast<size_t>(bucketsZ_);
@@ -318,6 +324,7 @@ class EmbreeRasterLevel final : public RasterLevel {
   std::vector<uint32_t> rayTriangles_;     ///< Embree primID -> input triangle
   std::vector<Aabb> triangleBoxes_;
   int32_t bucketsX_ = 1, bucketsZ_ = 1;
+  float inverseBucketM_ = 1.0f;           ///< 1 / bucket size, 1/m
   std::vector<uint32_t> bucketStart_;      ///< per bucket, offset into bucketTriangles_
   std::vector<uint32_t> bucketTriangles_;  ///< triangle ids, bucket by bucket, ascending
 };
