@@ -17,9 +17,11 @@ namespace nav::runtime {
 
 namespace {
 
+/// True when box `a` overlaps the box min..max. Tests x and z before y: the search box is tall
+/// (half extents 2, 4, 2 m by default), so most boxes it misses it misses in XZ.
 bool overlaps(const Aabb& a, const Vec3& min, const Vec3& max) {
-  return a.min.x <= max.x && a.max.x >= min.x && a.min.y <= max.y && a.max.y >= min.y && a.min.z <= max.z &&
-         a.max.z >= min.z;
+  return a.min.x <= max.x && a.max.x >= min.x && a.min.z <= max.z && a.max.z >= min.z && a.min.y <= max.y &&
+         a.max.y >= min.y;
 }
 
 /// Box of a polygon's vertices and detail vertices (what a BV leaf holds).

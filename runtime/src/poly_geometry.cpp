@@ -57,9 +57,23 @@ Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p) {
 
 namespace {
 
+/// Detail sub-meshes with at least this many triangles reject triangles by x range first (on
+/// smaller ones the extra test costs more than it saves).
+constexpr uint32_t kManyDetailTris = 8;
+
 /// Barycentric tolerance of the inside test: a point this far outside an edge (as a fraction of
 /// the triangle) still counts as inside, so that no point falls between two triangles.
 constexpr float kInsideTolerance = 1e-4f;
+
+/// False when coordinate v lies so far outside the range of u0, u1, u2 that no point with
+/// barycentric weights >= -kInsideTolerance (at most two of them negative) can have it: such a
+/// point lies at most 2 * kInsideTolerance * (max - min) outside. A cheap first reject for the
+/// many detail triangles far from the point (margin doubled, plus 10 um, for rounding).
+bool nearTriangleRange(float u0, float u1, float u2, float v) {
+  const float lo = std::min({u0, u1, u2}), hi = std::max({u0, u1, u2});
+  const float margin = 4 * kInsideTolerance * (hi - lo) + 1e-5f;
+  return v >= lo - margin && v <= hi + margin;
+}
 
 /// Height at (x, z) on triangle abc when (x, z) lies inside it (within kInsideTolerance).
 /// The weights are tested unnormalised (orient * sign against the tolerance times |area|), one
@@ -102,9 +116,13 @@ bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, fl
   const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
   const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
   const uint32_t triCount = mesh.triCount;
+  // Most triangles of a large sub-mesh lie far from the point: reject them by their x range first.
+  const bool rejectByRange = triCount >= kManyDetailTris;
   for (uint32_t t = 0; t < triCount; ++t) {
     const DetailTri& tri = tris[t];
-    if (triangleHeight(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]], x, z, heightM)) return true;
+    const Vec3 &a = verts[tri.v[0]], &b = verts[tri.v[1]], &c = verts[tri.v[2]];
+    if (rejectByRange && !nearTriangleRange(a.x, b.x, c.x, x)) continue;
+    if (triangleHeight(a, b, c, x, z, heightM)) return true;
   }
   return false;
 }

@@ -102,6 +102,69 @@ TEST_CASE("surface height comes from detail triangles of either winding", "[runt
   CHECK(beside.point.y == Approx(0.4f));
 }
 
+TEST_CASE("surface height on a large detail sub-mesh: every point finds its own triangle",
+          "[runtime][geometry][height]") {
+  // One 4 m polygon over a 6 x 6 grid of detail cells, 72 triangles (half of them clockwise),
+  // interior heights scattered; the polygon's own corners at 0.
+  constexpr int kCells = 6;
+  constexpr float kCellM = 4.0f / kCells;
+  GridSpec spec;
+  spec.cells = 1;
+  spec.cellM = 4.0f;
+  spec.withBvTree = false;
+  TileData tile = nav::test::makeGridTile(spec);
+  auto heightAt = [](int i, int j) {
+    const bool corner = (i == 0 || i == kCells) && (j == 0 || j == kCells);
+    return corner ? 0.0f : 0.1f * static_cast<float>((i * 7 + j * 3) % 5);
+  };
+  std::vector<uint8_t> indexOf((kCells + 1) * (kCells + 1));
+  for (int j = 0; j <= kCells; ++j) {
+    for (int i = 0; i <= kCells; ++i) {
+      uint8_t& index = indexOf[j * (kCells + 1) + i];
+      if (i == 0 && j == 0) index = 0;  // the polygon's corners, in its own order
+      else if (i == kCells && j == 0) index = 1;
+      else if (i == kCells && j == kCells) index = 2;
+      else if (i == 0 && j == kCells) index = 3;
+      else {
+        index = static_cast<uint8_t>(4 + tile.detailVerts.size());
+        tile.detailVerts.push_back({static_cast<float>(i) * kCellM, heightAt(i, j), static_cast<float>(j) * kCellM});
+        tile.bounds.expand(tile.detailVerts.back());
+      }
+    }
+  }
+  auto at = [&](int i, int j) { return indexOf[j * (kCells + 1) + i]; };
+  for (int j = 0; j < kCells; ++j) {
+    for (int i = 0; i < kCells; ++i) {  // split along (i, j) - (i + 1, j + 1)
+      tile.detailTris.push_back(DetailTri{{at(i, j), at(i + 1, j), at(i + 1, j + 1)}, 0});
+      tile.detailTris.push_back(DetailTri{{at(i, j), at(i, j + 1), at(i + 1, j + 1)}, 0});  // clockwise
+    }
+  }
+  tile.detailMeshes.push_back({0, 0, static_cast<uint16_t>(tile.detailVerts.size()),
+                               static_cast<uint16_t>(tile.detailTris.size())});
+  NavMesh mesh(nav::test::gridParams(spec));
+  REQUIRE(mesh.addTile(tile).ok());
+  NavQuery query(mesh);
+  const PolyRef ref = mesh.snapshot()->polyRef({0, 0, 0}, 0);
+  // The piecewise-linear surface, from the grid directly.
+  auto expected = [&](float x, float z) {
+    const int i = std::min(kCells - 1, static_cast<int>(x / kCellM)), j = std::min(kCells - 1, static_cast<int>(z / kCellM));
+    const float u = x / kCellM - static_cast<float>(i), v = z / kCellM - static_cast<float>(j);
+    const float h00 = heightAt(i, j), h10 = heightAt(i + 1, j), h01 = heightAt(i, j + 1), h11 = heightAt(i + 1, j + 1);
+    return u >= v ? h00 + u * (h10 - h00) + v * (h11 - h10) : h00 + v * (h01 - h00) + u * (h11 - h01);
+  };
+  int checked = 0;
+  for (int k = 0; k <= 60; ++k) {
+    for (int m = 0; m <= 60; ++m) {  // steps of 1/15 cell: grid vertices, edges and diagonals included
+      const float x = static_cast<float>(k) * 4.0f / 60.0f, z = static_cast<float>(m) * 4.0f / 60.0f;
+      const nav::runtime::PolyHeight h = query.getPolyHeight(ref, {x, 0, z});
+      REQUIRE(h.status == QueryStatus::Ok);
+      CHECK(h.heightM == Approx(expected(x, z)).margin(1e-5));
+      ++checked;
+    }
+  }
+  CHECK(checked == 61 * 61);
+}
+
 TEST_CASE("nearest polygon: the one nearest in 3D, whether the point lies over it or beside it",
           "[runtime][geometry][nearest]") {
   // Upper floor U (y 2.5) over x 0..2, lower floor L (y 0) beside it over x 2.2..4; both orders.
