@@ -14,14 +14,16 @@ namespace {
 
 constexpr uint16_t kFar = std::numeric_limits<uint16_t>::max() - 8;
 
-/// Relaxes span `s` from its neighbour in `dir` (+2) and that neighbour's neighbour in `turn` (+3).
-inline void relax(const CompactHeightfield& field, uint32_t s, int dir, int turn, std::vector<uint16_t>& distances) {
+/// `distance` (span `s`'s) relaxed from its neighbour in `dir` (+2) and that neighbour's
+/// neighbour in `turn` (+3). Both lie in other cells, so `distances[s]` itself is not read.
+inline uint16_t relaxed(const CompactHeightfield& field, const uint16_t* distances, uint32_t s, int dir, int turn,
+                        uint16_t distance) {
   const int32_t a = field.linkedSpans[s][dir];
-  if (a < 0) return;
-  distances[s] = std::min<uint16_t>(distances[s], static_cast<uint16_t>(distances[a] + 2));
+  if (a < 0) return distance;
+  distance = std::min<uint16_t>(distance, static_cast<uint16_t>(distances[a] + 2));
   const int32_t diagonal = field.linkedSpans[static_cast<uint32_t>(a)][turn];
-  if (diagonal < 0) return;
-  distances[s] = std::min<uint16_t>(distances[s], static_cast<uint16_t>(distances[diagonal] + 3));
+  if (diagonal < 0) return distance;
+  return std::min<uint16_t>(distance, static_cast<uint16_t>(distances[diagonal] + 3));
 }
 
 /// True when span `s` has four links to spans of its own area.
@@ -64,13 +66,14 @@ void boxBlur(const CompactHeightfield& field, uint16_t threshold, const std::vec
 // is the chamfer's forward (-x, -z first) and backward (+x, +z first) raster order.
 void chamferDistances(const CompactHeightfield& field, std::vector<uint16_t>& distances) {
   const uint32_t spanCount = static_cast<uint32_t>(field.spans.size());
+  uint16_t* d = distances.data();
   for (uint32_t s = 0; s < spanCount; ++s) {
-    relax(field, s, 0, 3, distances);  // -x, then -z
-    relax(field, s, 3, 2, distances);  // -z, then +x
+    const uint16_t viaMinusX = relaxed(field, d, s, 0, 3, d[s]);  // -x, then -z
+    d[s] = relaxed(field, d, s, 3, 2, viaMinusX);                 // -z, then +x
   }
   for (uint32_t s = spanCount; s-- > 0;) {
-    relax(field, s, 2, 1, distances);  // +x, then +z
-    relax(field, s, 1, 0, distances);  // +z, then -x
+    const uint16_t viaPlusX = relaxed(field, d, s, 2, 1, d[s]);  // +x, then +z
+    d[s] = relaxed(field, d, s, 1, 0, viaPlusX);                 // +z, then -x
   }
 }
 
