@@ -67,15 +67,22 @@ class EmbreeRasterLevel final : public RasterLevel {
     if (device_ != nullptr) rtcReleaseDevice(device_);
   }
 
-  /// Builds the triangle facts, then the triangle index and the Embree scene; with two or more
-  /// `buildThreads` the index is built on a thread of its own while Embree builds the scene with
-  /// `buildThreads` threads (neither depends on the other, and neither result on the threads).
+  /// Builds the triangle facts, then the triangle index and the Embree scene. With two or more
+  /// `buildThreads` the facts are computed in two halves on two threads, then the index is built
+  /// on a thread of its own while Embree builds the scene with `buildThreads` threads (neither
+  /// depends on the other, and no result depends on the threads).
   Status init(int buildThreads) {
-    computeTriangleInfo();
+    triangleInfo_.resize(mesh_.triangleCount());
+    triangleBoxes_.resize(mesh_.triangleCount());
     if (buildThreads < 2) {
+      computeTriangleInfo(0, mesh_.triangleCount());
       buildBuckets();
       return buildScene(1);
     }
+    const size_t half = mesh_.triangleCount() / 2;
+    std::thread secondHalf([this, half] { computeTriangleInfo(half, mesh_.triangleCount()); });
+    computeTriangleInfo(0, half);
+    secondHalf.join();
     std::thread index([this] { buildBuckets(); });
     const Status built = buildScene(buildThreads);
     index.join();
@@ -204,11 +211,10 @@ class EmbreeRasterLevel final : public RasterLevel {
     return field;
   }
 
-  void computeTriangleInfo() {
+  /// Fills triangleInfo_ and triangleBoxes_ (already sized) for triangles [first, last).
+  void computeTriangleInfo(size_t first, size_t last) {
     const float walkableNormalY = std::cos(config_.maxSlopeDeg * 3.14159265358979f / 180.0f);
-    triangleInfo_.resize(mesh_.triangleCount());
-    triangleBoxes_.resize(mesh_.triangleCount());
-    for (size_t t = 0; t < mesh_.triangleCount(); ++t) {
+    for (size_t t = first; t < last; ++t) {
       const Vec3& a = mesh_.verts[mesh_.indices[3 * t]];
       const Vec3& b = mesh_.verts[mesh_.indices[3 * t + 1]];
       const Vec3& c = mesh_.verts[mesh_.indices[3 * t + 2]];

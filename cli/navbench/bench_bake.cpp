@@ -1,5 +1,5 @@
 /// @file bench_bake.cpp
-/// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--repeat R] [--json]`:
+/// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--tile-size CELLS] [--repeat R] [--json]`:
 /// imports the level once, then bakes it R times and reports the median wall time of the bake
 /// (import excluded), of its process CPU time ("bake_cpu_ms", all threads: on a busy machine the
 /// uncontended cost), of the slowest single tile ("slowest_tile_ms": with "scene" in the timings,
@@ -37,6 +37,7 @@ struct BenchBakeOptions {
   std::string preset = "recast-demo";
   std::string referencePath;  // empty: look beside the level
   int threads = 0;
+  int tileSizeCells = 0;  // 0: the preset's
   int repeat = 3;
   bool json = false;
 };
@@ -93,6 +94,7 @@ void addReferenceFields(nlohmann::json& out, const std::optional<nlohmann::json>
 int runBenchBake(const BenchBakeOptions& options) {
   Result<BakeConfig> config = bake::presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
+  if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
   const auto importStart = std::chrono::steady_clock::now();
   Result<bake::ImportedLevel> level = bake::importLevel(options.levelPath);
   if (!level.ok()) return fail(kTool, level.error());
@@ -123,6 +125,7 @@ int runBenchBake(const BenchBakeOptions& options) {
   nlohmann::json out = {{"level", fs::path(options.levelPath).stem().string()},
                         {"preset", options.preset},
                         {"threads", lastStats->threads},
+                        {"tile_size_cells", config.value().tileSizeCells},
                         {"repeat", options.repeat},
                         {"triangles", level.value().mesh.triangleCount()},
                         {"tiles", lastStats->tilesTotal},
@@ -154,6 +157,8 @@ Subcommand addBenchBake(CLI::App& app) {
   sub->add_option("--preset", options->preset, "paper or recast-demo (default)")
       ->check(CLI::IsMember({"paper", "recast-demo"}));
   sub->add_option("--threads", options->threads, "worker threads; 0 = every core (default)")->check(CLI::Range(0, 1024));
+  sub->add_option("--tile-size", options->tileSizeCells, "tile size, cells (default: the preset's)")
+      ->check(CLI::Range(16, 4096));
   sub->add_option("--repeat", options->repeat, "bakes to take the median of (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--reference", options->referencePath,
                   "Recast reference JSON (default: ../reference/<level>_<preset>.json beside the level's folder)");
