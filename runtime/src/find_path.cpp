@@ -213,22 +213,17 @@ bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef end
   return true;
 }
 
-/// Squared XZ distance from `pos` to a box (0 inside).
-float distSqXZToBox(const Aabb& box, const Vec3& pos) {
-  const float dx = std::max({box.min.x - pos.x, 0.0f, pos.x - box.max.x});
-  const float dz = std::max({box.min.z - pos.z, 0.0f, pos.z - box.max.z});
-  return dx * dx + dz * dz;
-}
-
 /// Lower bounds are shrunk by this factor before they skip a polygon, so that float rounding
 /// in a bound never skips the polygon that ties or wins.
 constexpr float kBoundSlack = 0.9999f;
 
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
 /// (ties: the lower node index). The node whose entry point lies nearest the goal (3D) is measured
-/// first, so that its distance lets the lower bounds (the tile's XZ box, then the polygon's box,
-/// surface heights and shape) skip most other nodes before their closest point is worked out.
-uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
+/// first, so that its distance lets the lower bounds (the polygon's surface box, kept in the pool
+/// between searches, then its shape in XZ) skip most other nodes before their closest point is
+/// worked out.
+uint32_t closestToGoal(const Snapshot& snapshot, SearchPool& pool, const Vec3& goal) {
+  const std::vector<SearchNode>& nodes = pool.nodes;
   auto distSqOf = [&](const PolyView& p) {
     bool overPoly = false;
     const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
@@ -250,11 +245,13 @@ uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& 
     lowerBoundSq *= kBoundSlack;
     return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
   };
+  pool.beginBoxes(snapshot);
   for (uint32_t i = 0; i < nodes.size(); ++i) {
     if (i == seed) continue;
     const PolyView p = view(snapshot, nodes[i].ref);
-    if (cannotWin(distSqXZToBox(p.tile->bounds, goal), i)) continue;
-    if (cannotWin(surfaceDistSqBound(p, goal, bestDistSq / kBoundSlack), i)) continue;
+    SearchPool::PolyBox& cached = pool.polyBoxes[snapshot.denseIndexOf(nodes[i].ref)];
+    if (cached.epoch != pool.boxEpoch) cached = SearchPool::PolyBox{surfaceBox(p), pool.boxEpoch};
+    if (cannotWin(surfaceDistSqBound(p, cached.box, goal, bestDistSq / kBoundSlack), i)) continue;
     const float distSq = distSqOf(p);
     if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
       bestDistSq = distSq;
@@ -293,7 +290,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
   try {
     PathSearch search(snapshot, scratch, filter, terms.heuristicScale, endRef, endPos, options.maxNodes);
     outcome = search.run(startRef, startPos);
-    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
+    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch, endPos);
     const bool shortcut = outcome.reached && !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, endPos) &&
                           tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
                                               scratch.nodes[outcome.lastNode].costM, scratch.shortcut);

@@ -28,27 +28,24 @@ float gapSq(float v, float lo, float hi) {
 
 }  // namespace
 
-float surfaceDistSqBound(const PolyView& p, const Vec3& pos, float skipAtSq) {
+Aabb surfaceBox(const PolyView& p) {
   const TileData& tile = *p.tile;
   const Poly& poly = *p.poly;
-  const int count = std::min<int>(poly.vertCount, geo::kMaxVerts);
   Aabb box;
-  for (int i = 0; i < count; ++i) box.expand(tile.verts[poly.verts[i]]);
-  const float boxDistSqXZ = gapSq(pos.x, box.min.x, box.max.x) + gapSq(pos.z, box.min.z, box.max.z);
-  if (boxDistSqXZ >= skipAtSq) return boxDistSqXZ;
-  // The surface (detail triangles, else the polygon's fan) lies within the heights of the
-  // polygon's vertices and its detail vertices; closestPointOn's point lies on it, or on an edge.
+  for (int i = 0; i < std::min<int>(poly.vertCount, geo::kMaxVerts); ++i) box.expand(tile.verts[poly.verts[i]]);
   if (p.index < tile.detailMeshes.size()) {
     const DetailSubMesh& detail = tile.detailMeshes[p.index];
-    for (uint32_t i = 0; i < detail.vertCount; ++i) {
-      const float y = tile.detailVerts[detail.vertBase + i].y;
-      box.min.y = std::min(box.min.y, y), box.max.y = std::max(box.max.y, y);
-    }
+    for (uint32_t i = 0; i < detail.vertCount; ++i) box.expand(tile.detailVerts[detail.vertBase + i]);
   }
-  const float heightGapSq = gapSq(pos.y, box.min.y, box.max.y);
-  if (boxDistSqXZ + heightGapSq >= skipAtSq) return boxDistSqXZ + heightGapSq;
+  return box;
+}
+
+float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos, float skipAtSq) {
+  const float heightGapSq = gapSq(pos.y, surface.min.y, surface.max.y);
+  const float boxDistSq = gapSq(pos.x, surface.min.x, surface.max.x) + heightGapSq + gapSq(pos.z, surface.min.z, surface.max.z);
+  if (boxDistSq >= skipAtSq) return boxDistSq;
   Vec3 verts[geo::kMaxVerts];
-  geo::polyVerts(tile, poly, verts);
+  const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   if (geo::pointInPolyXZ(verts, count, p.winding, pos)) return heightGapSq;
   return heightGapSq + geo::distSqXZ(geo::closestOnPolyBoundaryXZ(verts, count, pos), pos);
 }

@@ -92,11 +92,14 @@ void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, 
 /// else the closest boundary point. `overPoly` tells which.
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 
-/// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), cheap enough to
-/// skip polygons that cannot win: the XZ distance to the polygon plus the height gap to the
-/// range of its surface (polygon and detail vertices). Returns early, with a bound already
-/// >= `skipAtSq`, when the polygon's box lies that far away.
-float surfaceDistSqBound(const PolyView& p, const Vec3& pos, float skipAtSq = INFINITY);
+/// The box of the polygon's surface: its vertices and detail vertices (the surface - detail
+/// triangles, else the polygon's fan - and closestPointOn's points lie inside it).
+Aabb surfaceBox(const PolyView& p);
+
+/// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), given the
+/// polygon's surfaceBox: the XZ distance to the polygon plus the height gap to the box. Returns
+/// early, with a bound already >= `skipAtSq`, when the box lies that far away.
+float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos, float skipAtSq = INFINITY);
 
 /// The surface height of the polygon at (pos.x, pos.z), or the height of the closest boundary
 /// point when (x, z) lies just outside (numerical slivers).

@@ -48,6 +48,18 @@ struct SearchPool {
   std::vector<PolySlot> polyNodes;   // by dense polygon index
   uint32_t stamp = 0;
 
+  /// A polygon's surface box (its vertices and detail vertices), valid while `epoch` equals
+  /// boxEpoch: the partial-path goal search reads it instead of the polygon's vertices.
+  struct PolyBox {
+    Aabb box;
+    uint32_t epoch = 0;
+  };
+  std::vector<PolyBox> polyBoxes;  // by dense polygon index, filled as polygons are measured
+  uint32_t boxEpoch = 0;
+  /// Makes polyBoxes fit `snapshot`: every box is forgotten when the snapshot version changed
+  /// (dense indices and tiles belong to one snapshot).
+  void beginBoxes(const Snapshot& snapshot);
+
   /// Starts a search over `polygonCount` polygons: empties the pool (O(1) amortised).
   void beginSearch(uint32_t polygonCount);
   /// Node of dense polygon `dense`, or UINT32_MAX.
@@ -107,6 +119,7 @@ struct SearchPool {
   }
   void siftDown(size_t position);
 
+  uint64_t boxesVersion_ = 0;  // the snapshot version polyBoxes belongs to (0 = none)
   QueryFilter termsFilter_;  // the filter terms_ belongs to (area costs and masks compared)
   FilterTerms terms_;
   bool termsKnown_ = false;
