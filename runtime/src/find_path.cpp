@@ -141,10 +141,10 @@ class PathSearch {
         budgetHit_ = true;
         return;
       }
-      node = pool_.addNode(dense, next);
-    } else if (costM >= pool_.nodes[node].costM) {
+      pool_.push(pool_.addNode(dense, SearchNode{entry, costM, next, from_.node, UINT32_MAX}), costM + heuristicM);
       return;
     }
+    if (costM >= pool_.nodes[node].costM) return;
     SearchNode& target = pool_.nodes[node];
     target.pos = entry;
     target.costM = costM;

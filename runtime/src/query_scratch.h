@@ -67,13 +67,15 @@ struct SearchPool {
     const PolySlot& slot = polyNodes[dense];
     return slot.stamp == stamp ? slot.node : UINT32_MAX;
   }
-  /// Creates the node of dense polygon `dense` (not in the open list).
-  uint32_t addNode(uint32_t dense, PolyRef ref) {
+  /// Creates `node` as the node of dense polygon `dense` (not in the open list: heapIndex unset).
+  uint32_t addNode(uint32_t dense, const SearchNode& node) {
     const auto index = static_cast<uint32_t>(nodes.size());
-    nodes.push_back(SearchNode{{}, 0, ref, UINT32_MAX, UINT32_MAX});
+    nodes.push_back(node);
     polyNodes[dense] = PolySlot{stamp, index};
     return index;
   }
+  /// Creates the node of dense polygon `dense`, polygon `ref`, with no parent and zero cost.
+  uint32_t addNode(uint32_t dense, PolyRef ref) { return addNode(dense, SearchNode{{}, 0, ref, UINT32_MAX, UINT32_MAX}); }
 
   /// FilterTerms of `filter`, worked out again only when its area costs or masks changed since
   /// the last call (a query loop usually passes the same filter every time).
