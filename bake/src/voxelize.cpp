@@ -35,19 +35,37 @@ struct HitCollectingContext {
 /// traversal goes on to the next surface.
 void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
   auto* context = reinterpret_cast<HitCollectingContext*>(args->context);
+  int* const valid = args->valid;
   for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
+    if (valid[i] != -1) continue;
     const unsigned lane = RTCRayN_id(args->ray, args->N, i);
     const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
     const uint32_t triangle = context->rayTriangles[RTCHitN_primID(args->hit, args->N, i)];
     (*context->laneHits)[lane].push_back(ColumnHit{distanceM, triangle});
-    args->valid[i] = 0;
+    valid[i] = 0;
   }
 }
 
 bool hitLess(const ColumnHit& a, const ColumnHit& b) {
   if (a.distanceM != b.distanceM) return a.distanceM < b.distanceM;
   return a.triangle < b.triangle;
+}
+
+/// Sorts one ray's hits by (distance, triangle). A ray crosses a few surfaces, where insertion
+/// sort costs less than std::sort's setup; long lists go to std::sort. Both give the same order
+/// (equal keys are equal hits).
+void sortHits(std::vector<ColumnHit>& hits) {
+  constexpr size_t kInsertionSortMax = 16;
+  if (hits.size() > kInsertionSortMax) {
+    std::sort(hits.begin(), hits.end(), hitLess);
+    return;
+  }
+  for (size_t i = 1; i < hits.size(); ++i) {
+    const ColumnHit moving = hits[i];
+    size_t j = i;
+    for (; j > 0 && hitLess(moving, hits[j - 1]); --j) hits[j] = hits[j - 1];
+    hits[j] = moving;
+  }
 }
 
 /// Up to kPacketSize downward rays, one per column.
@@ -80,7 +98,7 @@ void castPacket(RTCScene scene, const RayPacket& packet, float originY, HitColle
   for (int lane = 0; lane < packet.count; ++lane) {
     // A triangle split across BVH leaves (spatial splits) may report the same hit twice.
     std::vector<ColumnHit>& hits = (*context.laneHits)[lane];
-    std::sort(hits.begin(), hits.end(), hitLess);
+    sortHits(hits);
     hits.erase(std::unique(hits.begin(), hits.end(),
                            [](const ColumnHit& a, const ColumnHit& b) {
                              return a.triangle == b.triangle && a.distanceM == b.distanceM;
