@@ -3,8 +3,9 @@
 /// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
 /// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
 /// min-heap on f with decrease-key, keys stored in the heap array), the terms findPath derives
-/// from the last filter it saw, and reusable work vectors. Everything grows on demand and is kept
-/// between queries, so warm queries do not allocate.
+/// from the last filter it saw, the surface boxes of the polygons partial paths have measured
+/// (kept while the snapshot version stays the same), and reusable work vectors. Everything grows
+/// on demand and is kept between queries, so warm queries do not allocate.
 ///
 /// Threading: owned by one NavQuery, used by one thread at a time (like the NavQuery).
 
