@@ -51,7 +51,9 @@ void splitPolygon(const ClipPolygon& in, float limit, ClipPolygon& below, ClipPo
       below.verts[belowCount++] = cut;
       above.verts[aboveCount++] = cut;
     }
-    if (belowCount > kMaxClipVerts - 2 || aboveCount > kMaxClipVerts - 2) break;  // stay in bounds
+    // Stay in bounds. Each vertex adds at most two to a side, so polygons of up to five
+    // vertices (all but degenerate ones) never get near the limit and skip the test.
+    if (in.count > kMaxClipVerts / 2 - 1 && (belowCount > kMaxClipVerts - 2 || aboveCount > kMaxClipVerts - 2)) break;
     da = db;
   }
   below.count = belowCount;
