@@ -71,6 +71,55 @@ TEST_CASE("courtyard: paths through the features that pass, partial where they b
   CHECK(query.findNearestPoly(at(court::kExcludedCentre), {0.3f, 0.3f, 0.3f}, {}).status == QueryStatus::NotFound);
 }
 
+/// `tile` moved up by `liftM`: vertices, detail vertices, bounds and BV boxes.
+TileData lifted(TileData tile, float liftM) {
+  for (Vec3& v : tile.verts) v.y += liftM;
+  for (Vec3& v : tile.detailVerts) v.y += liftM;
+  tile.bounds.min.y += liftM;
+  tile.bounds.max.y += liftM;
+  for (BvNode& node : tile.bvTree) {
+    node.bounds.min.y += liftM;
+    node.bounds.max.y += liftM;
+  }
+  return tile;
+}
+
+TEST_CASE("courtyard: a warm query after tile swaps answers as a fresh one (per-mesh caches follow the swap)",
+          "[runtime][core][level][swap]") {
+  const NavFile& file = courtyardFile();
+  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
+  REQUIRE(mesh.ok());
+  NavQuery warm(*mesh.value());
+  std::vector<std::pair<Vec3, Vec3>> pairs;
+  uint64_t rng = 12345;
+  for (int i = 0; i < 300; ++i) {
+    const RandomPoint a = warm.findRandomPoint({}, rng), b = warm.findRandomPoint({}, rng);
+    REQUIRE(a.status == QueryStatus::Ok);
+    REQUIRE(b.status == QueryStatus::Ok);
+    pairs.emplace_back(a.point, b.point);
+  }
+  size_t partial = 0, compared = 0;
+  for (int round = 0; round < 2 * static_cast<int>(file.tiles.size()); ++round) {
+    // Odd rounds lift one tile by 0.3 m, even rounds put it back: the warm query has measured
+    // the old surfaces of the same polygons (same dense indices) just before.
+    const size_t index = static_cast<size_t>(round / 2);
+    Result<TileData> tile = file.loadTile(index);
+    REQUIRE(tile.ok());
+    REQUIRE(mesh.value()->replaceTile(lifted(std::move(tile).value(), round % 2 == 0 ? 0.3f : 0.0f)).ok());
+    NavQuery fresh(*mesh.value());
+    for (const auto& [a, b] : pairs) {
+      const auto w = nav::test::queryPath(warm, a, b);
+      const auto f = nav::test::queryPath(fresh, a, b);
+      REQUIRE(w.path.status == f.path.status);
+      CHECK(w.corridor == f.corridor);
+      CHECK(w.lengthM == f.lengthM);
+      partial += f.path.status == QueryStatus::Partial;
+      ++compared;
+    }
+  }
+  CHECK(partial > compared / 20);  // the partial-path goal search ran often enough to matter
+}
+
 TEST_CASE("courtyard: a filter excluding water routes around the pool", "[runtime][core][level][filter]") {
   const NavFile& file = courtyardFile();
   uint8_t water = 0;
