@@ -3,8 +3,9 @@
 /// random path queries (random start and end points, then nearest + A* + straight path through
 /// runPathRequest, all on one snapshot) on A for S seconds. During the first half the mesh is at rest; during the
 /// second a writer thread swaps the tiles that differ in B in and out (replace, add, remove one
-/// tile at a time, B's versions then A's again) as fast as it can. Tiles are decoded before the
-/// clock starts. Every response is checked: a status other than ok/partial, or a polygon ref that
+/// tile at a time, B's versions then A's again) as fast as it can. Tiles are decoded and
+/// prepared (NavMesh::prepareTile: validated, derived data built) before the clock starts, as a
+/// streaming thread would; a swap is the snapshot build and publish. Every response is checked: a status other than ok/partial, or a polygon ref that
 /// is not valid in the snapshot the query ran on, counts as failed.
 /// JSON (a contract, issue 5): {"queries", "failed", "swaps", "median_us", "p99_us",
 /// "p99_us_while_swapping", "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
@@ -42,17 +43,19 @@ struct BenchHotswapOptions {
   bool json = false;
 };
 
-/// One tile position that differs between A and B: its tile in each (absent: nullopt).
+/// One tile position that differs between A and B: its prepared tile in each (absent: nullopt).
 struct TileVersions {
   runtime::TileKey key;
-  std::optional<TileData> inA, inB;
-  uint64_t hashA = 0, hashB = 0;
+  std::optional<runtime::PreparedTile> inA, inB;
 };
 
-Result<TileData> loadTile(const NavFile& file, size_t index, const std::string& name) {
+/// Tile `index` of `file`, decoded, validated and prepared for the runtime.
+Result<runtime::PreparedTile> loadTile(const NavFile& file, size_t index, const std::string& name) {
   Result<TileData> tile = file.loadTile(index);
   if (!tile.ok()) return makeError(tile.error().kind, name + ": " + tile.error().message);
-  return tile;
+  Result<runtime::PreparedTile> prepared = runtime::NavMesh::prepareTile(std::move(tile).value(), file.tiles[index].contentHash);
+  if (!prepared.ok()) return makeError(prepared.error().kind, name + ": " + prepared.error().message);
+  return prepared;
 }
 
 /// Every (x, z, layer) whose content hash differs between A and B, or that only one of them has.
@@ -62,31 +65,30 @@ Result<std::vector<TileVersions>> differingTiles(const NavFile& a, const NavFile
     const TileRecord& record = b.tiles[i];
     const int64_t inA = a.findTile(record.x, record.z, record.layer);
     if (inA >= 0 && a.tiles[static_cast<size_t>(inA)].contentHash == record.contentHash) continue;
-    TileVersions versions{{record.x, record.z, record.layer}, std::nullopt, std::nullopt, 0, record.contentHash};
-    Result<TileData> tileB = loadTile(b, i, o.pathB);
+    TileVersions versions{{record.x, record.z, record.layer}, std::nullopt, std::nullopt};
+    Result<runtime::PreparedTile> tileB = loadTile(b, i, o.pathB);
     if (!tileB.ok()) return tileB.error();
     versions.inB = std::move(tileB.value());
     if (inA >= 0) {
-      Result<TileData> tileA = loadTile(a, static_cast<size_t>(inA), o.pathA);
+      Result<runtime::PreparedTile> tileA = loadTile(a, static_cast<size_t>(inA), o.pathA);
       if (!tileA.ok()) return tileA.error();
       versions.inA = std::move(tileA.value());
-      versions.hashA = a.tiles[static_cast<size_t>(inA)].contentHash;
     }
     differ.push_back(std::move(versions));
   }
   for (size_t i = 0; i < a.tiles.size(); ++i) {
     const TileRecord& record = a.tiles[i];
     if (b.findTile(record.x, record.z, record.layer) >= 0) continue;
-    Result<TileData> tileA = loadTile(a, i, o.pathA);
+    Result<runtime::PreparedTile> tileA = loadTile(a, i, o.pathA);
     if (!tileA.ok()) return tileA.error();
-    differ.push_back({{record.x, record.z, record.layer}, std::move(tileA.value()), std::nullopt, record.contentHash, 0});
+    differ.push_back({{record.x, record.z, record.layer}, std::move(tileA.value()), std::nullopt});
   }
   return differ;
 }
 
 /// Puts `tile` (or no tile) at `key`.
-Status swapIn(runtime::NavMesh& mesh, const runtime::TileKey& key, const std::optional<TileData>& tile, uint64_t hash) {
-  if (tile) return mesh.replaceTile(*tile, hash);
+Status swapIn(runtime::NavMesh& mesh, const runtime::TileKey& key, const std::optional<runtime::PreparedTile>& tile) {
+  if (tile) return mesh.replaceTile(*tile);
   return mesh.removeTile(key.x, key.z, key.layer);
 }
 
@@ -159,8 +161,7 @@ std::vector<double> writerLoop(runtime::NavMesh& mesh, const std::vector<TileVer
   for (bool toB = true; phase.load() < 2; toB = !toB) {
     for (const TileVersions& versions : tiles) {
       const auto start = std::chrono::steady_clock::now();
-      const Status status = toB ? swapIn(mesh, versions.key, versions.inB, versions.hashB)
-                                : swapIn(mesh, versions.key, versions.inA, versions.hashA);
+      const Status status = toB ? swapIn(mesh, versions.key, versions.inB) : swapIn(mesh, versions.key, versions.inA);
       swapUs.push_back(microsecondsBetween(start, std::chrono::steady_clock::now()));
       if (!status.ok()) ++failedSwaps;
     }

@@ -219,8 +219,8 @@ constexpr float kBoundSlack = 0.9999f;
 
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
 /// (ties: the lower node index). The node whose entry point lies nearest the goal (3D) is measured
-/// first, so that its distance lets the lower bounds (the polygon's surface box, kept in the pool
-/// between searches, then its shape in XZ) skip most other nodes before their closest point is
+/// first, so that its distance lets the lower bounds (the polygon's surface box, worked out when
+/// its tile was added, then its shape in XZ) skip most other nodes before their closest point is
 /// worked out.
 uint32_t closestToGoal(const Snapshot& snapshot, SearchPool& pool, const Vec3& goal) {
   const std::vector<SearchNode>& nodes = pool.nodes;
@@ -245,13 +245,11 @@ uint32_t closestToGoal(const Snapshot& snapshot, SearchPool& pool, const Vec3& g
     lowerBoundSq *= kBoundSlack;
     return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
   };
-  pool.beginBoxes(snapshot);
   for (uint32_t i = 0; i < nodes.size(); ++i) {
     if (i == seed) continue;
     const PolyView p = view(snapshot, nodes[i].ref);
-    SearchPool::PolyBox& cached = pool.polyBoxes[snapshot.denseIndexOf(nodes[i].ref)];
-    if (cached.epoch != pool.boxEpoch) cached = SearchPool::PolyBox{surfaceBox(p), pool.boxEpoch};
-    if (cannotWin(surfaceDistSqBound(p, cached.box, goal, bestDistSq / kBoundSlack), i)) continue;
+    const Aabb& box = surfaceBoxOf(snapshot, nodes[i].ref);
+    if (cannotWin(surfaceDistSqBound(p, box, goal, bestDistSq / kBoundSlack), i)) continue;
     const float distSq = distSqOf(p);
     if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
       bestDistSq = distSq;

@@ -28,18 +28,6 @@ float gapSq(float v, float lo, float hi) {
 
 }  // namespace
 
-Aabb surfaceBox(const PolyView& p) {
-  const TileData& tile = *p.tile;
-  const Poly& poly = *p.poly;
-  Aabb box;
-  for (int i = 0; i < std::min<int>(poly.vertCount, geo::kMaxVerts); ++i) box.expand(tile.verts[poly.verts[i]]);
-  if (p.index < tile.detailMeshes.size()) {
-    const DetailSubMesh& detail = tile.detailMeshes[p.index];
-    for (uint32_t i = 0; i < detail.vertCount; ++i) box.expand(tile.detailVerts[detail.vertBase + i]);
-  }
-  return box;
-}
-
 float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos, float skipAtSq) {
   const float heightGapSq = gapSq(pos.y, surface.min.y, surface.max.y);
   const float boxDistSq = gapSq(pos.x, surface.min.x, surface.max.x) + heightGapSq + gapSq(pos.z, surface.min.z, surface.max.z);

@@ -93,8 +93,11 @@ void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, 
 Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 
 /// The box of the polygon's surface: its vertices and detail vertices (the surface - detail
-/// triangles, else the polygon's fan - and closestPointOn's points lie inside it).
-Aabb surfaceBox(const PolyView& p);
+/// triangles, else the polygon's fan - and closestPointOn's points lie inside it). Worked out
+/// once when the tile is added (detail::MeshTile::surfaceBoxes).
+inline const Aabb& surfaceBoxOf(const Snapshot& snapshot, PolyRef ref) {
+  return snapshot.slots()[slotOf(ref)].tile->surfaceBoxes[polyIndexOf(ref)];
+}
 
 /// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), given the
 /// polygon's surfaceBox: the XZ distance to the polygon plus the height gap to the box. Returns

@@ -25,7 +25,7 @@ std::string keyName(int32_t x, int32_t z, uint32_t layer) {
   return "tile (" + std::to_string(x) + ", " + std::to_string(z) + ", layer " + std::to_string(layer) + ")";
 }
 
-Status tileError(const TileData& tile, const std::string& what) {
+Error tileError(const TileData& tile, const std::string& what) {
   return makeError(ErrorKind::InvalidInput, keyName(tile.x, tile.z, tile.layer) + ": " + what);
 }
 
@@ -90,32 +90,45 @@ size_t NavMesh::reclaim() noexcept {
   return reclaimLocked();
 }
 
-Status NavMesh::addTile(TileData tile, uint64_t contentHash) noexcept {
+Result<PreparedTile> NavMesh::prepareTile(TileData tile, uint64_t contentHash) noexcept {
   try {
     if (Status s = validateTile(tile); !s.ok()) return tileError(tile, s.error().message);
-    auto meshTile = makeMeshTile(std::move(tile), contentHash);
-    return edit([&](SnapshotBuilder& builder) -> Status {
-      const TileData& data = meshTile->data;
-      if (builder.has({data.x, data.z, data.layer})) return tileError(data, "already resident (use replaceTile)");
-      if (!builder.put(meshTile)) return tileError(data, "too many tiles resident");
-      return {};
-    });
+    PreparedTile prepared;
+    prepared.tile_ = makeMeshTile(std::move(tile), contentHash);
+    return prepared;
   } catch (const std::bad_alloc&) {
-    return makeError(ErrorKind::Limit, "addTile: out of memory");
+    return makeError(ErrorKind::Limit, "prepareTile: out of memory");
   }
 }
 
+Status NavMesh::addTile(const PreparedTile& tile) noexcept {
+  if (!tile.valid()) return makeError(ErrorKind::InvalidInput, "addTile: empty PreparedTile");
+  return edit([&](SnapshotBuilder& builder) -> Status {
+    const TileData& data = tile.data();
+    if (builder.has({data.x, data.z, data.layer})) return tileError(data, "already resident (use replaceTile)");
+    if (!builder.put(tile.tile_)) return tileError(data, "too many tiles resident");
+    return {};
+  });
+}
+
+Status NavMesh::replaceTile(const PreparedTile& tile) noexcept {
+  if (!tile.valid()) return makeError(ErrorKind::InvalidInput, "replaceTile: empty PreparedTile");
+  return edit([&](SnapshotBuilder& builder) -> Status {
+    if (!builder.put(tile.tile_)) return tileError(tile.data(), "too many tiles resident");
+    return {};
+  });
+}
+
+Status NavMesh::addTile(TileData tile, uint64_t contentHash) noexcept {
+  Result<PreparedTile> prepared = prepareTile(std::move(tile), contentHash);
+  if (!prepared.ok()) return prepared.error();
+  return addTile(prepared.value());
+}
+
 Status NavMesh::replaceTile(TileData tile, uint64_t contentHash) noexcept {
-  try {
-    if (Status s = validateTile(tile); !s.ok()) return tileError(tile, s.error().message);
-    auto meshTile = makeMeshTile(std::move(tile), contentHash);
-    return edit([&](SnapshotBuilder& builder) -> Status {
-      if (!builder.put(meshTile)) return tileError(meshTile->data, "too many tiles resident");
-      return {};
-    });
-  } catch (const std::bad_alloc&) {
-    return makeError(ErrorKind::Limit, "replaceTile: out of memory");
-  }
+  Result<PreparedTile> prepared = prepareTile(std::move(tile), contentHash);
+  if (!prepared.ok()) return prepared.error();
+  return replaceTile(prepared.value());
 }
 
 Status NavMesh::removeTile(int32_t x, int32_t z, uint32_t layer) noexcept {

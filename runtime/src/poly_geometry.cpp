@@ -142,4 +142,15 @@ bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, f
   return false;
 }
 
+Aabb polySurfaceBox(const TileData& tile, uint32_t polyIndex) {
+  const Poly& poly = tile.polys[polyIndex];
+  Aabb box;
+  for (int i = 0; i < std::min<int>(poly.vertCount, kMaxVerts); ++i) box.expand(tile.verts[poly.verts[i]]);
+  if (polyIndex < tile.detailMeshes.size()) {
+    const DetailSubMesh& detail = tile.detailMeshes[polyIndex];
+    for (uint32_t i = 0; i < detail.vertCount; ++i) box.expand(tile.detailVerts[detail.vertBase + i]);
+  }
+  return box;
+}
+
 }  // namespace nav::runtime::geo

@@ -71,5 +71,7 @@ Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p);
 /// the polygon's own fan. False when (x, z) lies outside every triangle. The tile must have
 /// passed validateTile (every NavMesh tile has): detail indices are not checked again.
 bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM);
+/// The box of polygon `polyIndex`'s vertices and detail vertices (its whole surface).
+Aabb polySurfaceBox(const TileData& tile, uint32_t polyIndex);
 
 }  // namespace nav::runtime::geo

@@ -49,16 +49,6 @@ void SearchPool::beginSearch(uint32_t polygonCount) {
   heap.clear();
 }
 
-void SearchPool::beginBoxes(const Snapshot& snapshot) {
-  if (polyBoxes.size() < snapshot.polygonCount()) polyBoxes.resize(snapshot.polygonCount());
-  if (boxesVersion_ == snapshot.version()) return;
-  boxesVersion_ = snapshot.version();
-  if (++boxEpoch == 0) {  // wrapped: old epochs could alias, clear them once
-    std::fill(polyBoxes.begin(), polyBoxes.end(), PolyBox{});
-    boxEpoch = 1;
-  }
-}
-
 const FilterTerms& SearchPool::termsOf(const QueryFilter& filter) {
   if (termsKnown_ && sameTerms(filter, termsFilter_)) return terms_;
   termsFilter_ = filter;

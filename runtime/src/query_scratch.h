@@ -3,8 +3,7 @@
 /// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
 /// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
 /// min-heap on f with decrease-key, keys stored in the heap array), the terms findPath derives
-/// from the last filter it saw, the surface boxes of the polygons partial paths have measured
-/// (kept while the snapshot version stays the same), and reusable work vectors. Everything grows
+/// from the last filter it saw, and reusable work vectors. Everything grows
 /// on demand and is kept between queries, so warm queries do not allocate.
 ///
 /// Threading: owned by one NavQuery, used by one thread at a time (like the NavQuery).
@@ -48,18 +47,6 @@ struct SearchPool {
   };
   std::vector<PolySlot> polyNodes;   // by dense polygon index
   uint32_t stamp = 0;
-
-  /// A polygon's surface box (its vertices and detail vertices), valid while `epoch` equals
-  /// boxEpoch: the partial-path goal search reads it instead of the polygon's vertices.
-  struct PolyBox {
-    Aabb box;
-    uint32_t epoch = 0;
-  };
-  std::vector<PolyBox> polyBoxes;  // by dense polygon index, filled as polygons are measured
-  uint32_t boxEpoch = 0;
-  /// Makes polyBoxes fit `snapshot`: every box is forgotten when the snapshot version changed
-  /// (dense indices and tiles belong to one snapshot).
-  void beginBoxes(const Snapshot& snapshot);
 
   /// Starts a search over `polygonCount` polygons: empties the pool (O(1) amortised).
   void beginSearch(uint32_t polygonCount);
@@ -122,7 +109,6 @@ struct SearchPool {
   }
   void siftDown(size_t position);
 
-  uint64_t boxesVersion_ = 0;  // the snapshot version polyBoxes belongs to (0 = none)
   QueryFilter termsFilter_;  // the filter terms_ belongs to (area costs and masks compared)
   FilterTerms terms_;
   bool termsKnown_ = false;

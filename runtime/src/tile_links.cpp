@@ -130,11 +130,13 @@ void linkEdge(const Snapshot& snapshot, const TileData& tile, uint32_t polyIndex
 std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t contentHash) {
   auto meshTile = std::make_shared<detail::MeshTile>();
   meshTile->winding.resize(tile.polys.size());
+  meshTile->surfaceBoxes.resize(tile.polys.size());
   for (size_t p = 0; p < tile.polys.size(); ++p) {
     const Poly& poly = tile.polys[p];
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, poly, verts);
     meshTile->winding[p] = geo::windingSign(verts, count) > 0 ? 1 : -1;
+    meshTile->surfaceBoxes[p] = geo::polySurfaceBox(tile, static_cast<uint32_t>(p));
     for (int e = 0; e < poly.vertCount; ++e) {
       if (!isPortal(poly.neighbours[e])) continue;
       const int side = poly.neighbours[e] & 0x3;

@@ -305,3 +305,36 @@ TEST_CASE("portal heights come from the detail surfaces, not the edge chords", "
   CHECK(query.getPolyHeight(risingPoly, {8.0f, 0, 4.0f}).heightM == Approx(3.0f));
   CHECK(nav::test::queryPath(query, {2.0f, 0, 4.0f}, {12.0f, 3.0f, 4.0f}).path.status == QueryStatus::Ok);
 }
+
+TEST_CASE("prepared tiles: validated once, swapped in and out any number of times", "[runtime][core][update]") {
+  NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
+  Result<PreparedTile> open = NavMesh::prepareTile(nav::test::makeGridTile(tileSpec(0, 0)), 11);
+  GridSpec walled = tileSpec(0, 0);
+  walled.walkable = [](int i, int) { return i != 3; };
+  Result<PreparedTile> closed = NavMesh::prepareTile(nav::test::makeGridTile(walled), 22);
+  REQUIRE(open.ok());
+  REQUIRE(closed.ok());
+  CHECK(open.value().contentHash() == 11);
+  CHECK(open.value().data().x == 0);
+  REQUIRE(mesh.addTile(open.value()).ok());
+  CHECK_FALSE(mesh.addTile(closed.value()).ok());  // already resident
+  const uint32_t openPolys = mesh.snapshot()->polygonCount();
+  for (int i = 0; i < 3; ++i) {
+    REQUIRE(mesh.replaceTile(closed.value()).ok());
+    CHECK(mesh.snapshot()->contentHashAt({0, 0, 0}) == 22);
+    CHECK(mesh.snapshot()->polygonCount() < openPolys);
+    REQUIRE(mesh.replaceTile(open.value()).ok());
+    CHECK(mesh.snapshot()->contentHashAt({0, 0, 0}) == 11);
+    CHECK(mesh.snapshot()->polygonCount() == openPolys);
+  }
+  // The same prepared tile is shared, not copied: the resident tile is the prepared one.
+  CHECK(mesh.snapshot()->tileAt({0, 0, 0}) == &open.value().data());
+
+  TileData broken = nav::test::makeGridTile(tileSpec(1, 0));
+  broken.polys[0].verts[0] = 60000;
+  const Result<PreparedTile> bad = NavMesh::prepareTile(broken);
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("tile (1, 0") != std::string::npos);
+  CHECK_FALSE(mesh.replaceTile(PreparedTile{}).ok());  // an empty handle is an error, not a crash
+  CHECK_FALSE(mesh.addTile(PreparedTile{}).ok());
+}

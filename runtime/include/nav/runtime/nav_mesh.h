@@ -73,6 +73,9 @@ struct MeshTile {
   std::vector<std::pair<uint16_t, uint8_t>> portalEdges[4];
   /// Per polygon: +1 when its vertices run counter-clockwise in the (x, z) frame, else -1.
   std::vector<int8_t> winding;
+  /// Per polygon: the box of its vertices and its detail vertices (the surface it can return a
+  /// point on); the partial-path goal search bounds distances with it.
+  std::vector<Aabb> surfaceBoxes;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
@@ -143,6 +146,26 @@ class Snapshot {
   std::vector<uint32_t> freeSlots_;  // empty slots whose salt was bumped, reused LIFO
 };
 
+/// A tile validated and cooked for the runtime (its derived data built) once, ready to be put
+/// into a NavMesh any number of times: e.g. a streaming thread prepares tiles off the writer
+/// lock, or a door's open and closed versions of a tile are prepared once and swapped back and
+/// forth. Immutable and cheap to copy (shared ownership); safe to share between threads.
+class PreparedTile {
+ public:
+  /// An empty handle (valid() is false).
+  PreparedTile() = default;
+  /// True when it holds a tile.
+  bool valid() const noexcept { return tile_ != nullptr; }
+  /// The tile (only when valid()).
+  const TileData& data() const noexcept { return tile_->data; }
+  /// The content hash it was prepared with (0 = unknown).
+  uint64_t contentHash() const noexcept { return tile_->contentHash; }
+
+ private:
+  friend class NavMesh;
+  std::shared_ptr<const detail::MeshTile> tile_;
+};
+
 /// What NavMesh::updateFrom did, tile by tile.
 struct UpdateReport {
   std::vector<TileKey> added;     ///< tiles that were not resident
@@ -172,8 +195,16 @@ class NavMesh {
   /// Parameters.
   const NavMeshParams& params() const noexcept { return params_; }
 
+  /// Validates `tile` and builds what the runtime derives from it, without touching any mesh.
+  /// The error names the tile and the problem.
+  static Result<PreparedTile> prepareTile(TileData tile, uint64_t contentHash = 0) noexcept;
+
   /// Adds a tile that is not resident yet (validated; links to its neighbours).
   Status addTile(TileData tile, uint64_t contentHash = 0) noexcept;
+  /// Adds a prepared tile that is not resident yet (no validation or copying left to do).
+  Status addTile(const PreparedTile& tile) noexcept;
+  /// Replaces the resident tile at the prepared tile's (x, z, layer) (or adds it).
+  Status replaceTile(const PreparedTile& tile) noexcept;
   /// Replaces the resident tile at the same (x, z, layer) (or adds it): refs into the old tile
   /// become stale.
   Status replaceTile(TileData tile, uint64_t contentHash = 0) noexcept;
