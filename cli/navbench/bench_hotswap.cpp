@@ -1,18 +1,26 @@
 /// @file bench_hotswap.cpp
-/// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: N threads run
-/// random path queries (random start and end points, then nearest + A* + straight path through
-/// runPathRequest, all on one snapshot) on A for S seconds. During the first half the mesh is at rest; during the
-/// second a writer thread swaps the tiles that differ in B in and out (replace, add, remove one
-/// tile at a time, B's versions then A's again) as fast as it can. Tiles are decoded and
-/// prepared (NavMesh::prepareTile: validated, derived data built) before the clock starts, as a
-/// streaming thread would; a swap is the snapshot build and publish. Every response is checked: a status other than ok/partial, or a polygon ref that
-/// is not valid in the snapshot the query ran on, counts as failed.
+/// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--phase-ms P]
+/// [--swaps-per-s R] [--writer-nice K] [--json]` (R > 0 rate-limits the writer; K = 19 runs it
+/// at background priority, as a game's streaming thread would):
+/// N threads run random path queries (random start and end points, then nearest + A* +
+/// straight path through runPathRequest, all on one snapshot) on A for S seconds. Rest and
+/// swapping phases of P ms alternate (after a 100 ms warm-up), so both are measured on the same
+/// machine state: at rest the writer sleeps; while swapping it swaps the tiles that differ in B
+/// in and out (replace, add, remove one tile at a time, B's versions then A's again) as fast as
+/// it can. Tiles are decoded and prepared (NavMesh::prepareTile: validated, derived data built)
+/// before the clock starts, as a streaming thread would; a swap is the snapshot build and
+/// publish. A query is timed in the phase it started and ended in. Every response is checked: a
+/// status other than ok/partial, or a polygon ref that is not valid in the snapshot the query
+/// ran on, counts as failed.
 /// JSON (a contract, issue 5): {"queries", "failed", "swaps", "median_us", "p99_us",
 /// "p99_us_while_swapping", "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
 /// time of one tile swap; plus "changed_tiles", "threads", "seconds", "swaps_per_s", and
 /// "failed_by" (reason -> count: a status name, "invalid_ref", or "random_point_<status>").
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -40,6 +48,9 @@ struct BenchHotswapOptions {
   std::string pathB;
   int threads = 2;
   double seconds = 4.0;
+  double phaseMs = 250;  // rest and swapping alternate in phases this long
+  double swapsPerS = 0;  // 0: the writer swaps as fast as it can; else at most this often
+  int writerNice = 0;    // nice value of the writer thread (19: background priority)
   bool json = false;
 };
 
@@ -120,13 +131,16 @@ std::string failureOf(const runtime::PathResponse& response, const runtime::NavQ
   return responseValid(response, query) ? "" : "invalid_ref";
 }
 
+/// The benchmark's phases: a short warm-up, then rest and swapping alternate until stop.
+enum Phase : int { kWarmUp = 0, kRest = 1, kSwapping = 2, kStop = 3 };
+
 void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<int>& phase, ReaderResult& out) {
   runtime::NavQuery query(mesh);
   runtime::PathRequest request;
   uint64_t rng = seed;
   out.restUs.reserve(1u << 20);
   out.swappingUs.reserve(1u << 20);
-  for (int current = phase.load(); current < 2; current = phase.load()) {
+  for (int current = phase.load(); current != kStop; current = phase.load()) {
     // The end points are drawn from the snapshot the path then runs on (runPathRequest keeps
     // the hold and ends it): a point drawn before a swap can lie on an island the new tile no
     // longer has, and "no polygon near the start" would be the right answer, not a failure.
@@ -144,7 +158,9 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
     const auto start = std::chrono::steady_clock::now();
     const runtime::PathResponse response = runtime::runPathRequest(query, request);
     const double us = microsecondsBetween(start, std::chrono::steady_clock::now());
-    (current == 0 ? out.restUs : out.swappingUs).push_back(us);
+    // A query is timed in the phase it started and ended in; one spanning a phase change (or in
+    // the warm-up) is checked but not timed.
+    if (current != kWarmUp && phase.load() == current) (current == kRest ? out.restUs : out.swappingUs).push_back(us);
     ++out.queries;
     if (const std::string why = failureOf(response, query); !why.empty()) {
       ++out.failed;
@@ -153,20 +169,38 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
   }
 }
 
-/// Swaps B's versions in and A's back, tile by tile, until phase 2; returns each swap's time.
+/// Swaps B's versions in and A's back, tile by tile, as fast as it can while the phase is
+/// kSwapping (it sleeps in the other phases, waking only on a phase change) until kStop;
+/// returns each swap's time.
 std::vector<double> writerLoop(runtime::NavMesh& mesh, const std::vector<TileVersions>& tiles,
-                               const std::atomic<int>& phase, uint64_t& failedSwaps) {
+                               const std::atomic<int>& phase, double swapsPerS, uint64_t& failedSwaps) {
   std::vector<double> swapUs;
-  swapUs.reserve(1u << 20);
-  for (bool toB = true; phase.load() < 2; toB = !toB) {
+  swapUs.reserve(1u << 22);
+  const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(swapsPerS > 0 ? 1.0 / swapsPerS : 0.0));
+  auto next = std::chrono::steady_clock::now();
+  for (bool toB = true;; toB = !toB) {
     for (const TileVersions& versions : tiles) {
+      for (int now = phase.load(); now != kSwapping; now = phase.load()) {
+        if (now == kStop) return swapUs;
+        phase.wait(now);
+      }
+      if (swapsPerS > 0) {  // rate-limited: the next swap's slot (slots missed at rest are skipped)
+        next = std::max(next + interval, std::chrono::steady_clock::now() - interval);
+        std::this_thread::sleep_until(next);
+      }
       const auto start = std::chrono::steady_clock::now();
       const Status status = toB ? swapIn(mesh, versions.key, versions.inB) : swapIn(mesh, versions.key, versions.inA);
       swapUs.push_back(microsecondsBetween(start, std::chrono::steady_clock::now()));
       if (!status.ok()) ++failedSwaps;
     }
   }
-  return swapUs;
+}
+
+/// Sets the phase and wakes the writer.
+void enter(std::atomic<int>& phase, Phase next) {
+  phase.store(next);
+  phase.notify_all();
 }
 
 int runBenchHotswap(const BenchHotswapOptions& options) {
@@ -183,21 +217,32 @@ int runBenchHotswap(const BenchHotswapOptions& options) {
   Result<std::unique_ptr<runtime::NavMesh>> mesh = runtime::NavMesh::fromNavFile(fileA.value());
   if (!mesh.ok()) return fail(kTool, mesh.error());
 
-  std::atomic<int> phase{0};  // 0 at rest, 1 swapping, 2 stop
+  std::atomic<int> phase{kWarmUp};
   std::vector<ReaderResult> readers(static_cast<size_t>(options.threads));
   std::vector<std::thread> pool;
   for (size_t i = 0; i < readers.size(); ++i) {
     pool.emplace_back(readerLoop, std::cref(*mesh.value()), 0x9e3779b97f4a7c15ull * (i + 1), std::cref(phase),
                       std::ref(readers[i]));
   }
-  const auto half = std::chrono::duration<double>(options.seconds / 2);
-  std::this_thread::sleep_for(half);
-  phase = 1;
   uint64_t failedSwaps = 0;
   std::vector<double> swapUs;
-  std::thread writer([&] { swapUs = writerLoop(*mesh.value(), tiles.value(), phase, failedSwaps); });
-  std::this_thread::sleep_for(half);
-  phase = 2;
+  std::thread writer([&] {
+    // Linux applies a nice value per thread (by thread id); 0 leaves the default priority.
+    if (options.writerNice != 0) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), options.writerNice);
+    swapUs = writerLoop(*mesh.value(), tiles.value(), phase, options.swapsPerS, failedSwaps);
+  });
+  // Rest and swapping alternate, so both see the same machine (clock, caches, neighbours' load).
+  const auto phaseLength = std::chrono::duration<double, std::milli>(options.phaseMs);
+  const auto cycles = std::max<int64_t>(1, std::llround(options.seconds * 1000 / (2 * options.phaseMs)));
+  std::this_thread::sleep_for(std::min(phaseLength, std::chrono::duration<double, std::milli>(100)));
+  for (int64_t cycle = 0; cycle < cycles; ++cycle) {
+    enter(phase, kRest);
+    std::this_thread::sleep_for(phaseLength);
+    enter(phase, kSwapping);
+    std::this_thread::sleep_for(phaseLength);
+  }
+  const double swappingSeconds = static_cast<double>(cycles) * options.phaseMs / 1000;
+  enter(phase, kStop);
   writer.join();
   for (std::thread& t : pool) t.join();
 
@@ -218,10 +263,13 @@ int runBenchHotswap(const BenchHotswapOptions& options) {
                               {"p99_us", percentile(total.restUs, 0.99)},
                               {"p99_us_while_swapping", percentile(total.swappingUs, 0.99)},
                               {"swap_p99_us", percentile(swapUs, 0.99)},
-                              {"swaps_per_s", static_cast<double>(swaps) / (options.seconds / 2)},
+                              {"swaps_per_s", static_cast<double>(swaps) / swappingSeconds},
                               {"changed_tiles", tiles.value().size()},
                               {"failed_by", total.failedBy},
                               {"threads", options.threads},
+                              {"swaps_per_s_limit", options.swapsPerS},
+                              {"phase_ms", options.phaseMs},
+                              {"writer_nice", options.writerNice},
                               {"seconds", options.seconds}};
   if (options.json) {
     std::cout << out.dump(2) << '\n';
@@ -243,8 +291,15 @@ Subcommand addBenchHotswap(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("--threads", options->threads, "query threads (default 2)")->check(CLI::Range(1, 256));
-  sub->add_option("--seconds", options->seconds, "total time: first half at rest, second half swapping (default 4)")
+  sub->add_option("--seconds", options->seconds, "total time: half at rest, half swapping, in alternating phases (default 4)")
       ->check(CLI::Range(0.1, 3600.0));
+  sub->add_option("--swaps-per-s", options->swapsPerS, "rate-limit the writer to this many swaps a second (default 0: as fast as it can)")
+      ->check(CLI::Range(0.0, 1e9));
+  sub->add_option("--writer-nice", options->writerNice,
+                  "nice value of the writer thread, 0 .. 19 (default 0; 19 = a background streaming thread)")
+      ->check(CLI::Range(0, 19));
+  sub->add_option("--phase-ms", options->phaseMs, "length of each rest and each swapping phase, ms (default 250)")
+      ->check(CLI::Range(1.0, 600000.0));
   sub->add_flag("--json", options->json, "print {queries, failed, swaps, median_us, p99_us, p99_us_while_swapping, swap_p99_us}");
   return Subcommand{sub, [options] { return runBenchHotswap(*options); }};
 }

@@ -153,6 +153,17 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   CHECK(out["failed"] == 0);
   CHECK(out["changed_tiles"].get<int>() >= 2);
 
+  // A rate-limited, background-priority writer: fewer swaps, none failed, the settings echoed.
+  run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "b.nav").string(),
+                                            "--threads", "1", "--seconds", "0.4", "--phase-ms", "50", "--swaps-per-s",
+                                            "500", "--writer-nice", "19", "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  const nlohmann::json limited = nlohmann::json::parse(run.out);
+  CHECK(limited["swaps"].get<int>() > 0);
+  CHECK(limited["failed"] == 0);
+  CHECK(limited["writer_nice"] == 19);
+  CHECK(limited["phase_ms"] == 50.0);
+
   run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "a.nav").string(),
                                             "--seconds", "0.2", "--json"}, dir);
   CHECK(run.exitCode == 2);  // nothing differs: nothing to swap
