@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Runs every benchmark of docs/benchmarks.md on the five levels of ../shared (bake on 1 and 2
+# threads, queries on 1 and 2 threads, hot swap against a radius-0.7 bake of the same level with
+# the writer at normal and at background priority)
+# and prints one table line per measurement beside Recast/Detour's reference figures.
+# Usage: bash scripts/bench.sh [OUT_DIR]   (default build/bench; JSON of every run is kept there)
+# Run it on an idle machine: wall times on a shared one say more about the load than the code.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+shared=../shared
+[[ -d $shared/levels ]] || { echo "bench.sh: $shared/levels not found (the benchmarks need ../shared)" >&2; exit 2; }
+out=${1:-build/bench}
+mkdir -p "$out"
+bash scripts/build.sh navbake navbench > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+bin=build/cli
+levels=(dungeon nav_test undulating ctf_inyard oa_dm5)
+
+# The value of "key" in a JSON file navbench wrote (numbers only, first match).
+field() { grep -o "\"$2\": *[-0-9.e+]*" "$1" | head -1 | sed 's/.*: *//'; }
+
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg), commit $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo
+echo "| level | bake ms 1 thread | bake ms 2 threads | Recast solo ms | 1t / Recast | 2t / Recast |"
+echo "|---|---:|---:|---:|---:|---:|"
+for level in "${levels[@]}"; do
+  for threads in 1 2; do
+    "$bin/navbench" bake "$shared/levels/$level.glb" --preset recast-demo --threads "$threads" --repeat 7 --json \
+      > "$out/bake_${level}_t$threads.json"
+  done
+  one=$(field "$out/bake_${level}_t1.json" bake_ms)
+  two=$(field "$out/bake_${level}_t2.json" bake_ms)
+  recast=$(field "$out/bake_${level}_t1.json" recast_solo_bake_ms)
+  awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" \
+    'BEGIN { printf "| %s | %.1f | %.1f | %.1f | %.2fx | %.2fx |\n", l, a, b, r, a / r, b / r }'
+done
+
+echo
+echo "| level | median us 1 thread | Detour median us | ours / Detour | queries/s 1 thread | queries/s 2 threads | scaling |"
+echo "|---|---:|---:|---:|---:|---:|---:|"
+for level in "${levels[@]}"; do
+  nav="$out/$level.nav"
+  "$bin/navbake" "$shared/levels/$level.glb" -o "$nav" --preset recast-demo --quiet
+  pairs="$shared/reference/${level}_recastdemo.pairs"
+  for threads in 1 2; do
+    "$bin/navbench" query "$nav" --pairs "$pairs" --threads "$threads" --repeat 5 --json > "$out/query_${level}_t$threads.json"
+  done
+  median=$(field "$out/query_${level}_t1.json" median_us)
+  detour=$(grep -o '"query_median_us": *[0-9.]*' "$shared/reference/${level}_recastdemo.json" | sed 's/.*: *//')
+  qps1=$(field "$out/query_${level}_t1.json" queries_per_s)
+  qps2=$(field "$out/query_${level}_t2.json" queries_per_s)
+  awk -v l="$level" -v m="$median" -v d="$detour" -v a="$qps1" -v b="$qps2" \
+    'BEGIN { printf "| %s | %.2f | %.2f | %.2fx | %.0f | %.0f | %.2fx |\n", l, m, d, m / d, a, b, b / a }'
+done
+
+echo
+echo "| level | writer | changed tiles | queries | failed | swaps/s | p99 us at rest | p99 us swapping | ratio | swap p99 us |"
+echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+for level in "${levels[@]}"; do
+  nav="$out/$level.nav"
+  other="$out/${level}_r07.nav"
+  "$bin/navbake" "$shared/levels/$level.glb" -o "$other" --preset recast-demo --agent-radius 0.7 --quiet
+  for nice in 0 19; do
+    json="$out/hotswap_${level}_nice$nice.json"
+    "$bin/navbench" hotswap "$nav" --with "$other" --threads 2 --seconds 6 --writer-nice "$nice" --json > "$json"
+    awk -v l="$level" -v n="nice $nice" -v c="$(field "$json" changed_tiles)" -v q="$(field "$json" queries)" \
+      -v f="$(field "$json" failed)" -v s="$(field "$json" swaps_per_s)" -v r="$(field "$json" p99_us)" \
+      -v w="$(field "$json" p99_us_while_swapping)" -v p="$(field "$json" swap_p99_us)" \
+      'BEGIN { printf "| %s | %s | %d | %d | %d | %.0f | %.1f | %.1f | %.2fx | %.1f |\n", l, n, c, q, f, s, r, w, w / r, p }'
+  done
+done
