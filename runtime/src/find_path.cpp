@@ -202,10 +202,10 @@ bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef end
   if (startRef == endRef) return false;
   out.resize(std::max<size_t>(out.size(), 64));
   float maxCostMul = 0;
-  RaycastResult ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul);
+  RaycastResult ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul, HitHeight::OnSegment);
   if (ray.status == QueryStatus::BufferTooSmall) {
     out.resize(ray.polysNeeded);
-    ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul);
+    ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul, HitHeight::OnSegment);
   }
   if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return false;
   if (geo::dist(startPos, endPos) * maxCostMul > searchCostM) return false;
@@ -329,6 +329,10 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
       result = findPath(startRef, endRef, startPos, endPos, filter, std::span<PolyRef>(buffer), options);
     }
     corridor.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(result.polyCount));
+    // findPath(span) checked its two refs and walked the rest from them on snapshot_.
+    const bool written = result.status == QueryStatus::Ok || result.status == QueryStatus::Partial;
+    scratch_->corridorVersion = written && snapshot_ ? snapshot_->version() : 0;
+    scratch_->corridorCount = result.polyCount;
     return result;
   } catch (const std::bad_alloc&) {
     PathResult result;

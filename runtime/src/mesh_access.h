@@ -108,10 +108,15 @@ float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos
 /// point when (x, z) lies just outside (numerical slivers).
 float heightOn(const PolyView& p, const Vec3& pos);
 
+/// The height raycastOn gives its hit point: the surface's under it (NavQuery::raycast), or the
+/// segment's own (start + t * delta), for callers that read only the polygons crossed.
+enum class HitHeight { OnSurface, OnSegment };
+
 /// NavQuery::raycast on a given snapshot (startRef already checked). `maxCostMul`, when given,
 /// receives the highest area cost multiplier of the polygons crossed.
 RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
-                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul);
+                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul,
+                        HitHeight hitHeight = HitHeight::OnSurface);
 
 /// The portal from polygon `from` to its neighbour `to` as (left, right) seen walking from
 /// `from` into `to` in the (x, z) frame. False when they are not adjacent.

@@ -8,7 +8,9 @@
 ///
 /// Threading: owned by one NavQuery, used by one thread at a time (like the NavQuery).
 
+#include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "nav/runtime/nav_query.h"
@@ -119,7 +121,19 @@ struct NavQuery::Scratch : SearchPool {
   std::vector<uint32_t> work;        // path reconstruction, BFS queues
   std::vector<PolyRef> shortcut;     // findPath's straight-line corridor
   std::vector<PolyRef> corridor;     // findPath's corridor before it is copied into a caller's vector
+  /// The refs of `corridor`'s first `corridorCount` entries are valid in the snapshot of version
+  /// `corridorVersion` (findPath wrote them from it; 0 = none): findStraightPath skips
+  /// Snapshot::check on a corridor equal to them.
+  uint64_t corridorVersion = 0;
+  size_t corridorCount = 0;
   std::vector<Vec3> portalLeft, portalRight;  // funnel portals
+
+  /// True when `refs` are exactly the refs findPath last wrote from `snapshot` (the usual
+  /// findPath -> findStraightPath sequence): they are valid there, no need to check each again.
+  bool holdsCorridorOf(const Snapshot& snapshot, std::span<const PolyRef> refs) const {
+    return corridorVersion != 0 && corridorVersion == snapshot.version() && refs.size() == corridorCount &&
+           corridorCount <= corridor.size() && std::equal(refs.begin(), refs.end(), corridor.begin());
+  }
 };
 
 }  // namespace nav::runtime

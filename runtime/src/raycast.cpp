@@ -67,7 +67,7 @@ PolyRef neighbourAcross(const Snapshot& snapshot, PolyRef ref, const PolyView& p
   float along = 0;
   geo::closestOnSegmentXZ(a, b, crossing, along);
   constexpr float kSlack = 1e-4f;
-  for (const detail::CrossLink& link : snapshot.crossLinksOf(ref)) {
+  for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, ref)) {
     if (static_cast<int>(link.edge) == edge && along >= link.tMin - kSlack && along <= link.tMax + kSlack) return link.target;
   }
   return {};
@@ -76,7 +76,8 @@ PolyRef neighbourAcross(const Snapshot& snapshot, PolyRef ref, const PolyView& p
 }  // namespace
 
 RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
-                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul) {
+                        const QueryFilter& filter, std::span<PolyRef> crossed, float* maxCostMul,
+                        HitHeight hitHeight) {
   RaycastResult result;
   if (maxCostMul) *maxCostMul = 0;
   const Vec3 delta = geo::sub(endPos, startPos);
@@ -112,7 +113,7 @@ RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& 
   }
   result.t = t;
   result.hitPoint = geo::madd(startPos, delta, t);
-  result.hitPoint.y = heightOn(view(snapshot, result.lastPoly), result.hitPoint);
+  if (hitHeight == HitHeight::OnSurface) result.hitPoint.y = heightOn(view(snapshot, result.lastPoly), result.hitPoint);
   result.polyCount = std::min(result.polysNeeded, crossed.size());
   result.status = result.polyCount < result.polysNeeded && !crossed.empty() ? QueryStatus::BufferTooSmall : QueryStatus::Ok;
   return result;

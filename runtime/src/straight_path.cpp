@@ -54,13 +54,15 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     return result;
   }
   const Snapshot& snapshot = acquire();
-  for (const PolyRef ref : corridor) {
-    if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
-      result.status = s;
-      return result;
+  Scratch& scratch = *scratch_;
+  if (!scratch.holdsCorridorOf(snapshot, corridor)) {
+    for (const PolyRef ref : corridor) {
+      if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
+        result.status = s;
+        return result;
+      }
     }
   }
-  Scratch& scratch = *scratch_;
   // Clamp the end points onto the first and last polygons; a point findNearestPoly just returned
   // for that polygon is on it already (the usual nearest -> findPath -> straight path sequence).
   auto clampOnto = [&](PolyRef ref, const Vec3& pos) {
