@@ -22,6 +22,19 @@
 namespace nav::bake {
 namespace {
 
+/// Continues the format's FNV-1a 64 (nav::hashBytes) over a fixed-size record: the same digest,
+/// with the byte loop unrolled at compile time (the triangle records of tileInputHash).
+template <size_t N>
+uint64_t continueFnv1a(const std::array<uint8_t, N>& record, uint64_t state) {
+  constexpr uint64_t kFnvPrime = 0x100000001b3ull;
+#pragma GCC unroll 64
+  for (size_t i = 0; i < N; ++i) {
+    state ^= record[i];
+    state *= kFnvPrime;
+  }
+  return state;
+}
+
 using Clock = std::chrono::steady_clock;
 
 /// Bumped whenever the mesh half's output for the same input changes.
@@ -222,6 +235,7 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
   h.value(uint64_t(triangles.size()));
   // FNV-1a runs byte by byte, so feeding each triangle's 37 bytes in one call gives the same
   // digest as feeding its ten fields one by one, without ten calls per triangle.
+  uint64_t state = h.digest();
   constexpr size_t kTriangleBytes = 9 * sizeof(float) + sizeof(uint8_t);
   std::array<uint8_t, kTriangleBytes> record;
   for (uint32_t t : triangles) {
@@ -234,9 +248,9 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
       }
     }
     *out = mesh.triAreas[t];
-    h.bytes(record.data(), record.size());
+    state = continueFnv1a(record, state);
   }
-  return h.digest();
+  return state;
 }
 
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
