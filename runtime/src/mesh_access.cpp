@@ -48,15 +48,19 @@ float heightOn(const PolyView& p, const Vec3& pos) {
 bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left, Vec3& right) {
   const PolyView p = view(snapshot, from);
   const Poly& poly = *p.poly;
-  const bool sameTile = slotOf(to) == p.slot;
+  const int count = poly.vertCount;
   Vec3 a, b;
   bool found = false;
-  for (int e = 0; e < poly.vertCount && !found; ++e) {
-    const uint16_t code = poly.neighbours[e];
-    if (!sameTile || !isInternal(code) || code - 1u != polyIndexOf(to)) continue;
-    a = p.tile->verts[poly.verts[e]];
-    b = p.tile->verts[poly.verts[(e + 1) % poly.vertCount]];
-    found = true;
+  if (slotOf(to) == p.slot) {  // same tile: an internal neighbour code names `to`
+    const uint32_t wanted = polyIndexOf(to) + 1u;
+    for (int e = 0; e < count; ++e) {
+      const uint16_t code = poly.neighbours[e];
+      if (!isInternal(code) || code != wanted) continue;
+      a = p.tile->verts[poly.verts[e]];
+      b = p.tile->verts[poly.verts[e + 1 == count ? 0 : e + 1]];
+      found = true;
+      break;
+    }
   }
   if (!found) {
     for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, from)) {
@@ -71,7 +75,7 @@ bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left
   }
   if (!found) return false;
   // Counter-clockwise polygon: walking out across edge a->b, b is on the left hand.
-  const bool ccw = windingOf(snapshot, from) > 0;
+  const bool ccw = p.winding > 0;
   left = ccw ? b : a;
   right = ccw ? a : b;
   return true;
