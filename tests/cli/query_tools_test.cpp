@@ -153,16 +153,24 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   CHECK(out["failed"] == 0);
   CHECK(out["changed_tiles"].get<int>() >= 2);
 
-  // A rate-limited, background-priority writer: fewer swaps, none failed, the settings echoed.
+  // A rate-limited writer: it still swaps, nothing fails, the settings are echoed.
   run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "b.nav").string(),
-                                            "--threads", "1", "--seconds", "0.4", "--phase-ms", "50", "--swaps-per-s",
-                                            "500", "--writer-nice", "19", "--json"}, dir);
+                                            "--threads", "1", "--seconds", "0.6", "--phase-ms", "50", "--swaps-per-s",
+                                            "500", "--json"}, dir);
   REQUIRE(run.exitCode == 0);
   const nlohmann::json limited = nlohmann::json::parse(run.out);
   CHECK(limited["swaps"].get<int>() > 0);
   CHECK(limited["failed"] == 0);
-  CHECK(limited["writer_nice"] == 19);
+  CHECK(limited["swaps_per_s_limit"] == 500.0);
   CHECK(limited["phase_ms"] == 50.0);
+  // A background-priority writer (nice 19) may get no CPU at all on a busy machine, so only
+  // "nothing failed" and the echoed setting are checked.
+  run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "b.nav").string(),
+                                            "--threads", "1", "--seconds", "0.3", "--writer-nice", "19", "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  const nlohmann::json background = nlohmann::json::parse(run.out);
+  CHECK(background["failed"] == 0);
+  CHECK(background["writer_nice"] == 19);
 
   run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "a.nav").string(),
                                             "--seconds", "0.2", "--json"}, dir);
