@@ -100,7 +100,7 @@ inline const Aabb& surfaceBoxOf(const Snapshot& snapshot, PolyRef ref) {
 }
 
 /// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), given the
-/// polygon's surfaceBox: the XZ distance to the polygon plus the height gap to the box. Returns
+/// polygon's surfaceBoxOf: the XZ distance to the polygon plus the height gap to the box. Returns
 /// early, with a bound already >= `skipAtSq`, when the box lies that far away.
 float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos, float skipAtSq = INFINITY);
 

@@ -151,6 +151,9 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   CHECK(out["queries"].get<int>() > 0);
   CHECK(out["swaps"].get<int>() > 0);
   CHECK(out["failed"] == 0);
+  REQUIRE(out.contains("failed_by"));  // reason -> count, only reasons that occurred
+  CHECK(out["failed_by"].is_object());
+  CHECK(out["failed_by"].empty());
   CHECK(out["changed_tiles"].get<int>() >= 2);
 
   // A rate-limited writer: it still swaps, nothing fails, the settings are echoed.
