@@ -103,9 +103,8 @@ Status swapIn(runtime::NavMesh& mesh, const runtime::TileKey& key, const std::op
   return mesh.removeTile(key.x, key.z, key.layer);
 }
 
-/// True when the response is a valid path on the snapshot `query` ran on.
-bool responseValid(const runtime::PathResponse& response, const runtime::NavQuery& query) {
-  if (response.status != runtime::QueryStatus::Ok && response.status != runtime::QueryStatus::Partial) return false;
+/// True when every polygon ref of the response is valid in the snapshot `query` ran on.
+bool refsValid(const runtime::PathResponse& response, const runtime::NavQuery& query) {
   const runtime::Snapshot& snapshot = *query.snapshot();
   for (runtime::PolyRef ref : response.corridor) {
     if (!snapshot.isValid(ref)) return false;
@@ -128,7 +127,7 @@ std::string failureOf(const runtime::PathResponse& response, const runtime::NavQ
   if (response.status != runtime::QueryStatus::Ok && response.status != runtime::QueryStatus::Partial) {
     return runtime::toString(response.status);
   }
-  return responseValid(response, query) ? "" : "invalid_ref";
+  return refsValid(response, query) ? "" : "invalid_ref";
 }
 
 /// The benchmark's phases: a short warm-up, then rest and swapping alternate until stop.
