@@ -1,7 +1,8 @@
 /// @file bench_hotswap.cpp
 /// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--phase-ms P]
-/// [--swaps-per-s R] [--writer-nice K] [--json]` (R > 0 rate-limits the writer; K = 19 runs it
-/// at background priority, as a game's streaming thread would):
+/// [--swaps-per-s R] [--writer-nice K] [--json]` (R > 0 rate-limits the writer; K is the writer
+/// thread's nice value, 19 by default: background priority, as a game's streaming thread runs;
+/// K = 0 runs it at the readers' priority):
 /// N threads run random path queries (random start and end points, then nearest + A* +
 /// straight path through runPathRequest, all on one snapshot) on A for S seconds. Rest and
 /// swapping phases of P ms alternate (after a 100 ms warm-up), so both are measured on the same
@@ -50,7 +51,7 @@ struct BenchHotswapOptions {
   double seconds = 4.0;
   double phaseMs = 250;  // rest and swapping alternate in phases this long
   double swapsPerS = 0;  // 0: the writer swaps as fast as it can; else at most this often
-  int writerNice = 0;    // nice value of the writer thread (19: background priority)
+  int writerNice = 19;   // nice value of the writer thread (19: background priority, 0: the readers')
   bool json = false;
 };
 
@@ -295,7 +296,7 @@ Subcommand addBenchHotswap(CLI::App& app) {
   sub->add_option("--swaps-per-s", options->swapsPerS, "rate-limit the writer to this many swaps a second (default 0: as fast as it can)")
       ->check(CLI::Range(0.0, 1e9));
   sub->add_option("--writer-nice", options->writerNice,
-                  "nice value of the writer thread, 0 .. 19 (default 0; 19 = a background streaming thread)")
+                  "nice value of the writer thread, 0 .. 19 (default 19: a background streaming thread; 0: the readers' priority)")
       ->check(CLI::Range(0, 19));
   sub->add_option("--phase-ms", options->phaseMs, "length of each rest and each swapping phase, ms (default 250)")
       ->check(CLI::Range(1.0, 600000.0));

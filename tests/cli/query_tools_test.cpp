@@ -142,7 +142,7 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   REQUIRE(nav::test::writeGridNav(b, dir / "b.nav"));
   ToolRun run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with",
                                                     (dir / "b.nav").string(), "--threads", "2", "--seconds", "0.6",
-                                                    "--json"}, dir);
+                                                    "--writer-nice", "0", "--json"}, dir);
   REQUIRE(run.exitCode == 0);
   const nlohmann::json out = nlohmann::json::parse(run.out);
   for (const char* key : {"queries", "failed", "swaps", "median_us", "p99_us", "p99_us_while_swapping", "swap_p99_us"}) {
@@ -155,21 +155,23 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   CHECK(out["failed_by"].is_object());
   CHECK(out["failed_by"].empty());
   CHECK(out["changed_tiles"].get<int>() >= 2);
+  CHECK(out["writer_nice"] == 0);
 
   // A rate-limited writer: it still swaps, nothing fails, the settings are echoed.
   run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "b.nav").string(),
                                             "--threads", "1", "--seconds", "0.6", "--phase-ms", "50", "--swaps-per-s",
-                                            "500", "--json"}, dir);
+                                            "500", "--writer-nice", "0", "--json"}, dir);
   REQUIRE(run.exitCode == 0);
   const nlohmann::json limited = nlohmann::json::parse(run.out);
   CHECK(limited["swaps"].get<int>() > 0);
   CHECK(limited["failed"] == 0);
   CHECK(limited["swaps_per_s_limit"] == 500.0);
   CHECK(limited["phase_ms"] == 50.0);
-  // A background-priority writer (nice 19) may get no CPU at all on a busy machine, so only
-  // "nothing failed" and the echoed setting are checked.
+  // The default writer runs at background priority (nice 19). On a busy machine it may get no CPU
+  // at all in a short run (the runs above set the readers' priority to check that swaps happen),
+  // so only "nothing failed" and the echoed setting are checked.
   run = nav::test::runTool(navbenchPath(), {"hotswap", (dir / "a.nav").string(), "--with", (dir / "b.nav").string(),
-                                            "--threads", "1", "--seconds", "0.3", "--writer-nice", "19", "--json"}, dir);
+                                            "--threads", "1", "--seconds", "0.3", "--json"}, dir);
   REQUIRE(run.exitCode == 0);
   const nlohmann::json background = nlohmann::json::parse(run.out);
   CHECK(background["failed"] == 0);
