@@ -1,16 +1,25 @@
 /// @file nav_mesh.cpp
 /// NavMesh writers and the snapshot publish. A writer holds writerMutex_ while it builds the next
-/// snapshot (copy-on-write, see snapshot_builder.h); the publish is one pointer store under
-/// publishMutex_, which readers hold only to copy that pointer. Readers therefore never wait for
-/// a writer's work, and a tile lives as long as any snapshot holding it (shared_ptr ownership).
+/// snapshot (copy-on-write, see snapshot_builder.h); the publish is a pointer store (current_
+/// under publishMutex_, which snapshot() holds only to copy it, and currentRaw_, an atomic). A
+/// tile lives as long as any snapshot holding it (shared_ptr ownership).
 /// The replaced snapshot goes to retired_, so the last reference a reader drops is never the one
-/// that frees it: writers free retired snapshots once retired_ holds the only reference (no
-/// reader can take a new one: readers copy only current_). The writer's final decrement is an
-/// acquire-release operation on the count the reader's release decremented, so every read the
-/// reader made happens before the free.
+/// that frees it: writers free a retired snapshot once retired_ holds the only reference (no
+/// reader can take a new one: readers copy only current_) and no NavQuery's hazard slot pins it.
+/// The writer's final decrement is an acquire-release operation on the count the reader's
+/// release decremented, so every read the reader made happens before the free.
+///
+/// Hazard slots (pinCurrent): a NavQuery stores the pointer it read from currentRaw_ into its
+/// slot, then reads currentRaw_ again; it uses the snapshot only when both reads agree. All of
+/// these, the writer's publish store and the writer's loads of the slots are sequentially
+/// consistent, so a writer that retired a snapshot either sees a slot naming it (and keeps it)
+/// or the reader's second read saw the newer pointer (and the reader never used the old one).
+/// A slot moves off a snapshot with a store after the reader's last read of it, so a writer
+/// that no longer sees the snapshot in the slot frees it after those reads.
 
 #include "nav/runtime/nav_mesh.h"
 
+#include <algorithm>
 #include <new>
 #include <string>
 
@@ -36,6 +45,7 @@ NavMesh::NavMesh(const NavMeshParams& params) : params_(params) {
   empty->params_ = params;
   empty->version_ = 1;
   current_ = std::move(empty);
+  currentRaw_.store(current_.get());
 }
 
 NavMeshParams NavMesh::paramsFor(const NavHeader& header) noexcept {
@@ -53,6 +63,46 @@ std::shared_ptr<const Snapshot> NavMesh::snapshot() const noexcept {
 
 uint64_t NavMesh::version() const noexcept { return version_.load(std::memory_order_acquire); }
 
+detail::ReaderSlot* NavMesh::registerReader() const noexcept {
+  try {
+    std::lock_guard lock(readersMutex_);
+    for (const std::unique_ptr<detail::ReaderSlot>& slot : readers_) {
+      if (!slot->inUse) {
+        slot->inUse = true;
+        return slot.get();
+      }
+    }
+    readers_.push_back(std::make_unique<detail::ReaderSlot>());
+    readers_.back()->inUse = true;
+    return readers_.back().get();
+  } catch (...) {  // bad_alloc, or the mutex failing
+    return nullptr;
+  }
+}
+
+void NavMesh::unregisterReader(detail::ReaderSlot* slot) const noexcept {
+  if (slot == nullptr) return;
+  slot->reading.store(nullptr);
+  std::lock_guard lock(readersMutex_);
+  slot->inUse = false;
+}
+
+const Snapshot* NavMesh::pinCurrent(detail::ReaderSlot& slot) const noexcept {
+  const Snapshot* current = currentRaw_.load();
+  while (true) {
+    slot.reading.store(current);
+    const Snapshot* again = currentRaw_.load();
+    if (again == current) return current;
+    current = again;  // a writer published in between: pin the newer one
+  }
+}
+
+bool NavMesh::pinned(const Snapshot* snapshot) const noexcept {
+  std::lock_guard lock(readersMutex_);
+  return std::any_of(readers_.begin(), readers_.end(),
+                     [&](const std::unique_ptr<detail::ReaderSlot>& slot) { return slot->reading.load() == snapshot; });
+}
+
 Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept {
   try {
     std::lock_guard writer(writerMutex_);
@@ -67,6 +117,7 @@ Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noex
       std::lock_guard publish(publishMutex_);
       old = std::move(current_);
       current_ = std::move(next);
+      currentRaw_.store(current_.get());
       version_.store(version, std::memory_order_release);
     }
     retired_.push_back(std::move(old));
@@ -80,8 +131,9 @@ Status NavMesh::edit(const std::function<Status(SnapshotBuilder&)>& change) noex
 }
 
 size_t NavMesh::reclaimLocked() noexcept {
-  // use_count() == 1: only retired_ holds it, and no reader can obtain it again.
-  std::erase_if(retired_, [](const std::shared_ptr<const Snapshot>& s) { return s.use_count() == 1; });
+  // use_count() == 1: only retired_ holds it, and no reader can obtain it again; not pinned: no
+  // NavQuery reads it (and none can pin it again: it is no longer current).
+  std::erase_if(retired_, [&](const std::shared_ptr<const Snapshot>& s) { return s.use_count() == 1 && !pinned(s.get()); });
   return retired_.size();
 }
 

@@ -203,18 +203,26 @@ void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, s
 
 }  // namespace
 
-NavQuery::NavQuery(const NavMesh& mesh) noexcept : mesh_(&mesh), scratch_(new (std::nothrow) Scratch) {}
+NavQuery::NavQuery(const NavMesh& mesh) noexcept
+    : mesh_(&mesh), slot_(mesh.registerReader()), scratch_(new (std::nothrow) Scratch) {}
 
-NavQuery::~NavQuery() = default;
+NavQuery::~NavQuery() { mesh_->unregisterReader(slot_); }
 
 const Snapshot& NavQuery::acquire() noexcept {
-  const uint64_t version = mesh_->version();
-  if (!snapshot_ || (!held_ && snapshot_->version() != version)) snapshot_ = mesh_->snapshot();
+  if (snapshot_ != nullptr && (held_ || snapshot_->version() == mesh_->version())) return *snapshot_;
+  if (slot_ != nullptr) {
+    snapshot_ = mesh_->pinCurrent(*slot_);  // lock-free: a hazard slot the writers respect
+  } else {
+    fallback_ = mesh_->snapshot();  // no slot (out of memory at construction): a shared copy
+    snapshot_ = fallback_.get();
+  }
   return *snapshot_;
 }
 
 void NavQuery::release() noexcept {
-  snapshot_.reset();
+  if (slot_ != nullptr) slot_->reading.store(nullptr);
+  fallback_.reset();
+  snapshot_ = nullptr;
   held_ = false;
 }
 

@@ -139,13 +139,29 @@ TEST_CASE("a swapped-out tile is freed once no snapshot holder is left, by the w
   CHECK(firstWeak.expired());
   NavQuery query(mesh);
   CHECK(query.findNearestPoly({1, 0, 1}, {}).status == QueryStatus::Ok);
-  std::weak_ptr<const Snapshot> pinned = query.snapshot();
+  std::weak_ptr<const Snapshot> pinned = mesh.snapshot();
+  REQUIRE(pinned.lock().get() == query.snapshot());  // the query's last call read the current one
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
-  CHECK_FALSE(pinned.expired());  // the query pins the snapshot of its last call
+  CHECK_FALSE(pinned.expired());  // the query pins the snapshot of its last call (no shared_ptr)
   CHECK(mesh.reclaim() == 1);     // ... so reclaim keeps it
   CHECK_FALSE(pinned.expired());
   query.release();
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());  // a write reclaims too
+  CHECK(pinned.expired());
+
+  // A destroyed query pins nothing; a held query keeps its snapshot across swaps.
+  {
+    NavQuery other(mesh);
+    other.hold();
+    std::weak_ptr<const Snapshot> heldWeak = mesh.snapshot();
+    REQUIRE(heldWeak.lock().get() == other.snapshot());
+    REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
+    CHECK(other.findNearestPoly({1, 0, 1}, {}).status == QueryStatus::Ok);
+    CHECK(heldWeak.lock().get() == other.snapshot());  // still on the held one
+    CHECK(mesh.reclaim() == 1);
+    pinned = heldWeak;
+  }
+  CHECK(mesh.reclaim() == 0);
   CHECK(pinned.expired());
 }
 
@@ -241,7 +257,7 @@ TEST_CASE("queries on other threads stay valid while tiles are swapped", "[runti
       }
       const PathResult path = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
       if (path.status == QueryStatus::StaleRef) continue;  // a swap between nearest and path
-      const std::shared_ptr<const Snapshot> ran = query.snapshot();
+      const Snapshot* ran = query.snapshot();
       const bool refsValid = std::all_of(corridor.begin(), corridor.end(), [&](PolyRef r) { return ran->isValid(r); });
       if (path.status != QueryStatus::Ok || !refsValid) ++invalid;
       if (path.status == QueryStatus::Ok) ++complete;

@@ -11,11 +11,13 @@
 ///
 /// Threading: every NavMesh member function is safe to call from any thread at any time.
 /// Writers (addTile, replaceTile, removeTile, updateFrom, addTileFromFile) are serialised among
-/// themselves; readers (snapshot(), NavQuery) never wait for a writer's work, only for a pointer
-/// copy. A Snapshot is immutable and may be read by any number of threads. Readers never free
-/// tile memory: a replaced snapshot is retired to a list that only writers walk, and a writer
-/// frees each retired snapshot (with the tiles and link tables only it held) once no reader
-/// holds it any more: on its next change, or in reclaim().
+/// themselves. A NavQuery never waits for a writer: it pins the current snapshot lock-free,
+/// through a per-query hazard slot (an atomic pointer the writers read before freeing). The
+/// shared_ptr snapshot() (for holders outside NavQuery) copies a pointer under a short critical
+/// section. A Snapshot is immutable and may be read by any number of threads. Readers never
+/// free tile memory: a replaced snapshot is retired to a list that only writers walk, and a
+/// writer frees each retired snapshot (with the tiles and link tables only it held) once no
+/// reader holds or pins it any more: on its next change, or in reclaim().
 
 #include <atomic>
 #include <cstdint>
@@ -35,6 +37,7 @@
 namespace nav::runtime {
 
 class SnapshotBuilder;
+class Snapshot;
 
 /// How tiles are located and linked.
 struct NavMeshParams {
@@ -83,6 +86,12 @@ struct SlotEntry {
   const TileLinks* links = nullptr;  ///< cross-tile links of this tile (never null when tile is set)
   uint32_t salt = 0;                 ///< current generation of the slot
   uint32_t polyBase = 0;             ///< sum of polygon counts of lower slots (dense poly index)
+};
+/// A NavQuery's hazard slot: the snapshot it is reading (null: none). Only its NavQuery stores to
+/// `reading`; writers load it before freeing a retired snapshot, and free none a slot names.
+struct ReaderSlot {
+  std::atomic<const Snapshot*> reading{nullptr};  ///< the pinned snapshot
+  bool inUse = false;                             ///< owned by a live NavQuery (NavMesh::readersMutex_)
 };
 /// Sorted (x, z, layer) -> slot index entry.
 struct TileIndexEntry {
@@ -187,8 +196,9 @@ class NavMesh {
   /// A mesh holding every tile of `file`; the error names the tile that failed to load.
   static Result<std::unique_ptr<NavMesh>> fromNavFile(const NavFile& file);
 
-  /// The current snapshot (never null; empty before the first tile). Lock-free for readers in
-  /// effect: the only wait is a pointer copy under a short critical section.
+  /// The current snapshot (never null; empty before the first tile), shared: it stays valid as
+  /// long as the caller holds it. Copies a pointer under a short critical section (NavQuery
+  /// pins snapshots without it).
   std::shared_ptr<const Snapshot> snapshot() const noexcept;
   /// The version of the current snapshot; changes on every publish. Wait-free.
   uint64_t version() const noexcept;
@@ -220,6 +230,16 @@ class NavMesh {
   size_t reclaim() noexcept;
 
  private:
+  friend class NavQuery;
+  // A hazard slot for a new NavQuery (null when out of memory); thread-safe.
+  detail::ReaderSlot* registerReader() const noexcept;
+  // Gives back a NavQuery's slot (clears its pin); thread-safe.
+  void unregisterReader(detail::ReaderSlot* slot) const noexcept;
+  // Pins the current snapshot in `slot` and returns it, without a lock: it stays valid until the
+  // slot pins another or is cleared. Only the slot's NavQuery calls this.
+  const Snapshot* pinCurrent(detail::ReaderSlot& slot) const noexcept;
+  // True when a reader slot pins `snapshot` (a writer holding writerMutex_ asks).
+  bool pinned(const Snapshot* snapshot) const noexcept;
   // Runs `change` on a builder of the next snapshot under the writer lock; publishes on success.
   Status edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept;
   // Frees the retired snapshots only retired_ holds; caller holds writerMutex_.
@@ -229,8 +249,11 @@ class NavMesh {
   std::mutex writerMutex_;               // serialises writers (held while building)
   mutable std::mutex publishMutex_;      // guards current_ (held for a pointer copy only)
   std::shared_ptr<const Snapshot> current_;
+  std::atomic<const Snapshot*> currentRaw_{nullptr};      // current_.get(), for lock-free pins
   std::vector<std::shared_ptr<const Snapshot>> retired_;  // replaced snapshots (writerMutex_)
   std::atomic<uint64_t> version_{1};
+  mutable std::mutex readersMutex_;                                // guards readers_ (never held by a query)
+  mutable std::vector<std::unique_ptr<detail::ReaderSlot>> readers_;  // hazard slots, reused
 };
 
 }  // namespace nav::runtime

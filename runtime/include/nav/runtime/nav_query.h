@@ -7,7 +7,9 @@
 /// node pool and open list, which grow as needed and are reused, so there is no allocation per
 /// query after warm-up). Any number of NavQuery objects may share one NavMesh, also while tiles
 /// are swapped. Each call reads the snapshot current when the call starts and keeps it pinned
-/// until a later call sees a newer version (or release() is called); snapshot() names it. A ref
+/// until a later call sees a newer version (or release() is called); snapshot() names it. The
+/// pin takes no lock and never waits for a writer (a hazard slot the mesh's writers respect
+/// before they free a replaced snapshot; one slot a NavQuery, taken at construction). A ref
 /// from an older snapshot whose tile was replaced or removed is rejected with StaleRef.
 /// No member function throws; every one validates its input (NaN/Inf -> InvalidInput).
 
@@ -166,8 +168,9 @@ class NavQuery {
 
   /// True when `ref` is valid in the mesh's current snapshot.
   bool isValid(PolyRef ref) noexcept;
-  /// The snapshot the last call read (null before the first call and after release()).
-  const std::shared_ptr<const Snapshot>& snapshot() const noexcept { return snapshot_; }
+  /// The snapshot the last call read (null before the first call and after release()); it stays
+  /// valid until the next call that moves on to a newer snapshot, release() or destruction.
+  const Snapshot* snapshot() const noexcept { return snapshot_; }
   /// Drops the pinned snapshot (so swapped-out tiles can be freed) until the next call.
   void release() noexcept;
   /// Holds every later call on the current snapshot until unhold() (or release()), so that a
@@ -194,7 +197,9 @@ class NavQuery {
   bool isSurfacePoint(PolyRef ref, const Vec3& point) const noexcept;
 
   const NavMesh* mesh_;
-  std::shared_ptr<const Snapshot> snapshot_;
+  detail::ReaderSlot* slot_;          // this query's hazard slot in mesh_ (null: out of memory)
+  const Snapshot* snapshot_ = nullptr;  // pinned in slot_ (or held by fallback_)
+  std::shared_ptr<const Snapshot> fallback_;  // holds snapshot_ when there is no slot
   std::unique_ptr<Scratch> scratch_;
   bool held_ = false;  // hold(): acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
