@@ -52,7 +52,7 @@ double millisecondsSince(Clock::time_point start) {
 struct TileOutcome {
   bool hasGeometry = false;               ///< some triangle reaches the tile
   bool reused = false;                    ///< copied from the previous file
-  std::optional<EncodedTile> encoded;     ///< absent when the tile has no polygons
+  std::optional<EncodedTile> encoded;     ///< the tile, also one with no polygons (absent: no geometry, or an error)
   std::vector<std::string> warnings;      ///< from the stages
   TileTimings timings;                    ///< per-stage times (baked tiles only)
   double compressMs = 0;                  ///< compressTile time
@@ -111,16 +111,16 @@ TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const B
   out.warnings = std::move(baked.value().warnings);
   out.timings = baked.value().timings;
   const TileData& tile = baked.value().tile;
-  if (!tile.polys.empty()) {
-    if (Status valid = validateTile(tile); !valid.ok()) {
-      out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
-                                                     ") failed validation: " + valid.error().message);
-      return out;
-    }
-    const auto start = Clock::now();
-    out.encoded = compressTile(tile, inputHash, kZstdLevel);
-    out.compressMs = millisecondsSince(start);
+  if (Status valid = validateTile(tile); !valid.ok()) {
+    out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
+                                                   ") failed validation: " + valid.error().message);
+    return out;
   }
+  // A tile with geometry but no polygon is written too (a few dozen bytes): its input hash lets
+  // the next incremental bake reuse it instead of baking it again.
+  const auto start = Clock::now();
+  out.encoded = compressTile(tile, inputHash, kZstdLevel);
+  out.compressMs = millisecondsSince(start);
   out.totalMs = millisecondsSince(tileStart);
   return out;
 }

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 
 #include "mesh_support.h"
@@ -113,6 +114,40 @@ TEST_CASE("an incremental bake of the same input reuses every tile, same bytes",
     const auto rebaked = bakeOrFail(mesh, changed, options);
     CHECK(rebaked.stats.tilesReused == 0);
   }
+}
+
+TEST_CASE("a tile with geometry but no polygon is written, so an incremental bake reuses it", "[bake][mesh][tiled][incremental]") {
+  // The 30 m floor (tile columns 0..3) and a lone 2 m wall in column 4: nothing walkable there.
+  nav::bake::InputMesh mesh = nav::test::makeFloorMesh(30.0f, 10);
+  const nav::Vec3 wall[4] = {{45, 0, 2}, {45, 2, 2}, {45, 2, 3}, {45, 0, 3}};
+  for (const int corner : {0, 1, 2, 0, 2, 3}) {
+    mesh.indices.push_back(uint32_t(mesh.verts.size()));
+    mesh.verts.push_back(wall[corner]);
+    mesh.bounds.expand(wall[corner]);
+  }
+  mesh.triAreas.insert(mesh.triAreas.end(), 2, nav::kAreaGround);
+  const nav::BakeConfig config = planeConfig();
+  nav::bake::BakeOptions options;
+  options.threads = 2;
+  const auto full = bakeOrFail(mesh, config, options);
+  REQUIRE(full.header.grid.tilesX == 5);
+  const auto wallTile = std::find_if(full.tiles.begin(), full.tiles.end(),
+                                     [](const nav::EncodedTile& t) { return t.record.x == 4 && t.record.z == 0; });
+  REQUIRE(wallTile != full.tiles.end());
+  CHECK(wallTile->record.polygonCount == 0);
+  CHECK(wallTile->record.walkableAreaM2 == 0);
+  CHECK(full.stats.tilesBaked == full.stats.tilesTotal);
+  CHECK(full.stats.tilesTotal == int32_t(full.tiles.size()));
+  auto parsed = nav::parseNavFile(fileBytes(full));
+  REQUIRE(parsed.ok());
+  const nav::NavFile previous = std::move(parsed).value();
+  for (size_t i = 0; i < previous.tiles.size(); ++i) CHECK(previous.loadTile(i).ok());
+
+  options.previous = &previous;
+  const auto again = bakeOrFail(mesh, config, options);
+  CHECK(again.stats.tilesBaked == 0);  // the wall tile too: its input hash is in the file
+  CHECK(again.stats.tilesReused == full.stats.tilesTotal);
+  CHECK(fileBytes(again) == fileBytes(full));
 }
 
 TEST_CASE("changing one triangle rebakes only the tiles it reaches", "[bake][mesh][tiled][incremental]") {
