@@ -217,28 +217,33 @@ bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef end
 /// in a bound never skips the polygon that ties or wins.
 constexpr float kBoundSlack = 0.9999f;
 
+/// Squared 3D distance from `pos` to `box` (0 inside): a lower bound of the squared distance to
+/// any point of the box.
+float boxDistSq(const Aabb& box, const Vec3& pos) {
+  const float gapX = std::max({box.min.x - pos.x, 0.0f, pos.x - box.max.x});
+  const float gapY = std::max({box.min.y - pos.y, 0.0f, pos.y - box.max.y});
+  const float gapZ = std::max({box.min.z - pos.z, 0.0f, pos.z - box.max.z});
+  return gapX * gapX + gapY * gapY + gapZ * gapZ;
+}
+
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
 /// (ties: the lower node index). The node whose entry point lies nearest the goal (3D) is measured
-/// first, so that its distance lets the lower bounds (the polygon's surface box, worked out when
-/// its tile was added, then its shape in XZ) skip most other nodes before their closest point is
-/// worked out.
-uint32_t closestToGoal(const Snapshot& snapshot, SearchPool& pool, const Vec3& goal) {
-  const std::vector<SearchNode>& nodes = pool.nodes;
+/// first, so that its distance lets lower bounds skip most other nodes before their closest point
+/// is worked out: first the distance to the polygon's surface box (worked out when its tile was
+/// added; a few inline instructions), then its shape in XZ (surfaceDistSqBound).
+uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
+  uint32_t seed = 0;
+  float seedDistSq = INFINITY;
+  for (uint32_t i = 0; i < nodes.size(); ++i) {
+    const Vec3 d = geo::sub(nodes[i].pos, goal);
+    const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
+    if (distSq < seedDistSq || i == 0) seed = i, seedDistSq = distSq;
+  }
   auto distSqOf = [&](const PolyView& p) {
     bool overPoly = false;
     const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
     return d.x * d.x + d.y * d.y + d.z * d.z;
   };
-  auto entryDistSq = [&](uint32_t i) {
-    const Vec3 d = geo::sub(nodes[i].pos, goal);
-    return d.x * d.x + d.y * d.y + d.z * d.z;
-  };
-  uint32_t seed = 0;
-  float seedDistSq = entryDistSq(0);
-  for (uint32_t i = 1; i < nodes.size(); ++i) {
-    const float distSq = entryDistSq(i);
-    if (distSq < seedDistSq) seed = i, seedDistSq = distSq;
-  }
   uint32_t best = seed;
   float bestDistSq = distSqOf(view(snapshot, nodes[seed].ref));
   auto cannotWin = [&](float lowerBoundSq, uint32_t i) {
@@ -246,9 +251,10 @@ uint32_t closestToGoal(const Snapshot& snapshot, SearchPool& pool, const Vec3& g
     return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
   };
   for (uint32_t i = 0; i < nodes.size(); ++i) {
-    if (i == seed) continue;
-    const PolyView p = view(snapshot, nodes[i].ref);
-    const Aabb& box = surfaceBoxOf(snapshot, nodes[i].ref);
+    const PolyRef ref = nodes[i].ref;
+    const Aabb& box = surfaceBoxOf(snapshot, ref);
+    if (i == seed || cannotWin(boxDistSq(box, goal), i)) continue;
+    const PolyView p = view(snapshot, ref);
     if (cannotWin(surfaceDistSqBound(p, box, goal, bestDistSq / kBoundSlack), i)) continue;
     const float distSq = distSqOf(p);
     if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
@@ -288,7 +294,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
   try {
     PathSearch search(snapshot, scratch, filter, terms.heuristicScale, endRef, endPos, options.maxNodes);
     outcome = search.run(startRef, startPos);
-    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch, endPos);
+    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
     const bool shortcut = outcome.reached && !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, endPos) &&
                           tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
                                               scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
