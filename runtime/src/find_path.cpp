@@ -100,11 +100,15 @@ class PathSearch {
   }
 
  private:
-  /// The node being expanded, copied out (relaxing may grow the pool and move it).
+  /// The node being expanded, copied out (relaxing may grow the pool and move it), with the
+  /// search's constants beside it: a local the compiler can keep in registers, where members
+  /// read through `this` are reloaded after every store into the pool.
   struct From {
     Vec3 pos;
+    Vec3 goal;          // endPos_
     float costM = 0;
     float costMul = 1;  // area cost of its polygon
+    float heuristicScale = 1;
     uint32_t node = 0;
     PolyRef parentRef;  // its parent's polygon (null for the start): never worth going back to
   };
@@ -112,43 +116,49 @@ class PathSearch {
   void expand(uint32_t current) {
     const SearchNode& node = pool_.nodes[current];
     const detail::SlotEntry& entry = snapshot_.slots()[slotOf(node.ref)];
-    from_.pos = node.pos;
-    from_.costM = node.costM;
-    from_.costMul = filter_.costOf(entry.tile->data.polys[polyIndexOf(node.ref)].area);
-    from_.node = current;
-    from_.parentRef = node.parent != UINT32_MAX ? pool_.nodes[node.parent].ref : PolyRef{};
+    From from;
+    from.pos = node.pos;
+    from.goal = endPos_;
+    from.costM = node.costM;
+    from.costMul = filter_.costOf(entry.tile->data.polys[polyIndexOf(node.ref)].area);
+    from.heuristicScale = heuristicScale_;
+    from.node = current;
+    from.parentRef = node.parent != UINT32_MAX ? pool_.nodes[node.parent].ref : PolyRef{};
     forEachNeighbourPoly(snapshot_, entry, node.ref,
-                         [this](PolyRef next, const Poly& poly, uint32_t dense, int, const Vec3& a, const Vec3& b) {
-                           if (next != from_.parentRef && filter_.passes(poly)) relax(next, poly, dense, a, b);
+                         [this, &from](PolyRef next, const Poly& poly, uint32_t dense, int, const Vec3& a, const Vec3& b) {
+                           if (next != from.parentRef && filter_.passes(poly)) relax(from, next, poly, dense, a, b);
                          });
   }
 
-  /// Offers polygon `next` (its Poly and dense index), entered across a-b from the node being
-  /// expanded: a new node, or a cheaper way to a known one.
-  void relax(PolyRef next, const Poly& poly, uint32_t dense, const Vec3& a, const Vec3& b) {
+  /// Offers polygon `next` (its Poly and dense index), entered across a-b from the node `from`
+  /// being expanded: a new node, or a cheaper way to a known one.
+  void relax(const From& from, PolyRef next, const Poly& poly, uint32_t dense, const Vec3& a, const Vec3& b) {
     if (budgetHit_) return;
-    const Vec3 entry = entryPoint(a, b, from_.pos, endPos_);
-    float costM = from_.costM + distM(from_.pos, entry) * from_.costMul;
-    const float toGoalM = distM(entry, endPos_);
-    float heuristicM = toGoalM * heuristicScale_;
+    const uint32_t node = pool_.nodeOf(dense);
+    // Every way through `from` costs at least from.costM (edge costs are >= 0): a node reached
+    // as cheaply already (e.g. one expanded before `from`) needs no entry point worked out.
+    if (node != UINT32_MAX && pool_.nodes[node].costM <= from.costM) return;
+    const Vec3 entry = entryPoint(a, b, from.pos, from.goal);
+    float costM = from.costM + distM(from.pos, entry) * from.costMul;
+    const float toGoalM = distM(entry, from.goal);
+    float heuristicM = toGoalM * from.heuristicScale;
     if (next == endRef_) {
       costM += toGoalM * filter_.costOf(poly.area);
       heuristicM = 0;
     }
-    uint32_t node = pool_.nodeOf(dense);
     if (node == UINT32_MAX) {
       if (maxNodes_ != 0 && pool_.nodes.size() >= maxNodes_) {
         budgetHit_ = true;
         return;
       }
-      pool_.push(pool_.addNode(dense, SearchNode{entry, costM, next, from_.node, UINT32_MAX}), costM + heuristicM);
+      pool_.push(pool_.addNode(dense, SearchNode{entry, costM, next, from.node, UINT32_MAX}), costM + heuristicM);
       return;
     }
     if (costM >= pool_.nodes[node].costM) return;
     SearchNode& target = pool_.nodes[node];
     target.pos = entry;
     target.costM = costM;
-    target.parent = from_.node;
+    target.parent = from.node;
     if (target.heapIndex == UINT32_MAX) {
       pool_.push(node, costM + heuristicM);
     } else {
@@ -163,7 +173,6 @@ class PathSearch {
   const PolyRef endRef_;
   const Vec3 endPos_;
   const uint32_t maxNodes_;
-  From from_;
   bool budgetHit_ = false;
 };
 
