@@ -1,6 +1,6 @@
 /// @file query_scratch.cpp
-/// The node pool and binary-heap open list of NavQuery (a textbook indexed min-heap), and the
-/// cached filter terms of findPath.
+/// The node pool of NavQuery (its binary-heap open list, a textbook indexed min-heap, is inline in
+/// query_scratch.h) and the cached filter terms of findPath.
 
 #include "query_scratch.h"
 
@@ -56,22 +56,6 @@ const FilterTerms& SearchPool::termsOf(const QueryFilter& filter) {
   terms_.heuristicScale = cheapestCost(filter);
   termsKnown_ = true;
   return terms_;
-}
-
-void SearchPool::siftDown(size_t position) {
-  const HeapEntry entry = heap[position];
-  const size_t count = heap.size();
-  while (true) {
-    size_t child = 2 * position + 1;
-    if (child >= count) break;
-    if (child + 1 < count && heap[child + 1].totalM < heap[child].totalM) ++child;
-    if (heap[child].totalM >= entry.totalM) break;
-    heap[position] = heap[child];
-    nodes[heap[position].node].heapIndex = static_cast<uint32_t>(position);
-    position = child;
-  }
-  heap[position] = entry;
-  nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
 }
 
 }  // namespace nav::runtime

@@ -109,7 +109,25 @@ struct SearchPool {
     heap[position] = entry;
     nodes[entry.node].heapIndex = static_cast<uint32_t>(position);
   }
-  void siftDown(size_t position);
+  /// The textbook sift-down (the smaller child moves up while it is below the entry; ties keep
+  /// the left child and stop at an equal key), inline: pop() runs it once per expanded node.
+  void siftDown(size_t position) {
+    HeapEntry* const entries = heap.data();
+    SearchNode* const nodeData = nodes.data();
+    const size_t count = heap.size();
+    const HeapEntry entry = entries[position];
+    while (true) {
+      size_t child = 2 * position + 1;
+      if (child >= count) break;
+      if (child + 1 < count && entries[child + 1].totalM < entries[child].totalM) ++child;
+      if (entries[child].totalM >= entry.totalM) break;
+      entries[position] = entries[child];
+      nodeData[entries[position].node].heapIndex = static_cast<uint32_t>(position);
+      position = child;
+    }
+    entries[position] = entry;
+    nodeData[entry.node].heapIndex = static_cast<uint32_t>(position);
+  }
 
   QueryFilter termsFilter_;  // the filter terms_ belongs to (area costs and masks compared)
   FilterTerms terms_;
