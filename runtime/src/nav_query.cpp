@@ -68,6 +68,10 @@ struct NearestSearch {
   Beside beside[kMaxBeside];  // beside[0 .. besideCount) wait for finish(); left uninitialised
   int besideCount = 0;
 
+  /// True once a polygon the point lies over within the climb is found: its distance is 0, and
+  /// no later polygon replaces an equal best, so the search can stop there with the same answer.
+  bool exactHit() const { return bestDistSq <= 0; }
+
   /// How far the point lies outside a box: squared in XZ, and in height.
   struct BoxGap {
     double xzSq, yM;
@@ -151,22 +155,28 @@ struct NearestSearch {
     besideCount = 0;
   }
 
+  /// Considers every polygon of the tile in `slot` whose box overlaps the search box, in BV-tree
+  /// order; stops at an exact hit.
   void searchTile(uint32_t slot) {
     const TileData& tile = snapshot.slots()[slot].tile->data;
     if (!overlaps(tile.bounds, min, max)) return;
     if (tile.bvTree.empty()) {
-      for (uint32_t p = 0; p < tile.polys.size(); ++p) {
+      for (uint32_t p = 0; p < tile.polys.size() && !exactHit(); ++p) {
         const Aabb box = polyBounds(tile, p);
         if (overlaps(box, min, max)) consider(slot, p, box);
       }
       return;
     }
+    const BvNode* nodes = tile.bvTree.data();
     const size_t count = tile.bvTree.size();
     for (size_t i = 0; i < count;) {
-      const BvNode& node = tile.bvTree[i];
+      const BvNode& node = nodes[i];
       const bool hit = overlaps(node.bounds, min, max);
       if (node.index >= 0) {
-        if (hit) consider(slot, static_cast<uint32_t>(node.index), node.bounds);
+        if (hit) {
+          consider(slot, static_cast<uint32_t>(node.index), node.bounds);
+          if (exactHit()) return;
+        }
         ++i;
       } else {
         i += hit ? 1 : static_cast<size_t>(-static_cast<int64_t>(node.index));
@@ -175,15 +185,22 @@ struct NearestSearch {
   }
 };
 
+/// floor(v), for |v| <= 1e9 (exact: a double holds every integer of that range). Inline, where
+/// std::floor is a library call unless the target has SSE4.1.
+double floorSmall(double v) {
+  const auto truncated = static_cast<double>(static_cast<int64_t>(v));
+  return truncated > v ? truncated - 1 : truncated;
+}
+
 /// Calls fn(slot) for every tile whose grid cell the box touches (or every tile, when the mesh
-/// has no grid or the box spans more cells than there are tiles).
+/// has no grid or the box spans more cells than there are tiles), until fn returns false.
 template <class Fn>
 void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, std::vector<uint32_t>& slots, Fn&& fn) {
   const TileGrid& grid = snapshot.params().grid;
   if (grid.tileSizeM > 0) {
     // Tile coordinates are int32: clamp before converting (a far or huge box must not overflow).
     auto cell = [&](float v, float origin) {
-      return std::clamp(std::floor((double{v} - origin) / grid.tileSizeM), -1e9, 1e9);
+      return floorSmall(std::clamp((double{v} - origin) / grid.tileSizeM, -1e9, 1e9));
     };
     const double x0 = cell(min.x, grid.originX), x1 = cell(max.x, grid.originX);
     const double z0 = cell(min.z, grid.originZ), z1 = cell(max.z, grid.originZ);
@@ -192,13 +209,17 @@ void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, s
         for (auto x = static_cast<int32_t>(x0); x <= static_cast<int32_t>(x1); ++x) {
           slots.clear();
           snapshot.slotsAt(x, z, slots);
-          for (const uint32_t slot : slots) fn(slot);
+          for (const uint32_t slot : slots) {
+            if (!fn(slot)) return;
+          }
         }
       }
       return;
     }
   }
-  for (const detail::TileIndexEntry& entry : snapshot.index()) fn(entry.slot);
+  for (const detail::TileIndexEntry& entry : snapshot.index()) {
+    if (!fn(entry.slot)) return;
+  }
 }
 
 }  // namespace
@@ -241,7 +262,10 @@ NearestPoly NavQuery::findNearestPoly(const Vec3& center, const Vec3& halfExtent
   const Snapshot& snapshot = acquire();
   NearestSearch search(snapshot, filter, center, halfExtents);
   try {
-    forEachTileIn(snapshot, search.min, search.max, scratch_->work, [&](uint32_t slot) { search.searchTile(slot); });
+    forEachTileIn(snapshot, search.min, search.max, scratch_->work, [&](uint32_t slot) {
+      search.searchTile(slot);
+      return !search.exactHit();
+    });
     search.finish();
   } catch (const std::bad_alloc&) {
     return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};

@@ -68,10 +68,21 @@ std::span<const detail::CrossLink> Snapshot::crossLinksOf(PolyRef ref) const noe
 }
 
 void Snapshot::slotsAt(int32_t x, int32_t z, std::vector<uint32_t>& out) const {
-  const TileKey first{x, z, 0};
-  auto it = std::lower_bound(index_.begin(), index_.end(), first,
-                             [](const detail::TileIndexEntry& e, const TileKey& k) { return e.key < k; });
-  for (; it != index_.end() && it->key.x == x && it->key.z == z; ++it) out.push_back(it->slot);
+  // Binary search on (x, z) alone: the first entry not below (x, z) is the first of its layers.
+  // Plain index arithmetic (every nearest-polygon query does this once a grid cell).
+  const detail::TileIndexEntry* entries = index_.data();
+  size_t lo = 0, count = index_.size();
+  while (count > 0) {
+    const size_t half = count / 2;
+    const TileKey& key = entries[lo + half].key;
+    if (key.x < x || (key.x == x && key.z < z)) {
+      lo += half + 1;
+      count -= half + 1;
+    } else {
+      count = half;
+    }
+  }
+  for (; lo < index_.size() && entries[lo].key.x == x && entries[lo].key.z == z; ++lo) out.push_back(entries[lo].slot);
 }
 
 }  // namespace nav::runtime
