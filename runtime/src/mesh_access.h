@@ -46,27 +46,23 @@ inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& sn
 /// across an edge of the polygon `ref` (valid), which lies in slot entry `entry`: its ref, its
 /// Poly, its dense index (Snapshot::denseIndexOf), the edge of `ref`'s polygon it lies across,
 /// and a-b, the shared part of that edge in the edge's direction (verts[edge] -> verts[edge + 1]).
-/// Internal neighbours come from the tile's neighbour codes with no slot-table read (the A*
-/// inner loop), cross-tile ones from the snapshot's link tables.
+/// Internal neighbours come from the tile's compact InternalLinks (no wall edge read, no
+/// slot-table read: the A* inner loop), cross-tile ones from the snapshot's link tables.
 template <class Fn>
 void forEachNeighbourPoly(const Snapshot& snapshot, const detail::SlotEntry& entry, PolyRef ref, Fn&& fn) {
-  const TileData& tile = entry.tile->data;
+  const detail::MeshTile& meshTile = *entry.tile;
+  const TileData& tile = meshTile.data;
+  const detail::PolyLinks links = meshTile.polyLinks[polyIndexOf(ref)];
+  const uint64_t tileBits = ref.value & ~uint64_t{(1u << kPolyRefPolyBits) - 1};  // salt and slot
+  const detail::InternalLink* internal = meshTile.internalLinks.data() + links.first;
+  for (const detail::InternalLink* end = internal + links.count; internal != end; ++internal) {
+    const uint32_t index = internal->poly;
+    fn(PolyRef{tileBits | index}, tile.polys[index], entry.polyBase + index, int{internal->edge},
+       tile.verts[internal->vertA], tile.verts[internal->vertB]);
+  }
+  if (!links.hasPortal) return;
   const Poly& poly = tile.polys[polyIndexOf(ref)];
   const int count = poly.vertCount;
-  const uint64_t tileBits = ref.value & ~uint64_t{(1u << kPolyRefPolyBits) - 1};  // salt and slot
-  bool hasPortal = false;
-  for (int e = 0; e < count; ++e) {
-    const uint16_t code = poly.neighbours[e];
-    if (code == kEdgeWall) continue;
-    if (isPortal(code)) {
-      hasPortal = true;
-      continue;
-    }
-    const uint32_t index = code - 1u;
-    fn(PolyRef{tileBits | index}, tile.polys[index], entry.polyBase + index, e, tile.verts[poly.verts[e]],
-       tile.verts[poly.verts[e + 1 == count ? 0 : e + 1]]);
-  }
-  if (!hasPortal) return;
   for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, ref)) {
     const detail::SlotEntry& target = snapshot.slots()[slotOf(link.target)];
     const uint32_t index = polyIndexOf(link.target);

@@ -131,16 +131,27 @@ std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t con
   auto meshTile = std::make_shared<detail::MeshTile>();
   meshTile->winding.resize(tile.polys.size());
   meshTile->surfaceBoxes.resize(tile.polys.size());
+  meshTile->polyLinks.resize(tile.polys.size());
   for (size_t p = 0; p < tile.polys.size(); ++p) {
     const Poly& poly = tile.polys[p];
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, poly, verts);
     meshTile->winding[p] = geo::windingSign(verts, count) > 0 ? 1 : -1;
     meshTile->surfaceBoxes[p] = geo::polySurfaceBox(tile, static_cast<uint32_t>(p));
+    detail::PolyLinks& links = meshTile->polyLinks[p];
+    links.first = static_cast<uint32_t>(meshTile->internalLinks.size());
     for (int e = 0; e < poly.vertCount; ++e) {
-      if (!isPortal(poly.neighbours[e])) continue;
-      const int side = poly.neighbours[e] & 0x3;
-      meshTile->portalEdges[side].emplace_back(static_cast<uint16_t>(p), static_cast<uint8_t>(e));
+      const uint16_t code = poly.neighbours[e];
+      if (isPortal(code)) {
+        const int side = code & 0x3;
+        meshTile->portalEdges[side].emplace_back(static_cast<uint16_t>(p), static_cast<uint8_t>(e));
+        links.hasPortal = true;
+      } else if (code != kEdgeWall) {
+        const uint16_t next = poly.verts[e + 1 == poly.vertCount ? 0 : e + 1];
+        meshTile->internalLinks.push_back(
+            detail::InternalLink{static_cast<uint16_t>(code - 1u), poly.verts[e], next, static_cast<uint8_t>(e)});
+        ++links.count;
+      }
     }
   }
   meshTile->data = std::move(tile);

@@ -68,6 +68,20 @@ struct TileLinks {
   std::vector<uint32_t> firstByPoly;  ///< polygon count + 1 offsets into links
   std::vector<CrossLink> links;       ///< every link of the tile, grouped by polygon
 };
+/// One internal neighbour of a polygon: the A* inner loop's compact copy of a neighbour code
+/// (walls and portal edges left out), with the shared edge's vertex indices.
+struct InternalLink {
+  uint16_t poly = 0;   ///< neighbour polygon index in the same tile
+  uint16_t vertA = 0;  ///< the shared edge runs TileData::verts[vertA] -> verts[vertB] (its own direction)
+  uint16_t vertB = 0;  ///< see vertA
+  uint8_t edge = 0;    ///< edge index in the source polygon
+};
+/// Where one polygon's InternalLinks lie, and whether it has a portal edge.
+struct PolyLinks {
+  uint32_t first = 0;      ///< index of its first InternalLink (they follow in edge order)
+  uint8_t count = 0;       ///< number of InternalLinks
+  bool hasPortal = false;  ///< some edge is a portal edge (cross-tile links may leave it)
+};
 /// A resident tile: immutable geometry plus what the runtime derives from it once.
 struct MeshTile {
   TileData data;             ///< the cooked tile
@@ -79,6 +93,10 @@ struct MeshTile {
   /// Per polygon: the box of its vertices and its detail vertices (the surface it can return a
   /// point on); the partial-path goal search bounds distances with it.
   std::vector<Aabb> surfaceBoxes;
+  /// Per polygon: its range of internalLinks (neighbour iteration reads no wall edge).
+  std::vector<PolyLinks> polyLinks;
+  /// Every polygon's internal neighbours, grouped by polygon, in edge order.
+  std::vector<InternalLink> internalLinks;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
