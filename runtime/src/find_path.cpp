@@ -126,8 +126,14 @@ class PathSearch {
     from.parentRef = node.parent != UINT32_MAX ? pool_.nodes[node.parent].ref : PolyRef{};
     forEachNeighbourPoly(snapshot_, entry, node.ref,
                          [this, &from](PolyRef next, const Poly& poly, uint32_t dense, int, const Vec3& a, const Vec3& b) {
-                           if (next != from.parentRef && filter_.passes(poly)) relax(from, next, poly, dense, a, b);
+                           if (next != from.parentRef && usable(poly)) relax(from, next, poly, dense, a, b);
                          });
+  }
+
+  /// filter_.passes(poly) with the two area masks folded into one (worked out once a search).
+  bool usable(const Poly& poly) const {
+    return poly.area < kAreaCount && ((usableAreas_ >> poly.area) & 1u) != 0 && (poly.flags & filter_.includeFlags) != 0 &&
+           (poly.flags & filter_.excludeFlags) == 0;
   }
 
   /// Offers polygon `next` (its Poly and dense index), entered across a-b from the node `from`
@@ -173,6 +179,7 @@ class PathSearch {
   const PolyRef endRef_;
   const Vec3 endPos_;
   const uint32_t maxNodes_;
+  const uint64_t usableAreas_ = filter_.includeAreaMask & ~filter_.excludeAreaMask;  // bit a: area a may be used
   bool budgetHit_ = false;
 };
 
