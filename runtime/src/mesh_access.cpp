@@ -1,5 +1,5 @@
 /// @file mesh_access.cpp
-/// Portal points between adjacent polygons, oriented by the source polygon's winding.
+/// The closest point on a polygon, distance bounds to a polygon's surface, and heights on it.
 
 #include "mesh_access.h"
 
@@ -45,40 +45,6 @@ float heightOn(const PolyView& p, const Vec3& pos) {
   return closestPointOn(p, pos, overPoly).y;
 }
 
-bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left, Vec3& right) {
-  const PolyView p = view(snapshot, from);
-  const Poly& poly = *p.poly;
-  const int count = poly.vertCount;
-  Vec3 a, b;
-  bool found = false;
-  if (slotOf(to) == p.slot) {  // same tile: an internal neighbour code names `to`
-    const uint32_t wanted = polyIndexOf(to) + 1u;
-    for (int e = 0; e < count; ++e) {
-      const uint16_t code = poly.neighbours[e];
-      if (!isInternal(code) || code != wanted) continue;
-      a = p.tile->verts[poly.verts[e]];
-      b = p.tile->verts[poly.verts[e + 1 == count ? 0 : e + 1]];
-      found = true;
-      break;
-    }
-  }
-  if (!found) {
-    for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, from)) {
-      if (link.target != to) continue;
-      const Vec3& ea = p.tile->verts[poly.verts[link.edge]];
-      const Vec3& eb = p.tile->verts[poly.verts[(link.edge + 1) % poly.vertCount]];
-      a = geo::lerp(ea, eb, link.tMin);
-      b = geo::lerp(ea, eb, link.tMax);
-      found = true;
-      break;
-    }
-  }
-  if (!found) return false;
-  // Counter-clockwise polygon: walking out across edge a->b, b is on the left hand.
-  const bool ccw = p.winding > 0;
-  left = ccw ? b : a;
-  right = ccw ? a : b;
-  return true;
-}
+// portalPoints lives in straight_path.cpp, its one caller, where the portal loop inlines it.
 
 }  // namespace nav::runtime

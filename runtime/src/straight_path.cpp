@@ -42,7 +42,63 @@ struct CornerSink {
   }
 };
 
+/// The portal from the polygon `from` (a view) to its neighbour `to`, as portalPoints says.
+/// Inline into the corridor loop, which resolves each polygon's view once for two portals.
+inline bool portalFrom(const Snapshot& snapshot, PolyRef fromRef, const PolyView& from, PolyRef to, Vec3& left,
+                       Vec3& right) {
+  const Poly& poly = *from.poly;
+  const Vec3* verts = from.tile->verts.data();
+  const int count = poly.vertCount;
+  const Vec3* a = nullptr;
+  const Vec3* b = nullptr;
+  Vec3 linkA, linkB;
+  if (slotOf(to) == from.slot) {  // same tile: an internal neighbour code names `to`
+    const uint32_t wanted = polyIndexOf(to) + 1u;
+    for (int e = 0; e < count; ++e) {
+      const uint16_t code = poly.neighbours[e];
+      if (!isInternal(code) || code != wanted) continue;
+      a = &verts[poly.verts[e]];
+      b = &verts[poly.verts[e + 1 == count ? 0 : e + 1]];
+      break;
+    }
+  }
+  if (a == nullptr) {
+    for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, fromRef)) {
+      if (link.target != to) continue;
+      const Vec3& ea = verts[poly.verts[link.edge]];
+      const Vec3& eb = verts[poly.verts[(link.edge + 1) % poly.vertCount]];
+      linkA = geo::lerp(ea, eb, link.tMin);
+      linkB = geo::lerp(ea, eb, link.tMax);
+      a = &linkA;
+      b = &linkB;
+      break;
+    }
+  }
+  if (a == nullptr) return false;
+  // Counter-clockwise polygon: walking out across edge a->b, b is on the left hand.
+  const bool ccw = from.winding > 0;
+  left = ccw ? *b : *a;
+  right = ccw ? *a : *b;
+  return true;
+}
+
+/// The portals between the polygons of `corridor` (checked refs): portal i, between corridor[i-1]
+/// and corridor[i], into left[i] and right[i] for i = 1 .. size-1. False when two polygons in a
+/// row are not adjacent.
+bool corridorPortals(const Snapshot& snapshot, std::span<const PolyRef> corridor, Vec3* left, Vec3* right) {
+  PolyView from = view(snapshot, corridor[0]);
+  for (size_t i = 1; i < corridor.size(); ++i) {
+    if (!portalFrom(snapshot, corridor[i - 1], from, corridor[i], left[i], right[i])) return false;
+    from = view(snapshot, corridor[i]);
+  }
+  return true;
+}
+
 }  // namespace
+
+bool portalPoints(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& left, Vec3& right) {
+  return portalFrom(snapshot, from, view(snapshot, from), to, left, right);
+}
 
 StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& endPos,
                                               std::span<const PolyRef> corridor,
@@ -80,47 +136,47 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
-  std::vector<Vec3>& left = scratch.portalLeft;
-  std::vector<Vec3>& right = scratch.portalRight;
+  Vec3* left = scratch.portalLeft.data();
+  Vec3* right = scratch.portalRight.data();
   left[0] = right[0] = start;
   left[n] = right[n] = end;
-  for (size_t i = 1; i < n; ++i) {
-    if (!portalPoints(snapshot, corridor[i - 1], corridor[i], left[i], right[i])) return result;  // not a corridor
-  }
+  if (!corridorPortals(snapshot, corridor, left, right)) return result;  // not a corridor
 
   CornerSink sink{corners, 0, {}};
   sink.add(start, corridor.front(), kCornerStart);
-  Vec3 apex = start, funnelLeft = start, funnelRight = start;
+  // The apex and the funnel's sides point into left[] / right[] (no copies as the funnel moves).
+  const Vec3* apex = &left[0];
+  const Vec3* funnelLeft = apex;
+  const Vec3* funnelRight = apex;
   size_t apexIndex = 0, leftIndex = 0, rightIndex = 0;
+  // A side crossed the other: that other side's point becomes a corner and the new apex, and
+  // the scan restarts at the portal after it.
+  auto turnAt = [&](const Vec3* corner, size_t cornerIndex) {
+    apex = funnelLeft = funnelRight = corner;
+    apexIndex = leftIndex = rightIndex = cornerIndex;
+    sink.add(*apex, corridor[std::min(apexIndex, n - 1)], 0);
+  };
   for (size_t i = 1; i <= n; ++i) {
     const Vec3& l = left[i];
     const Vec3& r = right[i];
     // Narrow the right side: r is on or left of apex->funnelRight.
-    if (geo::orient(apex, funnelRight, r) >= 0) {
-      if (samePointXZ(apex, funnelRight) || geo::orient(apex, funnelLeft, r) < kCollinearM2) {
-        funnelRight = r;
+    if (geo::orient(*apex, *funnelRight, r) >= 0) {
+      if (samePointXZ(*apex, *funnelRight) || geo::orient(*apex, *funnelLeft, r) < kCollinearM2) {
+        funnelRight = &r;
         rightIndex = i;
       } else {  // r crosses the left side: the left point is a corner
-        apex = funnelLeft;
-        apexIndex = leftIndex;
-        sink.add(apex, corridor[std::min(apexIndex, n - 1)], 0);
-        funnelLeft = funnelRight = apex;
-        leftIndex = rightIndex = apexIndex;
+        turnAt(funnelLeft, leftIndex);
         i = apexIndex;
         continue;
       }
     }
     // Narrow the left side: l is on or right of apex->funnelLeft.
-    if (geo::orient(apex, funnelLeft, l) <= 0) {
-      if (samePointXZ(apex, funnelLeft) || geo::orient(apex, funnelRight, l) > -kCollinearM2) {
-        funnelLeft = l;
+    if (geo::orient(*apex, *funnelLeft, l) <= 0) {
+      if (samePointXZ(*apex, *funnelLeft) || geo::orient(*apex, *funnelRight, l) > -kCollinearM2) {
+        funnelLeft = &l;
         leftIndex = i;
       } else {  // l crosses the right side: the right point is a corner
-        apex = funnelRight;
-        apexIndex = rightIndex;
-        sink.add(apex, corridor[std::min(apexIndex, n - 1)], 0);
-        funnelLeft = funnelRight = apex;
-        leftIndex = rightIndex = apexIndex;
+        turnAt(funnelRight, rightIndex);
         i = apexIndex;
         continue;
       }
