@@ -41,7 +41,7 @@ Exit exitOf(const Vec3* verts, int count, float sign, const Vec3& start, const V
   exit.t = 1;
   for (int i = 0; i < count; ++i) {
     const Vec3& a = verts[i];
-    const Vec3& b = verts[(i + 1) % count];
+    const Vec3& b = verts[i + 1 == count ? 0 : i + 1];
     // Counter-clockwise in (x, z): the outward normal of a->b is (dz, -dx).
     const Vec3 outward{(b.z - a.z) * sign, 0, -(b.x - a.x) * sign};
     const float along = outward.x * delta.x + outward.z * delta.z;
@@ -100,7 +100,7 @@ RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& 
     t = exit.t;
     const Vec3 crossing = geo::madd(startPos, delta, t);
     const Vec3& a = verts[exit.edge];
-    const Vec3& b = verts[(exit.edge + 1) % count];
+    const Vec3& b = verts[exit.edge + 1 == count ? 0 : exit.edge + 1];
     PolyRef next = neighbourAcross(snapshot, current, p, exit.edge, a, b, crossing);
     if (next && !filter.passes(*view(snapshot, next).poly)) next = PolyRef{};
     if (!next) {  // a wall, or a polygon the filter rejects
