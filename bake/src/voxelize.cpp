@@ -111,7 +111,16 @@ int32_t floorCells(float heightM, float cellHeightM) { return floorToInt(heightM
 
 int32_t ceilCells(float heightM, float cellHeightM) { return ceilToInt(heightM / cellHeightM); }
 
-/// Marks the cells whose centre may lie under a ray triangle (by XZ box): only they cast rays.
+/// Lowest and highest sample position within a cell along x or z, fractions of a cell: the
+/// floor-edge sub-samples (kEdgeSamples) sit there, the centre ray at 0.5 between them.
+constexpr float kEdgeSampleMin = 0.05f;
+constexpr float kEdgeSampleMax = 0.95f;
+/// Extra reach of markRayCells beyond a triangle's XZ box, cells: far more than any rounding of
+/// a ray-triangle test, far less than a cell.
+constexpr float kRaySlackCells = 0.01f;
+
+/// Marks the cells where a ray (centre or edge sample) may hit a ray triangle, by the
+/// triangles' XZ boxes: only they cast rays.
 void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
   mask.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), 0);
   const float cs = field.cellSizeM;
@@ -125,11 +134,12 @@ void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std
       minZ = std::min(minZ, p.z - field.origin.z);
       maxZ = std::max(maxZ, p.z - field.origin.z);
     }
-    // Cell centres (c + 0.5) * cs inside [min, max].
-    const auto x0 = std::max(0, static_cast<int32_t>(std::ceil(minX / cs - 0.5f)) - 1);
-    const auto x1 = std::min(field.width - 1, static_cast<int32_t>(std::floor(maxX / cs - 0.5f)) + 1);
-    const auto z0 = std::max(0, static_cast<int32_t>(std::ceil(minZ / cs - 0.5f)) - 1);
-    const auto z1 = std::min(field.depth - 1, static_cast<int32_t>(std::floor(maxZ / cs - 0.5f)) + 1);
+    // Cells with a sample point (c + f) * cs, f in [kEdgeSampleMin, kEdgeSampleMax], inside
+    // [min, max], widened by kRaySlackCells against rounding.
+    const auto x0 = std::max(0, static_cast<int32_t>(std::ceil(minX / cs - kEdgeSampleMax - kRaySlackCells)));
+    const auto x1 = std::min(field.width - 1, static_cast<int32_t>(std::floor(maxX / cs - kEdgeSampleMin + kRaySlackCells)));
+    const auto z0 = std::max(0, static_cast<int32_t>(std::ceil(minZ / cs - kEdgeSampleMax - kRaySlackCells)));
+    const auto z1 = std::min(field.depth - 1, static_cast<int32_t>(std::floor(maxZ / cs - kEdgeSampleMin + kRaySlackCells)));
     for (int32_t cz = z0; cz <= z1; ++cz) {
       std::fill(mask.begin() + cz * field.width + x0, mask.begin() + cz * field.width + std::max(x0, x1 + 1), uint8_t{1});
     }
@@ -161,7 +171,10 @@ struct VoxelizeScratch {
 
 /// Sub-sample positions (fractions of a cell) for cells at the edge of a floor: near the four
 /// corners, inset so that a floor ending exactly on a cell edge does not leak into the cell.
-constexpr float kEdgeSamples[4][2] = {{0.05f, 0.05f}, {0.95f, 0.05f}, {0.05f, 0.95f}, {0.95f, 0.95f}};
+constexpr float kEdgeSamples[4][2] = {{kEdgeSampleMin, kEdgeSampleMin},
+                                      {kEdgeSampleMax, kEdgeSampleMin},
+                                      {kEdgeSampleMin, kEdgeSampleMax},
+                                      {kEdgeSampleMax, kEdgeSampleMax}};
 
 /// True when no span of `own` lies within climb of `top`.
 bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCells) {
