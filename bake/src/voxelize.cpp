@@ -184,10 +184,16 @@ bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCel
   return true;
 }
 
-/// True when a 4-neighbour's centre ray found a walkable floor that this cell's centre ray has
-/// no surface near (within climb): the floor's edge may cross this cell, so it is sub-sampled.
-bool atFloorEdge(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
-                 int32_t climbCells) {
+/// The corners (bits of kEdgeSamples indices) next to each side, by direction -x, +z, +x, -z.
+constexpr std::array<uint8_t, 4> kSideCorners = {0b0101, 0b1100, 0b1010, 0b0011};
+
+/// The floor-edge corners to sub-sample in cell (cx, cz), as bits of kEdgeSamples indices:
+/// the two corners on each side whose 4-neighbour's centre ray found a walkable floor that this
+/// cell's centre ray has no surface near (within climb). That floor's edge crosses the cell
+/// between the two centres, so the part of the cell it may cover lies towards that side; 0
+/// means no floor edge crosses the cell.
+uint8_t floorEdgeCorners(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
+                         int32_t climbCells) {
   const auto column = static_cast<size_t>(cx + cz * field.width);
   const std::span<const SolidSpan> own = centre.of(column);
   const auto unmatchedFloor = [&](size_t neighbour) {
@@ -197,8 +203,12 @@ bool atFloorEdge(const ColumnLists& centre, const SolidHeightfield& field, int32
     return false;
   };
   const auto width = static_cast<size_t>(field.width);
-  return (cx > 0 && unmatchedFloor(column - 1)) || (cz + 1 < field.depth && unmatchedFloor(column + width)) ||
-         (cx + 1 < field.width && unmatchedFloor(column + 1)) || (cz > 0 && unmatchedFloor(column - width));
+  uint8_t corners = 0;
+  if (cx > 0 && unmatchedFloor(column - 1)) corners |= kSideCorners[0];
+  if (cz + 1 < field.depth && unmatchedFloor(column + width)) corners |= kSideCorners[1];
+  if (cx + 1 < field.width && unmatchedFloor(column + 1)) corners |= kSideCorners[2];
+  if (cz > 0 && unmatchedFloor(column - width)) corners |= kSideCorners[3];
+  return corners;
 }
 
 /// Counting sort of the rasterized pieces by column into `sorted`. Within a column, pieces keep
@@ -330,14 +340,20 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   prefixSum(scratch.centre);
 
   // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
-  // conservative raster), four cells per packet.
+  // conservative raster) near the corners on the floor's side, sixteen rays per packet (a
+  // cell's rays may straddle two packets: spans are counted per ray).
   startLists(scratch.edge);
   for (int32_t cz = 0; cz < field.depth; ++cz) {
     for (int32_t cx = 0; cx < field.width; ++cx) {
       const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      if (scratch.rayCells[column] == 0 || !atFloorEdge(scratch.centre, field, cx, cz, input.mergeClimbCells)) continue;
-      for (const auto& sample : kEdgeSamples) addRay(column, worldX(cx, sample[0]), worldZ(cz, sample[1]));
-      if (packet.count == kPacketSize) flushInto(scratch.edge);
+      if (scratch.rayCells[column] == 0) continue;
+      const uint8_t corners = floorEdgeCorners(scratch.centre, field, cx, cz, input.mergeClimbCells);
+      if (corners == 0) continue;
+      for (int k = 0; k < 4; ++k) {
+        if ((corners & (1u << k)) == 0) continue;
+        addRay(column, worldX(cx, kEdgeSamples[k][0]), worldZ(cz, kEdgeSamples[k][1]));
+        if (packet.count == kPacketSize) flushInto(scratch.edge);
+      }
     }
   }
   if (packet.count > 0) flushInto(scratch.edge);
