@@ -124,10 +124,8 @@ struct NearestSearch {
     const Poly& poly = tile.polys[polyIndex];
     if (!filter.passes(poly)) return;
     if (gap.xzSq <= kOverBoxSlackM * kOverBoxSlackM) {  // the point may lie over the polygon
-      Vec3 verts[geo::kMaxVerts];
-      const int count = geo::polyVerts(tile, poly, verts);
       float heightM = 0;
-      if (geo::pointInPolyXZ(verts, count, entry.tile->winding[polyIndex], center) &&
+      if (geo::pointInPolyXZ(tile, poly, entry.tile->winding[polyIndex], center) &&
           geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM)) {
         offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
         return;

@@ -14,6 +14,9 @@ namespace nav::runtime::geo {
 
 /// Most vertices a polygon has.
 inline constexpr int kMaxVerts = kMaxVertsPerPoly;
+/// pointInPolyXZ's tolerance: a point this little outside an edge (twice the triangle area, m^2;
+/// within rounding) counts as inside.
+inline constexpr float kOnEdgeEpsilon = 1e-6f;
 
 /// a - b.
 inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -55,9 +58,22 @@ bool pointInPolyXZ(const Vec3* verts, int count, const Vec3& p);
 /// Inline: the queries' inner loops call it with the precomputed winding.
 inline bool pointInPolyXZ(const Vec3* verts, int count, float winding, const Vec3& p) {
   const float sign = winding != 0 ? winding : windingSign(verts, count);
-  constexpr float kEpsilon = 1e-6f;  // on an edge (within rounding) counts as inside
   for (int i = 0, j = count - 1; i < count; j = i++) {
-    if (orient(verts[j], verts[i], p) * sign < -kEpsilon) return false;
+    if (orient(verts[j], verts[i], p) * sign < -kOnEdgeEpsilon) return false;
+  }
+  return true;
+}
+/// pointInPolyXZ on `poly`'s vertices read in place from the tile (no copy; the same test),
+/// for a search that only asks whether p lies over the polygon.
+inline bool pointInPolyXZ(const TileData& tile, const Poly& poly, float winding, const Vec3& p) {
+  const int count = poly.vertCount < kMaxVerts ? poly.vertCount : kMaxVerts;
+  const Vec3* tileVerts = tile.verts.data();
+  if (winding == 0) {
+    Vec3 verts[kMaxVerts];
+    return pointInPolyXZ(verts, polyVerts(tile, poly, verts), winding, p);
+  }
+  for (int i = 0, j = count - 1; i < count; j = i++) {
+    if (orient(tileVerts[poly.verts[j]], tileVerts[poly.verts[i]], p) * winding < -kOnEdgeEpsilon) return false;
   }
   return true;
 }
