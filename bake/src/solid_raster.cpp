@@ -47,7 +47,9 @@ void splitPolygon(const ClipPolygon& in, float limit, ClipPolygon& below, ClipPo
     if (da >= 0) above.verts[aboveCount++] = a;
     if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
       const float t = da / (da - db);
-      const ClipVertex cut{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+      // Pieces cut along x are only cut along x again or measured in y: their z goes unread.
+      const float cutZ = kAxis == 0 ? a.z : a.z + (b.z - a.z) * t;
+      const ClipVertex cut{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, cutZ};
       below.verts[belowCount++] = cut;
       above.verts[aboveCount++] = cut;
     }
