@@ -24,6 +24,20 @@ constexpr float kCollinearM2 = 1e-5f;
 
 bool samePointXZ(const Vec3& a, const Vec3& b) { return geo::distSqXZ(a, b) < kSamePointM * kSamePointM; }
 
+/// One side of the funnel: its point (in the portal arrays), that point's XZ offset from the
+/// apex, and its portal index. The offsets are the differences geo::orient and samePointXZ take
+/// of apex and side, so the tests below give bit for bit the values those functions give.
+struct FunnelSide {
+  const Vec3* point;
+  float dx, dz;  // point - apex in x and z, metres
+  size_t portal;
+
+  /// geo::orient(apex, point, p) for p at offset (px, pz) from the apex.
+  float orient(float px, float pz) const { return dx * pz - dz * px; }
+  /// samePointXZ(apex, point).
+  bool atApex() const { return dx * dx + dz * dz < kSamePointM * kSamePointM; }
+};
+
 /// Collects corners into the caller's span, counting those that do not fit. A corner equal to the
 /// previous one is dropped; the end replaces a last corner it coincides with.
 struct CornerSink {
@@ -144,39 +158,40 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
 
   CornerSink sink{corners, 0, {}};
   sink.add(start, corridor.front(), kCornerStart);
-  // The apex and the funnel's sides point into left[] / right[] (no copies as the funnel moves).
+  // The apex and the funnel's sides point into left[] / right[] (no copies as the funnel moves);
+  // each side keeps its offset from the apex, so a portal point costs one subtraction per axis.
   const Vec3* apex = &left[0];
-  const Vec3* funnelLeft = apex;
-  const Vec3* funnelRight = apex;
-  size_t apexIndex = 0, leftIndex = 0, rightIndex = 0;
+  size_t apexIndex = 0;
+  FunnelSide funnelLeft{apex, 0, 0, 0}, funnelRight{apex, 0, 0, 0};
   // A side crossed the other: that other side's point becomes a corner and the new apex, and
   // the scan restarts at the portal after it.
-  auto turnAt = [&](const Vec3* corner, size_t cornerIndex) {
-    apex = funnelLeft = funnelRight = corner;
-    apexIndex = leftIndex = rightIndex = cornerIndex;
+  auto turnAt = [&](const FunnelSide& corner) {
+    apex = corner.point;
+    apexIndex = corner.portal;
+    funnelLeft = funnelRight = FunnelSide{apex, 0, 0, apexIndex};
     sink.add(*apex, corridor[std::min(apexIndex, n - 1)], 0);
   };
   for (size_t i = 1; i <= n; ++i) {
-    const Vec3& l = left[i];
-    const Vec3& r = right[i];
     // Narrow the right side: r is on or left of apex->funnelRight.
-    if (geo::orient(*apex, *funnelRight, r) >= 0) {
-      if (samePointXZ(*apex, *funnelRight) || geo::orient(*apex, *funnelLeft, r) < kCollinearM2) {
-        funnelRight = &r;
-        rightIndex = i;
+    const Vec3& r = right[i];
+    const float rx = r.x - apex->x, rz = r.z - apex->z;
+    if (funnelRight.orient(rx, rz) >= 0) {
+      if (funnelRight.atApex() || funnelLeft.orient(rx, rz) < kCollinearM2) {
+        funnelRight = FunnelSide{&r, rx, rz, i};
       } else {  // r crosses the left side: the left point is a corner
-        turnAt(funnelLeft, leftIndex);
+        turnAt(funnelLeft);
         i = apexIndex;
         continue;
       }
     }
     // Narrow the left side: l is on or right of apex->funnelLeft.
-    if (geo::orient(*apex, *funnelLeft, l) <= 0) {
-      if (samePointXZ(*apex, *funnelLeft) || geo::orient(*apex, *funnelRight, l) > -kCollinearM2) {
-        funnelLeft = &l;
-        leftIndex = i;
+    const Vec3& l = left[i];
+    const float lx = l.x - apex->x, lz = l.z - apex->z;
+    if (funnelLeft.orient(lx, lz) <= 0) {
+      if (funnelLeft.atApex() || funnelRight.orient(lx, lz) > -kCollinearM2) {
+        funnelLeft = FunnelSide{&l, lx, lz, i};
       } else {  // l crosses the right side: the right point is a corner
-        turnAt(funnelRight, rightIndex);
+        turnAt(funnelRight);
         i = apexIndex;
         continue;
       }
