@@ -276,6 +276,51 @@ TEST_CASE("queries on other threads stay valid while tiles are swapped", "[runti
   CHECK(complete.load() > 0);
 }
 
+TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin safely", "[runtime][core][concurrency]") {
+  // Readers keep making a NavQuery (taking a hazard slot), reading through its pinned snapshot
+  // and dropping it (giving the slot back) while a writer swaps and reclaims. A pin that failed
+  // to protect its snapshot would read freed tiles (ASan, TSan); a slot left pinning would keep
+  // a retired snapshot alive after everyone is gone.
+  NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
+  for (int x = 0; x < 3; ++x) REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(x, 0))).ok());
+  std::atomic<bool> stop{false};
+  std::atomic<int> invalid{0}, paths{0};
+  auto reader = [&] {
+    std::vector<PolyRef> corridor;
+    for (int k = 0; k < 3000 && !stop.load(); ++k) {
+      NavQuery query(mesh);
+      if (k % 3 == 0) query.hold();  // some contexts stay on one snapshot for all their calls
+      const NearestPoly a = query.findNearestPoly({1.5f, 0, 3.5f}, {});
+      const NearestPoly b = query.findNearestPoly({22.5f, 0, 3.5f}, {});
+      if (a.status != QueryStatus::Ok || b.status != QueryStatus::Ok) {
+        ++invalid;
+        continue;
+      }
+      const PathResult path = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
+      if (path.status == QueryStatus::StaleRef) continue;
+      const Snapshot* ran = query.snapshot();
+      for (const PolyRef ref : corridor) {
+        const auto [tile, poly] = ran->polyOf(ref);  // reads the pinned snapshot's tiles
+        if (tile == nullptr || poly == nullptr || poly->vertCount < 3) ++invalid;
+      }
+      if (path.status != QueryStatus::Ok) ++invalid;
+      ++paths;
+    }
+  };
+  std::thread r1(reader), r2(reader);
+  GridSpec holed = tileSpec(1, 0);
+  holed.walkable = [](int i, int j) { return i != 4 || j > 5; };
+  for (int swap = 0; swap < 600 && paths.load() < 4000; ++swap) {
+    REQUIRE(mesh.replaceTile(nav::test::makeGridTile(swap % 2 ? holed : tileSpec(1, 0))).ok());
+  }
+  stop = true;
+  r1.join();
+  r2.join();
+  CHECK(invalid.load() == 0);
+  CHECK(paths.load() > 0);
+  CHECK(mesh.reclaim() == 0);  // every context is gone: no slot pins a retired snapshot
+}
+
 TEST_CASE("hold() keeps one snapshot across calls until unhold()", "[runtime][core][stale]") {
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
