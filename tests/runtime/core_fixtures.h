@@ -24,6 +24,14 @@ struct GridSpec {
   std::function<float(float, float)> height = [](float, float) { return 0.0f; };  ///< y(x, z)
 };
 
+/// The default GridSpec (a flat, fully walkable 8 x 8 tile) at tile grid coordinate (x, z).
+inline GridSpec gridSpecAt(int32_t x, int32_t z = 0) {
+  GridSpec spec;
+  spec.tileX = x;
+  spec.tileZ = z;
+  return spec;
+}
+
 /// Builds the grid tile; boundary edges of the tile are portals, edges to missing cells walls.
 inline TileData makeGridTile(const GridSpec& spec) {
   TileData tile;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
+#include <optional>
 #include <thread>
 
 #include "core_fixtures.h"
@@ -17,11 +19,30 @@ using nav::test::GridSpec;
 
 namespace {
 
-GridSpec tileSpec(int32_t x, int32_t z) {
-  GridSpec spec;
-  spec.tileX = x;
-  spec.tileZ = z;
-  return spec;
+GridSpec tileSpec(int32_t x, int32_t z) { return nav::test::gridSpecAt(x, z); }
+
+/// Three flat tiles in a row, (0, 0) .. (2, 0): the mesh the swap stress tests query across.
+void addTileRow(NavMesh& mesh) {
+  for (int x = 0; x < 3; ++x) REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(x, 0))).ok());
+}
+
+/// Nearest polygons at both ends of the tile row, then A* between them. Null when a nearest
+/// query failed (never expected); a StaleRef path means a swap came between the calls.
+std::optional<PathResult> pathAcrossRow(NavQuery& query, std::vector<PolyRef>& corridor) {
+  const NearestPoly a = query.findNearestPoly({1.5f, 0, 3.5f}, {});
+  const NearestPoly b = query.findNearestPoly({22.5f, 0, 3.5f}, {});
+  if (a.status != QueryStatus::Ok || b.status != QueryStatus::Ok) return std::nullopt;
+  return query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
+}
+
+/// Swaps the row's middle tile between open and holed up to `swaps` times, stopping early once
+/// `enough()` holds.
+void swapMiddleTile(NavMesh& mesh, int swaps, const std::function<bool()>& enough) {
+  GridSpec holed = tileSpec(1, 0);
+  holed.walkable = [](int i, int j) { return i != 4 || j > 5; };
+  for (int swap = 0; swap < swaps && !enough(); ++swap) {
+    REQUIRE(mesh.replaceTile(nav::test::makeGridTile(swap % 2 ? holed : tileSpec(1, 0))).ok());
+  }
 }
 
 /// A NavFile in memory holding `tiles` (through the real codec).
@@ -242,33 +263,27 @@ TEST_CASE("tile by tile loading from a file", "[runtime][core][update]") {
 
 TEST_CASE("queries on other threads stay valid while tiles are swapped", "[runtime][core][concurrency]") {
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
-  for (int x = 0; x < 3; ++x) REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(x, 0))).ok());
+  addTileRow(mesh);
   std::atomic<bool> stop{false};
   std::atomic<int> invalid{0}, complete{0};
   auto reader = [&] {
     NavQuery query(mesh);
     std::vector<PolyRef> corridor;
     for (int k = 0; k < 4000 && !stop.load(); ++k) {
-      const NearestPoly a = query.findNearestPoly({1.5f, 0, 3.5f}, {});
-      const NearestPoly b = query.findNearestPoly({22.5f, 0, 3.5f}, {});
-      if (a.status != QueryStatus::Ok || b.status != QueryStatus::Ok) {
+      const std::optional<PathResult> path = pathAcrossRow(query, corridor);
+      if (!path) {
         ++invalid;
         continue;
       }
-      const PathResult path = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
-      if (path.status == QueryStatus::StaleRef) continue;  // a swap between nearest and path
+      if (path->status == QueryStatus::StaleRef) continue;  // a swap between nearest and path
       const Snapshot* ran = query.snapshot();
       const bool refsValid = std::all_of(corridor.begin(), corridor.end(), [&](PolyRef r) { return ran->isValid(r); });
-      if (path.status != QueryStatus::Ok || !refsValid) ++invalid;
-      if (path.status == QueryStatus::Ok) ++complete;
+      if (path->status != QueryStatus::Ok || !refsValid) ++invalid;
+      if (path->status == QueryStatus::Ok) ++complete;
     }
   };
   std::thread r1(reader), r2(reader);
-  GridSpec holed = tileSpec(1, 0);
-  holed.walkable = [](int i, int j) { return i != 4 || j > 5; };
-  for (int swap = 0; swap < 400; ++swap) {
-    REQUIRE(mesh.replaceTile(nav::test::makeGridTile(swap % 2 ? holed : tileSpec(1, 0))).ok());
-  }
+  swapMiddleTile(mesh, 400, [] { return false; });
   stop = true;
   r1.join();
   r2.join();
@@ -282,7 +297,7 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
   // to protect its snapshot would read freed tiles (ASan, TSan); a slot left pinning would keep
   // a retired snapshot alive after everyone is gone.
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
-  for (int x = 0; x < 3; ++x) REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(x, 0))).ok());
+  addTileRow(mesh);
   std::atomic<bool> stop{false};
   std::atomic<int> invalid{0}, paths{0};
   auto reader = [&] {
@@ -290,29 +305,23 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
     for (int k = 0; k < 3000 && !stop.load(); ++k) {
       NavQuery query(mesh);
       if (k % 3 == 0) query.hold();  // some contexts stay on one snapshot for all their calls
-      const NearestPoly a = query.findNearestPoly({1.5f, 0, 3.5f}, {});
-      const NearestPoly b = query.findNearestPoly({22.5f, 0, 3.5f}, {});
-      if (a.status != QueryStatus::Ok || b.status != QueryStatus::Ok) {
+      const std::optional<PathResult> path = pathAcrossRow(query, corridor);
+      if (!path) {
         ++invalid;
         continue;
       }
-      const PathResult path = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
-      if (path.status == QueryStatus::StaleRef) continue;
+      if (path->status == QueryStatus::StaleRef) continue;
       const Snapshot* ran = query.snapshot();
       for (const PolyRef ref : corridor) {
         const auto [tile, poly] = ran->polyOf(ref);  // reads the pinned snapshot's tiles
         if (tile == nullptr || poly == nullptr || poly->vertCount < 3) ++invalid;
       }
-      if (path.status != QueryStatus::Ok) ++invalid;
+      if (path->status != QueryStatus::Ok) ++invalid;
       ++paths;
     }
   };
   std::thread r1(reader), r2(reader);
-  GridSpec holed = tileSpec(1, 0);
-  holed.walkable = [](int i, int j) { return i != 4 || j > 5; };
-  for (int swap = 0; swap < 600 && paths.load() < 4000; ++swap) {
-    REQUIRE(mesh.replaceTile(nav::test::makeGridTile(swap % 2 ? holed : tileSpec(1, 0))).ok());
-  }
+  swapMiddleTile(mesh, 600, [&] { return paths.load() >= 4000; });
   stop = true;
   r1.join();
   r2.join();

@@ -13,21 +13,15 @@ using nav::test::GridSpec;
 
 namespace {
 
-GridSpec tileAt(int32_t x) {
-  GridSpec spec;
-  spec.tileX = x;
-  return spec;
-}
-
 /// Two 8 x 8 tiles side by side and a corridor from the first into the second.
 struct TwoTiles {
-  NavMesh mesh{nav::test::gridParams(tileAt(0))};
+  NavMesh mesh{nav::test::gridParams(nav::test::gridSpecAt(0))};
   NavQuery query{mesh};
   NearestPoly a, b;
   std::vector<PolyRef> corridor;
   TwoTiles() {
-    REQUIRE(mesh.addTile(nav::test::makeGridTile(tileAt(0))).ok());
-    REQUIRE(mesh.addTile(nav::test::makeGridTile(tileAt(1))).ok());
+    REQUIRE(mesh.addTile(nav::test::makeGridTile(nav::test::gridSpecAt(0))).ok());
+    REQUIRE(mesh.addTile(nav::test::makeGridTile(nav::test::gridSpecAt(1))).ok());
     a = query.findNearestPoly({1.5f, 0, 1.5f}, {});
     b = query.findNearestPoly({12.5f, 0, 5.5f}, {});
     REQUIRE(query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor).status == QueryStatus::Ok);
@@ -61,7 +55,7 @@ TEST_CASE("an edited corridor is checked again", "[runtime][q3][corridor]") {
 
 TEST_CASE("the last corridor is checked again after a tile swap", "[runtime][q3][corridor]") {
   TwoTiles t;
-  REQUIRE(t.mesh.replaceTile(nav::test::makeGridTile(tileAt(1))).ok());
+  REQUIRE(t.mesh.replaceTile(nav::test::makeGridTile(nav::test::gridSpecAt(1))).ok());
   std::vector<PathCorner> corners;
   CHECK(t.query.findStraightPath(t.a.point, t.b.point, t.corridor, corners).status == QueryStatus::StaleRef);
 }
