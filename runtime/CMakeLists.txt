@@ -3,6 +3,7 @@
 add_library(nav_runtime STATIC
   src/bezier.cpp
   src/find_path.cpp
+  src/islands.cpp
   src/mesh_access.cpp
   src/nav_mesh.cpp
   src/nav_mesh_load.cpp

@@ -6,17 +6,21 @@
 /// end polygon's entry point to the end point. The heuristic is the straight-line distance times
 /// the filter's cheapest area cost, so it never overestimates. Nodes are re-opened when a
 /// cheaper way reaches them (entry points differ per parent, as in Detour's dtNavMeshQuery).
-/// When the goal is unreachable (or the node budget runs out) the corridor ends at the visited
-/// polygon whose closest point lies nearest the goal.
+/// When the goal is unreachable (or the node budget runs out) the corridor ends at the reachable
+/// (visited) polygon whose closest point lies nearest the goal. When the end polygon lies on
+/// another island (islands.h) and the filter accepts the start's whole island, that polygon is
+/// found by scanning the island, and the search runs only to it instead of through the island.
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
+#include <optional>
 #if defined(__SSE__)
 #include <immintrin.h>
 #endif
 
+#include "islands.h"
 #include "mesh_access.h"
 #include "nav/runtime/nav_query.h"
 #include "query_scratch.h"
@@ -235,18 +239,59 @@ constexpr float kBoundSlack = 0.9999f;
 
 /// Squared 3D distance from `pos` to `box` (0 inside): a lower bound of the squared distance to
 /// any point of the box.
-float boxDistSq(const Aabb& box, const Vec3& pos) {
-  const float gapX = std::max({box.min.x - pos.x, 0.0f, pos.x - box.max.x});
-  const float gapY = std::max({box.min.y - pos.y, 0.0f, pos.y - box.max.y});
-  const float gapZ = std::max({box.min.z - pos.z, 0.0f, pos.z - box.max.z});
+[[gnu::always_inline]] inline float boxDistSq(const Aabb& box, const Vec3& pos) {
+  const float gapX = std::max(std::max(box.min.x - pos.x, pos.x - box.max.x), 0.0f);
+  const float gapY = std::max(std::max(box.min.y - pos.y, pos.y - box.max.y), 0.0f);
+  const float gapZ = std::max(std::max(box.min.z - pos.z, pos.z - box.max.z), 0.0f);
   return gapX * gapX + gapY * gapY + gapZ * gapZ;
 }
 
+/// Keeps, among the candidate polygons offered, the one whose closest point lies nearest `goal`
+/// (3D); ties go to the lower candidate index. A seed candidate likely to lie near is measured
+/// first, so that its distance lets lower bounds skip most other candidates before their closest
+/// point is worked out: first the distance to the polygon's surface box (worked out when its
+/// tile was added; a few inline instructions), then its shape in XZ (surfaceDistSqBound).
+class NearestToGoal {
+ public:
+  NearestToGoal(const Snapshot& snapshot, const Vec3& goal, PolyRef seedRef, uint32_t seedIndex)
+      : snapshot_(snapshot), goal_(goal), seed_(seedIndex), best_(seedIndex),
+        bestDistSq_(distSqOf(view(snapshot, seedRef))) {}
+
+  /// Offers candidate `index`, polygon `ref` with surface box `box` (surfaceBoxOf; the seed is
+  /// skipped: it was measured first).
+  void offer(PolyRef ref, const Aabb& box, uint32_t index) {
+    if (index == seed_ || cannotWin(boxDistSq(box, goal_), index)) return;
+    const PolyView p = view(snapshot_, ref);
+    if (cannotWin(surfaceDistSqBound(p, box, goal_, bestDistSq_ / kBoundSlack), index)) return;
+    const float distSq = distSqOf(p);
+    if (distSq < bestDistSq_ || (distSq == bestDistSq_ && index < best_)) {
+      bestDistSq_ = distSq;
+      best_ = index;
+    }
+  }
+  /// The index of the nearest candidate offered so far.
+  uint32_t best() const { return best_; }
+
+ private:
+  float distSqOf(const PolyView& p) const {
+    bool overPoly = false;
+    const Vec3 d = geo::sub(closestPointOn(p, goal_, overPoly), goal_);
+    return d.x * d.x + d.y * d.y + d.z * d.z;
+  }
+  bool cannotWin(float lowerBoundSq, uint32_t index) const {
+    lowerBoundSq *= kBoundSlack;
+    return lowerBoundSq > bestDistSq_ || (lowerBoundSq == bestDistSq_ && index > best_);
+  }
+
+  const Snapshot& snapshot_;
+  const Vec3 goal_;
+  const uint32_t seed_;
+  uint32_t best_;
+  float bestDistSq_;
+};
+
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
-/// (ties: the lower node index). The node whose entry point lies nearest the goal (3D) is measured
-/// first, so that its distance lets lower bounds skip most other nodes before their closest point
-/// is worked out: first the distance to the polygon's surface box (worked out when its tile was
-/// added; a few inline instructions), then its shape in XZ (surfaceDistSqBound).
+/// (ties: the lower node index). The seed is the node whose entry point lies nearest the goal.
 uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& nodes, const Vec3& goal) {
   uint32_t seed = 0;
   float seedDistSq = INFINITY;
@@ -255,30 +300,44 @@ uint32_t closestToGoal(const Snapshot& snapshot, const std::vector<SearchNode>& 
     const float distSq = d.x * d.x + d.y * d.y + d.z * d.z;
     if (distSq < seedDistSq || i == 0) seed = i, seedDistSq = distSq;
   }
-  auto distSqOf = [&](const PolyView& p) {
-    bool overPoly = false;
-    const Vec3 d = geo::sub(closestPointOn(p, goal, overPoly), goal);
-    return d.x * d.x + d.y * d.y + d.z * d.z;
-  };
-  uint32_t best = seed;
-  float bestDistSq = distSqOf(view(snapshot, nodes[seed].ref));
-  auto cannotWin = [&](float lowerBoundSq, uint32_t i) {
-    lowerBoundSq *= kBoundSlack;
-    return lowerBoundSq > bestDistSq || (lowerBoundSq == bestDistSq && i > best);
-  };
-  for (uint32_t i = 0; i < nodes.size(); ++i) {
-    const PolyRef ref = nodes[i].ref;
-    const Aabb& box = surfaceBoxOf(snapshot, ref);
-    if (i == seed || cannotWin(boxDistSq(box, goal), i)) continue;
-    const PolyView p = view(snapshot, ref);
-    if (cannotWin(surfaceDistSqBound(p, box, goal, bestDistSq / kBoundSlack), i)) continue;
-    const float distSq = distSqOf(p);
-    if (distSq < bestDistSq || (distSq == bestDistSq && i < best)) {
-      bestDistSq = distSq;
-      best = i;
-    }
+  NearestToGoal nearest(snapshot, goal, nodes[seed].ref, seed);
+  for (uint32_t i = 0; i < nodes.size(); ++i) nearest.offer(nodes[i].ref, surfaceBoxOf(snapshot, nodes[i].ref), i);
+  return nearest.best();
+}
+
+/// Where a search that cannot reach the end polygon must go instead: the end of the partial path.
+struct PartialTarget {
+  PolyRef ref;  ///< the reachable polygon whose closest point lies nearest the goal
+  Vec3 pos;     ///< that closest point
+};
+
+/// When the end polygon lies on another island than the start (islands.h), no path reaches it,
+/// whatever the filter. When the filter also accepts every polygon of the start's island, every
+/// one of them is reachable, so the partial path's end is found by scanning the island (ties: the
+/// first in dense order) and the search needs to run only to it, not through the whole island.
+/// Nothing when the end may be reachable, or when the filter leaves out part of the island (then
+/// only the search knows what it can reach).
+std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef,
+                                                   const Vec3& endPos, const QueryFilter& filter) {
+  const detail::IslandTable* islands = snapshot.islands();
+  if (islands == nullptr) return std::nullopt;
+  const uint32_t island = islands->islandOf[snapshot.denseIndexOf(startRef)];
+  if (island == islands->islandOf[snapshot.denseIndexOf(endRef)]) return std::nullopt;
+  const uint64_t usableAreas = filter.includeAreaMask & ~filter.excludeAreaMask;
+  if (!islands->acceptsAll(island, usableAreas, filter.includeFlags, filter.excludeFlags)) return std::nullopt;
+  const std::span<const PolyRef> members = islands->membersOf(island);
+  const std::span<const Aabb> boxes = islands->memberBoxesOf(island);
+  uint32_t seed = 0;
+  float seedDistSq = INFINITY;
+  for (uint32_t i = 0; i < members.size(); ++i) {
+    const float distSq = boxDistSq(boxes[i], endPos);
+    if (distSq < seedDistSq) seed = i, seedDistSq = distSq;
   }
-  return best;
+  NearestToGoal nearest(snapshot, endPos, members[seed], seed);
+  for (uint32_t i = 0; i < members.size(); ++i) nearest.offer(members[i], boxes[i], i);
+  const PolyRef ref = members[nearest.best()];
+  bool overPoly = false;
+  return PartialTarget{ref, closestPointOn(view(snapshot, ref), endPos, overPoly)};
 }
 
 }  // namespace
@@ -307,12 +366,19 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     return result;
   }
   SearchOutcome outcome;
+  bool endReachable = true;
   try {
-    PathSearch search(snapshot, scratch, filter, terms.heuristicScale, endRef, endPos, options.maxNodes);
+    // An end on another island: search towards the partial path's end instead (when known).
+    const std::optional<PartialTarget> partial = partialTargetByIsland(snapshot, startRef, endRef, endPos, filter);
+    endReachable = !partial;
+    const PolyRef targetRef = partial ? partial->ref : endRef;
+    const Vec3 targetPos = partial ? partial->pos : endPos;
+    PathSearch search(snapshot, scratch, filter, terms.heuristicScale, targetRef, targetPos, options.maxNodes);
     outcome = search.run(startRef, startPos);
     if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
-    const bool shortcut = outcome.reached && !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, endPos) &&
-                          tryStraightShortcut(snapshot, startRef, endRef, startPos, endPos, filter,
+    const bool shortcut = outcome.reached &&
+                          !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, targetPos) &&
+                          tryStraightShortcut(snapshot, startRef, targetRef, startPos, targetPos, filter,
                                               scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
     if (shortcut) {
       result.polysNeeded = scratch.shortcut.size();
@@ -325,13 +391,14 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
-  result.complete = outcome.reached;
+  const bool complete = outcome.reached && endReachable;
+  result.complete = complete;
   result.budgetHit = outcome.budgetHit;
   result.nodesTouched = static_cast<uint32_t>(scratch.nodes.size());
   if (result.polyCount < result.polysNeeded) {
     result.status = QueryStatus::BufferTooSmall;
   } else {
-    result.status = outcome.reached ? QueryStatus::Ok : QueryStatus::Partial;
+    result.status = complete ? QueryStatus::Ok : QueryStatus::Partial;
   }
   return result;
 }

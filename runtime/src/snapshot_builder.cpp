@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "islands.h"
 #include "tile_links.h"
 
 namespace nav::runtime {
@@ -114,6 +115,7 @@ std::shared_ptr<const Snapshot> SnapshotBuilder::finish() {
   refreshSlots(false);  // tile pointers and salts first: the linker reads them
   relink();
   refreshSlots(true);
+  next_->islands_ = detail::buildIslands(*next_);
   return std::move(next_);
 }
 

@@ -24,7 +24,8 @@ class SnapshotBuilder {
   bool put(std::shared_ptr<const detail::MeshTile> tile);
   /// Removes the tile at `key` (the slot's salt changes). False when none is resident.
   bool remove(const TileKey& key);
-  /// Relinks the changed tiles and their neighbours and returns the finished snapshot.
+  /// Relinks the changed tiles and their neighbours, labels the islands again (islands.h) and
+  /// returns the finished snapshot.
   std::shared_ptr<const Snapshot> finish();
 
  private:

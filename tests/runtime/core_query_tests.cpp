@@ -188,8 +188,9 @@ TEST_CASE("unreachable goal gives a partial path to the closest reachable polygo
   REQUIRE(result.straight.status == QueryStatus::Ok);
   CHECK(result.corners.back().pos.x == Approx(5.0f));
   CHECK(result.corners.back().pos.z == Approx(7.5f));
-  // The whole island was searched, no more.
-  CHECK(result.path.nodesTouched == 50);
+  // The goal lies on the other island: the partial path's end was found by scanning the start's
+  // island, and the search ran only towards it, not through all 50 of its polygons.
+  CHECK(result.path.nodesTouched < 50);
 }
 
 TEST_CASE("node budget stops the search and reports Partial", "[runtime][core][path]") {

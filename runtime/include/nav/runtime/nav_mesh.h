@@ -116,6 +116,7 @@ struct TileIndexEntry {
   TileKey key;        ///< grid coordinate
   uint32_t slot = 0;  ///< slot holding the tile
 };
+struct IslandTable;  // runtime/src/islands.h: connected components of the polygons
 }  // namespace detail
 
 /// An immutable view of the mesh at one moment: every tile, its links and its generation.
@@ -159,6 +160,9 @@ class Snapshot {
   std::span<const detail::TileIndexEntry> index() const noexcept { return index_; }
   /// Internal: slots of every layer at (x, z) appended to `out`.
   void slotsAt(int32_t x, int32_t z, std::vector<uint32_t>& out) const;
+  /// Internal: the islands (connected components) of the polygons; null in an empty mesh's
+  /// first snapshot.
+  const detail::IslandTable* islands() const noexcept { return islands_.get(); }
 
  private:
   friend class NavMesh;
@@ -171,6 +175,7 @@ class Snapshot {
   std::vector<std::shared_ptr<const detail::TileLinks>> linkOwners_;   // by slot
   std::vector<detail::TileIndexEntry> index_;                          // sorted by key
   std::vector<uint32_t> freeSlots_;  // empty slots whose salt was bumped, reused LIFO
+  std::shared_ptr<const detail::IslandTable> islands_;  // rebuilt by every SnapshotBuilder::finish
 };
 
 /// A tile validated and cooked for the runtime (its derived data built) once, ready to be put
