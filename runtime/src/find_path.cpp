@@ -258,16 +258,18 @@ class NearestToGoal {
         bestDistSq_(distSqOf(view(snapshot, seedRef))) {}
 
   /// Offers candidate `index`, polygon `ref` with surface box `box` (surfaceBoxOf; the seed is
-  /// skipped: it was measured first).
-  void offer(PolyRef ref, const Aabb& box, uint32_t index) {
-    if (index == seed_ || cannotWin(boxDistSq(box, goal_), index)) return;
+  /// skipped: it was measured first). True when it became the nearest.
+  bool offer(PolyRef ref, const Aabb& box, uint32_t index) {
+    if (index == seed_ || cannotWin(boxDistSq(box, goal_), index)) return false;
     const PolyView p = view(snapshot_, ref);
-    if (cannotWin(surfaceDistSqBound(p, box, goal_, bestDistSq_ / kBoundSlack), index)) return;
+    if (cannotWin(surfaceDistSqBound(p, box, goal_, bestDistSq_ / kBoundSlack), index)) return false;
     const float distSq = distSqOf(p);
     if (distSq < bestDistSq_ || (distSq == bestDistSq_ && index < best_)) {
       bestDistSq_ = distSq;
       best_ = index;
+      return true;
     }
+    return false;
   }
   /// The index of the nearest candidate offered so far.
   uint32_t best() const { return best_; }
@@ -314,28 +316,31 @@ struct PartialTarget {
 /// When the end polygon lies on another island than the start (islands.h), no path reaches it,
 /// whatever the filter. When the filter also accepts every polygon of the start's island, every
 /// one of them is reachable, so the partial path's end is found by scanning the island (ties: the
-/// first in dense order) and the search needs to run only to it, not through the whole island.
-/// Nothing when the end may be reachable, or when the filter leaves out part of the island (then
+/// first in forEachIslandPoly's order) and the search needs to run only to it, not through the
+/// whole island. Nothing when the end may be reachable, or when the filter leaves out part of the island (then
 /// only the search knows what it can reach).
 std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef,
                                                    const Vec3& endPos, const QueryFilter& filter) {
   const detail::IslandTable* islands = snapshot.islands();
   if (islands == nullptr) return std::nullopt;
-  const uint32_t island = islands->islandOf[snapshot.denseIndexOf(startRef)];
-  if (island == islands->islandOf[snapshot.denseIndexOf(endRef)]) return std::nullopt;
+  const uint32_t island = islands->islandOf(snapshot, startRef);
+  if (island == islands->islandOf(snapshot, endRef)) return std::nullopt;
   const uint64_t usableAreas = filter.includeAreaMask & ~filter.excludeAreaMask;
   if (!islands->acceptsAll(island, usableAreas, filter.includeFlags, filter.excludeFlags)) return std::nullopt;
-  const std::span<const PolyRef> members = islands->membersOf(island);
-  const std::span<const Aabb> boxes = islands->memberBoxesOf(island);
-  uint32_t seed = 0;
+  PolyRef seedRef;
+  uint32_t seed = 0, i = 0;
   float seedDistSq = INFINITY;
-  for (uint32_t i = 0; i < members.size(); ++i) {
-    const float distSq = boxDistSq(boxes[i], endPos);
-    if (distSq < seedDistSq) seed = i, seedDistSq = distSq;
-  }
-  NearestToGoal nearest(snapshot, endPos, members[seed], seed);
-  for (uint32_t i = 0; i < members.size(); ++i) nearest.offer(members[i], boxes[i], i);
-  const PolyRef ref = members[nearest.best()];
+  detail::forEachIslandPoly(snapshot, *islands, island, [&](PolyRef ref, const Aabb& box) {
+    const float distSq = boxDistSq(box, endPos);
+    if (distSq < seedDistSq || i == 0) seedRef = ref, seed = i, seedDistSq = distSq;
+    ++i;
+  });
+  NearestToGoal nearest(snapshot, endPos, seedRef, seed);
+  PolyRef ref = seedRef;
+  i = 0;
+  detail::forEachIslandPoly(snapshot, *islands, island, [&](PolyRef candidate, const Aabb& box) {
+    if (nearest.offer(candidate, box, i++)) ref = candidate;
+  });
   bool overPoly = false;
   return PartialTarget{ref, closestPointOn(view(snapshot, ref), endPos, overPoly)};
 }

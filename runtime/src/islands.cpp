@@ -1,6 +1,7 @@
 /// @file islands.cpp
-/// buildIslands(): union-find over every link of a finished snapshot, then one pass that numbers
-/// the islands in dense order and groups their polygons (see islands.h).
+/// buildTileParts(): a flood fill over a tile's internal links, once per cooked tile.
+/// buildIslands(): union-find over the snapshot's tile parts, joined by cross-tile links, on
+/// every finished snapshot (see islands.h).
 
 #include "islands.h"
 
@@ -12,19 +13,19 @@ namespace nav::runtime::detail {
 
 namespace {
 
-/// Disjoint sets over dense polygon indices (union by index, path halving).
+/// Disjoint sets over indices 0 .. count-1; the lowest index of a set is its root.
 class DisjointSets {
  public:
   explicit DisjointSets(uint32_t count) : parent_(count) { std::iota(parent_.begin(), parent_.end(), 0u); }
 
   uint32_t find(uint32_t x) {
     while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
+      parent_[x] = parent_[parent_[x]];  // path halving
       x = parent_[x];
     }
     return x;
   }
-  /// Joins the sets of a and b; the lower root stays the root.
+  /// Joins the sets of a and b.
   void join(uint32_t a, uint32_t b) {
     a = find(a);
     b = find(b);
@@ -36,86 +37,90 @@ class DisjointSets {
   std::vector<uint32_t> parent_;
 };
 
-/// Joins every polygon of the tile in `slot` with each polygon a link leads to.
-void joinLinks(const Snapshot& snapshot, uint32_t slot, DisjointSets& sets) {
+/// Joins, for the tile in `slot`, the part of each portal polygon with the part of every polygon
+/// its cross-tile links lead to (snapshot-wide part indices, table.firstPartBySlot).
+void joinAcrossTiles(const Snapshot& snapshot, const IslandTable& table, uint32_t slot, DisjointSets& sets) {
   const SlotEntry& entry = snapshot.slots()[slot];
   const MeshTile& tile = *entry.tile;
-  for (uint32_t p = 0; p < tile.data.polys.size(); ++p) {
-    const uint32_t dense = entry.polyBase + p;
-    const PolyLinks links = tile.polyLinks[p];
-    for (uint32_t k = links.first; k < links.first + links.count; ++k) {
-      sets.join(dense, entry.polyBase + tile.internalLinks[k].poly);
+  for (const auto& side : tile.portalEdges) {
+    for (const auto& [poly, edge] : side) {
+      const uint32_t from = table.firstPartBySlot[slot] + tile.parts.partOf[poly];
+      for (const CrossLink& link : crossLinksOfChecked(snapshot, encodePolyRef(entry.salt, slot, poly))) {
+        if (link.edge != edge) continue;
+        const uint32_t targetSlot = slotOf(link.target);
+        const MeshTile& target = *snapshot.slots()[targetSlot].tile;
+        sets.join(from, table.firstPartBySlot[targetSlot] + target.parts.partOf[polyIndexOf(link.target)]);
+      }
     }
-    if (!links.hasPortal) continue;
-    for (const CrossLink& link : crossLinksOfChecked(snapshot, encodePolyRef(entry.salt, slot, p))) {
-      sets.join(dense, snapshot.denseIndexOf(link.target));
-    }
   }
-}
-
-/// The ref of every polygon, by dense index.
-std::vector<PolyRef> refsByDense(const Snapshot& snapshot) {
-  std::vector<PolyRef> refs(snapshot.polygonCount());
-  const std::span<const SlotEntry> slots = snapshot.slots();
-  for (uint32_t slot = 0; slot < slots.size(); ++slot) {
-    if (slots[slot].tile == nullptr) continue;
-    const auto count = static_cast<uint32_t>(slots[slot].tile->data.polys.size());
-    for (uint32_t p = 0; p < count; ++p) refs[slots[slot].polyBase + p] = encodePolyRef(slots[slot].salt, slot, p);
-  }
-  return refs;
-}
-
-/// Adds polygon `poly`'s area and flags to island `island`'s summary (first: its first polygon).
-void summarise(IslandTable& table, uint32_t island, const Poly& poly, bool first) {
-  if (first) {
-    table.areaMask.push_back(0);
-    table.flagsAll.push_back(0xffff);
-    table.flagsAny.push_back(0);
-    table.oddArea.push_back(0);
-  }
-  if (poly.area < kAreaCount) table.areaMask[island] |= 1ull << poly.area;
-  else table.oddArea[island] = 1;
-  table.flagsAll[island] &= poly.flags;
-  table.flagsAny[island] |= poly.flags;
 }
 
 }  // namespace
 
-std::shared_ptr<const IslandTable> buildIslands(const Snapshot& snapshot) {
-  const uint32_t count = snapshot.polygonCount();
-  DisjointSets sets(count);
-  const std::span<const SlotEntry> slots = snapshot.slots();
-  for (uint32_t slot = 0; slot < slots.size(); ++slot) {
-    if (slots[slot].tile != nullptr) joinLinks(snapshot, slot, sets);
-  }
-  auto table = std::make_shared<IslandTable>();
-  table->islandOf.assign(count, 0);
-  // A root is the lowest dense index of its set, so islands numbered as roots are met run in
-  // dense order of their first polygon.
-  std::vector<uint32_t> islandOfRoot(count, UINT32_MAX);
-  std::vector<uint32_t> sizes;
-  const std::vector<PolyRef> refs = refsByDense(snapshot);
-  for (uint32_t dense = 0; dense < count; ++dense) {
-    const uint32_t root = sets.find(dense);
-    const bool first = islandOfRoot[root] == UINT32_MAX;
-    if (first) {
-      islandOfRoot[root] = static_cast<uint32_t>(sizes.size());
-      sizes.push_back(0);
+TileParts buildTileParts(const MeshTile& tile) {
+  const auto count = static_cast<uint32_t>(tile.data.polys.size());
+  TileParts parts;
+  parts.partOf.assign(count, UINT16_MAX);
+  parts.polys.reserve(count);
+  parts.boxes.reserve(count);
+  parts.firstByPart.push_back(0);
+  std::vector<uint16_t> stack;
+  for (uint32_t seed = 0; seed < count; ++seed) {
+    if (parts.partOf[seed] != UINT16_MAX) continue;
+    const auto part = static_cast<uint16_t>(parts.count());
+    parts.summary.emplace_back();
+    parts.partOf[seed] = part;
+    stack.push_back(static_cast<uint16_t>(seed));
+    while (!stack.empty()) {
+      const uint16_t poly = stack.back();
+      stack.pop_back();
+      parts.polys.push_back(poly);
+      parts.boxes.push_back(tile.surfaceBoxes[poly]);
+      parts.summary[part].add(tile.data.polys[poly]);
+      const PolyLinks links = tile.polyLinks[poly];
+      for (uint32_t k = links.first; k < links.first + links.count; ++k) {
+        const uint16_t next = tile.internalLinks[k].poly;
+        if (parts.partOf[next] == UINT16_MAX) parts.partOf[next] = part, stack.push_back(next);
+      }
     }
-    const uint32_t island = islandOfRoot[root];
-    table->islandOf[dense] = island;
-    ++sizes[island];
-    summarise(*table, island, *snapshot.polyOf(refs[dense]).second, first);
+    parts.firstByPart.push_back(static_cast<uint32_t>(parts.polys.size()));
   }
-  table->firstByIsland.assign(sizes.size() + 1, 0);
-  for (size_t i = 0; i < sizes.size(); ++i) table->firstByIsland[i + 1] = table->firstByIsland[i] + sizes[i];
-  table->members.resize(count);
-  table->memberBoxes.resize(count);
+  return parts;
+}
+
+std::shared_ptr<const IslandTable> buildIslands(const Snapshot& snapshot) {
+  auto table = std::make_shared<IslandTable>();
+  const std::span<const SlotEntry> slots = snapshot.slots();
+  uint32_t partCount = 0;
+  table->firstPartBySlot.resize(slots.size());
+  for (uint32_t slot = 0; slot < slots.size(); ++slot) {
+    table->firstPartBySlot[slot] = partCount;
+    if (slots[slot].tile != nullptr) partCount += slots[slot].tile->parts.count();
+  }
+  DisjointSets sets(partCount);
+  for (uint32_t slot = 0; slot < slots.size(); ++slot) {
+    if (slots[slot].tile != nullptr) joinAcrossTiles(snapshot, *table, slot, sets);
+  }
+  // Number the islands as their roots (lowest part index) are met, then group parts by island.
+  table->islandOfPart.assign(partCount, UINT32_MAX);
+  for (uint32_t part = 0; part < partCount; ++part) {
+    uint32_t& island = table->islandOfPart[sets.find(part)];
+    if (island == UINT32_MAX) island = table->islandCount(), table->summary.emplace_back();
+    table->islandOfPart[part] = island;
+  }
+  table->firstByIsland.assign(table->islandCount() + 1, 0);
+  for (uint32_t part = 0; part < partCount; ++part) ++table->firstByIsland[table->islandOfPart[part] + 1];
+  std::partial_sum(table->firstByIsland.begin(), table->firstByIsland.end(), table->firstByIsland.begin());
+  table->parts.resize(partCount);
   std::vector<uint32_t> cursor(table->firstByIsland.begin(), table->firstByIsland.end() - 1);
-  for (uint32_t dense = 0; dense < count; ++dense) {
-    const uint32_t at = cursor[table->islandOf[dense]]++;
-    table->members[at] = refs[dense];
-    table->memberBoxes[at] = surfaceBoxOf(snapshot, refs[dense]);
+  for (uint32_t slot = 0; slot < slots.size(); ++slot) {
+    if (slots[slot].tile == nullptr) continue;
+    const TileParts& parts = slots[slot].tile->parts;
+    for (uint32_t part = 0; part < parts.count(); ++part) {
+      const uint32_t island = table->islandOfPart[table->firstPartBySlot[slot] + part];
+      table->parts[cursor[island]++] = PartAt{slot, part};
+      table->summary[island].add(parts.summary[part]);
+    }
   }
   return table;
 }

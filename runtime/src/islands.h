@@ -6,6 +6,10 @@
 /// partial path; findPath then finds that path's end by scanning the start's island instead of
 /// searching all of it (find_path.cpp).
 ///
+/// An island is a set of tile parts (detail::TileParts: the components within one tile, worked
+/// out once when the tile is cooked) joined by cross-tile links, so relabelling after a swap
+/// costs O(tiles + parts + portal edges), not O(polygons).
+///
 /// Threading: built once by the writer that finishes a snapshot; immutable afterwards and read
 /// by any number of threads.
 
@@ -18,40 +22,59 @@
 
 namespace nav::runtime::detail {
 
-/// The islands of one snapshot. Island ids run 0 .. islandCount() - 1 in the dense order of
-/// their first polygon.
+/// A tile part of the snapshot: tile slot and part index within the tile.
+struct PartAt {
+  uint32_t slot = 0;  ///< the tile's slot
+  uint32_t part = 0;  ///< index into its MeshTile::parts
+};
+
+/// The islands of one snapshot. Island ids run 0 .. islandCount() - 1 in the order of their first
+/// part (by slot, then part index).
 struct IslandTable {
-  std::vector<uint32_t> islandOf;   ///< by dense polygon index (Snapshot::denseIndexOf)
-  std::vector<uint32_t> firstByIsland;  ///< island count + 1 offsets into members
-  std::vector<PolyRef> members;     ///< every polygon, grouped by island, in dense order within one
-  std::vector<Aabb> memberBoxes;    ///< the surface box (MeshTile::surfaceBoxes) of each of members
-  std::vector<uint64_t> areaMask;   ///< per island: bit a set when a polygon has area a (< kAreaCount)
-  std::vector<uint16_t> flagsAll;   ///< per island: the flag bits every one of its polygons has
-  std::vector<uint16_t> flagsAny;   ///< per island: the flag bits some polygon of it has
-  std::vector<uint8_t> oddArea;     ///< per island: 1 when a polygon's area id is >= kAreaCount
+  std::vector<uint32_t> firstPartBySlot;  ///< per slot: the snapshot-wide index of its part 0
+  std::vector<uint32_t> islandOfPart;     ///< per snapshot-wide part index
+  std::vector<uint32_t> firstByIsland;    ///< island count + 1 offsets into parts
+  std::vector<PartAt> parts;              ///< every part, grouped by island, by slot within one
+  std::vector<PolySetSummary> summary;    ///< per island
 
   /// Number of islands.
-  uint32_t islandCount() const noexcept { return static_cast<uint32_t>(areaMask.size()); }
-  /// The polygons of island `island`.
-  std::span<const PolyRef> membersOf(uint32_t island) const noexcept {
-    return std::span<const PolyRef>(members).subspan(firstByIsland[island],
-                                                     firstByIsland[island + 1] - firstByIsland[island]);
+  uint32_t islandCount() const noexcept { return static_cast<uint32_t>(summary.size()); }
+  /// The island of polygon `ref` (valid in the snapshot the table belongs to).
+  uint32_t islandOf(const Snapshot& snapshot, PolyRef ref) const noexcept {
+    const uint32_t slot = slotOf(ref);
+    return islandOfPart[firstPartBySlot[slot] + snapshot.slots()[slot].tile->parts.partOf[polyIndexOf(ref)]];
   }
-  /// The surface boxes of island `island`'s polygons, in membersOf order.
-  std::span<const Aabb> memberBoxesOf(uint32_t island) const noexcept {
-    return std::span<const Aabb>(memberBoxes).subspan(firstByIsland[island],
-                                                      firstByIsland[island + 1] - firstByIsland[island]);
+  /// The parts of island `island`.
+  std::span<const PartAt> partsOf(uint32_t island) const noexcept {
+    return std::span<const PartAt>(parts).subspan(firstByIsland[island], firstByIsland[island + 1] - firstByIsland[island]);
   }
   /// True when a filter with these terms accepts every polygon of `island` (then every polygon
   /// of the island is reachable from any other). `usableAreas`: bit a set when the filter may
   /// use area a. Conservative: false may also mean "not known".
   bool acceptsAll(uint32_t island, uint64_t usableAreas, uint16_t includeFlags, uint16_t excludeFlags) const noexcept {
-    return oddArea[island] == 0 && (areaMask[island] & ~usableAreas) == 0 && (flagsAll[island] & includeFlags) != 0 &&
-           (flagsAny[island] & excludeFlags) == 0;
+    const PolySetSummary& s = summary[island];
+    return !s.oddArea && (s.areaMask & ~usableAreas) == 0 && (s.flagsAll & includeFlags) != 0 &&
+           (s.flagsAny & excludeFlags) == 0;
   }
 };
 
-/// Labels the islands of `snapshot`, whose slots and link tables are final. O(polygons + links).
+/// Calls fn(ref, surfaceBox) for every polygon of island `island` of `table` (the islands of
+/// `snapshot`), part by part.
+template <class Fn>
+void forEachIslandPoly(const Snapshot& snapshot, const IslandTable& table, uint32_t island, Fn&& fn) {
+  for (const PartAt at : table.partsOf(island)) {
+    const SlotEntry& entry = snapshot.slots()[at.slot];
+    const TileParts& parts = entry.tile->parts;
+    for (uint32_t k = parts.firstByPart[at.part]; k < parts.firstByPart[at.part + 1]; ++k) {
+      fn(encodePolyRef(entry.salt, at.slot, parts.polys[k]), parts.boxes[k]);
+    }
+  }
+}
+
+/// The parts of a tile whose polyLinks, internalLinks and surfaceBoxes are filled in.
+TileParts buildTileParts(const MeshTile& tile);
+
+/// Labels the islands of `snapshot`, whose slots and link tables are final.
 std::shared_ptr<const IslandTable> buildIslands(const Snapshot& snapshot);
 
 }  // namespace nav::runtime::detail

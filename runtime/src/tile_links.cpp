@@ -8,6 +8,8 @@
 
 #include "tile_links.h"
 
+#include "islands.h"
+
 #include "poly_geometry.h"
 
 #include <algorithm>
@@ -156,6 +158,7 @@ std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t con
   }
   meshTile->data = std::move(tile);
   meshTile->contentHash = contentHash;
+  meshTile->parts = detail::buildTileParts(*meshTile);
   return meshTile;
 }
 

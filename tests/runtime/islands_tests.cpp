@@ -58,23 +58,34 @@ std::map<PolyRef, int> floodFill(const Snapshot& snapshot) {
   return island;
 }
 
-/// Checks the snapshot's island table against the flood fill and returns its island count.
+/// Checks the snapshot's island table against the flood fill (same island exactly when joined;
+/// every polygon listed once, under its own island) and returns its island count.
 uint32_t checkIslands(const Snapshot& snapshot) {
   const detail::IslandTable* table = snapshot.islands();
   REQUIRE(table != nullptr);
   const std::map<PolyRef, int> expected = floodFill(snapshot);
-  REQUIRE(table->islandOf.size() == expected.size());
-  REQUIRE(table->members.size() == expected.size());
   for (const auto& [a, islandA] : expected) {
     for (const auto& [b, islandB] : expected) {
-      CHECK((table->islandOf[snapshot.denseIndexOf(a)] == table->islandOf[snapshot.denseIndexOf(b)]) ==
-            (islandA == islandB));
+      CHECK((table->islandOf(snapshot, a) == table->islandOf(snapshot, b)) == (islandA == islandB));
     }
   }
+  std::map<PolyRef, int> listed;
   for (uint32_t island = 0; island < table->islandCount(); ++island) {
-    for (const PolyRef ref : table->membersOf(island)) CHECK(table->islandOf[snapshot.denseIndexOf(ref)] == island);
+    detail::forEachIslandPoly(snapshot, *table, island, [&](PolyRef ref, const Aabb&) {
+      ++listed[ref];
+      CHECK(table->islandOf(snapshot, ref) == island);
+    });
   }
+  CHECK(listed.size() == expected.size());
+  for (const auto& [ref, times] : listed) CHECK(times == 1);
   return table->islandCount();
+}
+
+/// Number of polygons of island `island`.
+size_t islandSize(const Snapshot& snapshot, uint32_t island) {
+  size_t size = 0;
+  detail::forEachIslandPoly(snapshot, *snapshot.islands(), island, [&](PolyRef, const Aabb&) { ++size; });
+  return size;
 }
 
 /// Nearest polygon + A* from a to b with `filter`.
@@ -105,15 +116,22 @@ TEST_CASE("islands are the connected components of the polygons, across tiles", 
   NavMesh mesh{nav::test::gridParams(tileWithGap(0, 4))};
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileWithGap(0, 4))).ok());
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileWithGap(1, -1))).ok());
-  REQUIRE(mesh.addTile(nav::test::makeGridTile(tileWithGap(2, -1))).ok());
+  GridSpec third = tileWithGap(2, -1);
+  third.area = [](int i, int j) { return static_cast<uint8_t>(i == 6 && j == 6 ? 7 : kAreaGround); };
+  REQUIRE(mesh.addTile(nav::test::makeGridTile(third)).ok());
   const auto snapshot = mesh.snapshot();
   CHECK(checkIslands(*snapshot) == 2);
   const detail::IslandTable& table = *snapshot->islands();
-  CHECK(table.membersOf(0).size() == 4 * 8);  // the west part holds dense index 0
-  CHECK(table.membersOf(1).size() == 3 * 8 + 2 * 64);
+  CHECK(islandSize(*snapshot, 0) == 4 * 8);  // tile 0's west part comes first
+  CHECK(islandSize(*snapshot, 1) == 3 * 8 + 2 * 64);
+  CHECK(snapshot->slots()[0].tile->parts.count() == 2);  // tile 0 alone has two parts
+  // One cell of tile 2 is area 7: the island it joins (through tile 1) says so, the other not.
+  CHECK(table.summary[1].areaMask == ((1ull << kAreaGround) | (1ull << 7)));
+  CHECK_FALSE(table.acceptsAll(1, ~(1ull << 7), 0xffff, 0));
+  CHECK(table.summary[0].areaMask == 1ull << kAreaGround);
+  CHECK(table.acceptsAll(0, ~(1ull << 7), 0xffff, 0));
   for (uint32_t island = 0; island < 2; ++island) {
-    CHECK(table.areaMask[island] == 1ull << kAreaGround);
-    CHECK(table.flagsAll[island] == kPolyFlagWalk);
+    CHECK(table.summary[island].flagsAll == kPolyFlagWalk);
     CHECK(table.acceptsAll(island, ~0ull, 0xffff, 0));
     CHECK_FALSE(table.acceptsAll(island, ~(1ull << kAreaGround), 0xffff, 0));  // the filter drops its area
     CHECK_FALSE(table.acceptsAll(island, ~0ull, 0xffff, kPolyFlagWalk));     // or its flag

@@ -82,6 +82,39 @@ struct PolyLinks {
   uint8_t count = 0;       ///< number of InternalLinks
   bool hasPortal = false;  ///< some edge is a portal edge (cross-tile links may leave it)
 };
+/// What a set of polygons holds, for deciding whether a filter accepts all of them.
+struct PolySetSummary {
+  uint64_t areaMask = 0;       ///< bit a set when a polygon has area a (< kAreaCount)
+  uint16_t flagsAll = 0xffff;  ///< the flag bits every polygon has
+  uint16_t flagsAny = 0;       ///< the flag bits some polygon has
+  bool oddArea = false;        ///< some polygon's area id is >= kAreaCount
+  /// Adds one polygon.
+  void add(const Poly& poly) noexcept {
+    if (poly.area < kAreaCount) areaMask |= 1ull << poly.area;
+    else oddArea = true;
+    flagsAll &= poly.flags;
+    flagsAny |= poly.flags;
+  }
+  /// Adds every polygon of another set.
+  void add(const PolySetSummary& other) noexcept {
+    areaMask |= other.areaMask;
+    flagsAll &= other.flagsAll;
+    flagsAny |= other.flagsAny;
+    oddArea = oddArea || other.oddArea;
+  }
+};
+/// A tile's parts: the connected components of its polygons over its internal links alone.
+/// A snapshot's islands join parts across tiles (runtime/src/islands.h), so a swap relabels
+/// parts, not polygons.
+struct TileParts {
+  std::vector<uint16_t> partOf;         ///< per polygon: its part
+  std::vector<uint32_t> firstByPart;    ///< part count + 1 offsets into polys and boxes
+  std::vector<uint16_t> polys;          ///< polygon indices grouped by part (flood-fill order)
+  std::vector<Aabb> boxes;              ///< the surface box of each of polys
+  std::vector<PolySetSummary> summary;  ///< per part
+  /// Number of parts.
+  uint32_t count() const noexcept { return static_cast<uint32_t>(summary.size()); }
+};
 /// A resident tile: immutable geometry plus what the runtime derives from it once.
 struct MeshTile {
   TileData data;             ///< the cooked tile
@@ -97,6 +130,8 @@ struct MeshTile {
   std::vector<PolyLinks> polyLinks;
   /// Every polygon's internal neighbours, grouped by polygon, in edge order.
   std::vector<InternalLink> internalLinks;
+  /// The connected components of its polygons within the tile.
+  TileParts parts;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
@@ -160,8 +195,8 @@ class Snapshot {
   std::span<const detail::TileIndexEntry> index() const noexcept { return index_; }
   /// Internal: slots of every layer at (x, z) appended to `out`.
   void slotsAt(int32_t x, int32_t z, std::vector<uint32_t>& out) const;
-  /// Internal: the islands (connected components) of the polygons; null in an empty mesh's
-  /// first snapshot.
+  /// Internal: the islands (connected components) of the polygons across tiles; null in an
+  /// empty mesh's first snapshot.
   const detail::IslandTable* islands() const noexcept { return islands_.get(); }
 
  private:
