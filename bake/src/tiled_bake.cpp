@@ -22,23 +22,48 @@
 namespace nav::bake {
 namespace {
 
-/// Continues the format's FNV-1a 64 (nav::hashBytes) over a fixed-size record: the same digest,
-/// with the byte loop unrolled at compile time (the triangle records of tileInputHash).
-template <size_t N>
-uint64_t continueFnv1a(const std::array<uint8_t, N>& record, uint64_t state) {
-  constexpr uint64_t kFnvPrime = 0x100000001b3ull;
-#pragma GCC unroll 64
-  for (size_t i = 0; i < N; ++i) {
-    state ^= record[i];
-    state *= kFnvPrime;
+/// murmur3's 64-bit finaliser (fmix64): a bijection in which every input bit reaches every output bit.
+uint64_t mix64(uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  x *= 0xc4ceb9fe1a85ec53ull;
+  x ^= x >> 33;
+  return x;
+}
+
+/// Two 32-bit values as one 64-bit word (a's bits low).
+uint64_t pack(uint32_t a, uint32_t b) { return uint64_t{a} | (uint64_t{b} << 32); }
+
+/// The bit pattern of a float.
+uint32_t bitsOf(float value) {
+  uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+/// A 64-bit hash of triangle t's record: its three vertices' coordinates (bit patterns) and its
+/// area id, as five 64-bit words each folded in through mix64.
+uint64_t triangleRecordHash(const InputMesh& mesh, uint32_t t) {
+  uint32_t words[10];
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& v = mesh.verts[mesh.indices[3 * size_t(t) + size_t(k)]];
+    words[3 * k] = bitsOf(v.x);
+    words[3 * k + 1] = bitsOf(v.y);
+    words[3 * k + 2] = bitsOf(v.z);
   }
-  return state;
+  words[9] = mesh.triAreas[t];
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int w = 0; w < 10; w += 2) h = mix64(h ^ pack(words[w], words[w + 1]));
+  return h;
 }
 
 using Clock = std::chrono::steady_clock;
 
-/// Bumped whenever the mesh half's output for the same input changes.
-constexpr uint32_t kInputHashVersion = 1;
+/// Bumped whenever the mesh half's output for the same input changes, or the hash itself does
+/// (2: triangle records hashed once per level, then combined per tile, instead of FNV-1a over
+/// every record of every tile).
+constexpr uint32_t kInputHashVersion = 2;
 
 /// zstd level of the tile blobs. Level 3 compresses about 3x faster than 9 on our tiles for
 /// files a few percent larger (docs/benchmarks.md, "Speed work").
@@ -90,14 +115,15 @@ struct TilePlan {
 
 /// Gathers the tile's triangles, then bakes or reuses it. A tile no triangle reaches has no
 /// geometry (the plan's bound only over-estimates).
-TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                        const BakeOptions& options, bool configMatches, const TileCellRect& rect) {
+TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, std::span<const uint64_t> triangleHashes,
+                        const BakeConfig& config, const BakeOptions& options, bool configMatches,
+                        const TileCellRect& rect) {
   const auto tileStart = Clock::now();
   TileOutcome out;
   const std::vector<uint32_t> triangles = level.trianglesInTile(rect);
   if (triangles.empty()) return out;
   out.hasGeometry = true;
-  const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles);
+  const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles, triangleHashes);
   if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, rect, inputHash)) {
     out.reused = true;
     out.encoded = std::move(reused);
@@ -163,12 +189,13 @@ std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& m
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return plans[a].triangleCountBound > plans[b].triangleCountBound; });
 
+  const std::vector<uint64_t> triangleHashes = triangleRecordHashes(mesh, threads);
   std::vector<TileOutcome> outcomes(tileCount);
   std::mutex progressMutex;
   int32_t done = 0;
   parallelFor(order.size(), threads, failed, [&](size_t k) {
     const size_t index = order[k];
-    outcomes[index] = processTile(level, mesh, config, options, configMatches, plans[index].rect);
+    outcomes[index] = processTile(level, mesh, triangleHashes, config, options, configMatches, plans[index].rect);
     if (outcomes[index].error) failed = true;
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
@@ -219,7 +246,7 @@ TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
 }
 
 uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
-                       std::span<const uint32_t> triangles) {
+                       std::span<const uint32_t> triangles, std::span<const uint64_t> triangleHashes) {
   Hasher h;
   h.value(kInputHashVersion);
   hashConfig(h, config);
@@ -233,24 +260,23 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
     h.value(v);
   }
   h.value(uint64_t(triangles.size()));
-  // FNV-1a runs byte by byte, so feeding each triangle's 37 bytes in one call gives the same
-  // digest as feeding its ten fields one by one, without ten calls per triangle.
+  // One multiply a triangle over its record's hash (each hash well mixed by mix64); every step
+  // is a bijection of the state, and the result goes through mix64 once more.
   uint64_t state = h.digest();
-  constexpr size_t kTriangleBytes = 9 * sizeof(float) + sizeof(uint8_t);
-  std::array<uint8_t, kTriangleBytes> record;
-  for (uint32_t t : triangles) {
-    uint8_t* out = record.data();
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& v = mesh.verts[mesh.indices[3 * size_t(t) + size_t(k)]];
-      for (const float coordinate : {v.x, v.y, v.z}) {
-        std::memcpy(out, &coordinate, sizeof(float));
-        out += sizeof(float);
-      }
-    }
-    *out = mesh.triAreas[t];
-    state = continueFnv1a(record, state);
-  }
-  return state;
+  for (uint32_t t : triangles) state = (state ^ triangleHashes[t]) * 0x100000001b3ull;
+  return mix64(state);
+}
+
+std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads) {
+  std::vector<uint64_t> hashes(mesh.triangleCount());
+  constexpr size_t kChunk = 4096;
+  const size_t chunks = (hashes.size() + kChunk - 1) / kChunk;
+  const std::atomic<bool> never{false};
+  parallelFor(chunks, std::max(1, std::min<int>(threads, int(chunks))), never, [&](size_t chunk) {
+    const size_t end = std::min(hashes.size(), (chunk + 1) * kChunk);
+    for (size_t t = chunk * kChunk; t < end; ++t) hashes[t] = triangleRecordHash(mesh, uint32_t(t));
+  });
+  return hashes;
 }
 
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "nav/bake/bake.h"
 #include "raster_pipeline.h"
@@ -16,10 +17,15 @@ namespace nav::bake {
 /// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 
+/// Per triangle of `mesh`, a 64-bit hash of its record (the bit patterns of its vertex coordinates,
+/// and its area id), worked out on `threads` threads; the same on any thread count.
+std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads);
+
 /// Hash of everything a tile's bake depends on: the config, the level's grid frame, the tile's rect
-/// and the exact triangles (vertex coordinates and area) that reach the tile and its border.
+/// and the exact triangles (vertex coordinates and area) that reach the tile and its border, in
+/// order, through their record hashes (`triangleHashes`, from triangleRecordHashes).
 uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
-                       std::span<const uint32_t> triangles);
+                       std::span<const uint32_t> triangles, std::span<const uint64_t> triangleHashes);
 
 /// bakeLevel() after RasterLevel::create: bakes (or reuses) every tile of the grid on `level`.
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
