@@ -273,6 +273,9 @@ class NearestToGoal {
   }
   /// The index of the nearest candidate offered so far.
   uint32_t best() const { return best_; }
+  /// False when no candidate at a squared distance >= lowerBoundSq and an index >= firstIndex
+  /// can win any more.
+  bool mayWin(float lowerBoundSq, uint32_t firstIndex) const { return !cannotWin(lowerBoundSq, firstIndex); }
 
  private:
   float distSqOf(const PolyView& p) const {
@@ -317,30 +320,48 @@ struct PartialTarget {
 /// whatever the filter. When the filter also accepts every polygon of the start's island, every
 /// one of them is reachable, so the partial path's end is found by scanning the island (ties: the
 /// first in forEachIslandPoly's order) and the search needs to run only to it, not through the
-/// whole island. Nothing when the end may be reachable, or when the filter leaves out part of the island (then
+/// whole island; parts whose box lies too far are skipped whole. `firstIndex` is scratch.
+/// Nothing when the end may be reachable, or when the filter leaves out part of the island (then
 /// only the search knows what it can reach).
 std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef,
-                                                   const Vec3& endPos, const QueryFilter& filter) {
+                                                   const Vec3& endPos, const QueryFilter& filter,
+                                                   std::vector<uint32_t>& firstIndex) {
   const detail::IslandTable* islands = snapshot.islands();
   if (islands == nullptr) return std::nullopt;
   const uint32_t island = islands->islandOf(snapshot, startRef);
   if (island == islands->islandOf(snapshot, endRef)) return std::nullopt;
   const uint64_t usableAreas = filter.includeAreaMask & ~filter.excludeAreaMask;
   if (!islands->acceptsAll(island, usableAreas, filter.includeFlags, filter.excludeFlags)) return std::nullopt;
+  // Seed: in the part whose box lies nearest, the polygon whose surface box lies nearest.
+  const std::span<const detail::PartAt> parts = islands->partsOf(island);
+  const std::span<const Aabb> partBoxes = islands->partBoxesOf(island);
+  firstIndex.resize(parts.size());  // per part: the island polygon order index of its first polygon
+  uint32_t seedPart = 0, polys = 0;
+  float seedPartDistSq = INFINITY;
+  for (uint32_t k = 0; k < parts.size(); ++k) {
+    firstIndex[k] = polys;
+    polys += detail::partSize(snapshot, parts[k]);
+    const float distSq = boxDistSq(partBoxes[k], endPos);
+    if (distSq < seedPartDistSq || k == 0) seedPart = k, seedPartDistSq = distSq;
+  }
   PolyRef seedRef;
-  uint32_t seed = 0, i = 0;
+  uint32_t seed = 0, i = firstIndex[seedPart];
   float seedDistSq = INFINITY;
-  detail::forEachIslandPoly(snapshot, *islands, island, [&](PolyRef ref, const Aabb& box) {
+  detail::forEachPartPoly(snapshot, parts[seedPart], [&](PolyRef ref, const Aabb& box) {
     const float distSq = boxDistSq(box, endPos);
-    if (distSq < seedDistSq || i == 0) seedRef = ref, seed = i, seedDistSq = distSq;
+    if (distSq < seedDistSq || !seedRef) seedRef = ref, seed = i, seedDistSq = distSq;
     ++i;
   });
+  // Then every part whose box may still hold a polygon as near (lower bound: its box), polygon by polygon.
   NearestToGoal nearest(snapshot, endPos, seedRef, seed);
   PolyRef ref = seedRef;
-  i = 0;
-  detail::forEachIslandPoly(snapshot, *islands, island, [&](PolyRef candidate, const Aabb& box) {
-    if (nearest.offer(candidate, box, i++)) ref = candidate;
-  });
+  for (uint32_t k = 0; k < parts.size(); ++k) {
+    if (!nearest.mayWin(boxDistSq(partBoxes[k], endPos), firstIndex[k])) continue;
+    i = firstIndex[k];
+    detail::forEachPartPoly(snapshot, parts[k], [&](PolyRef candidate, const Aabb& box) {
+      if (nearest.offer(candidate, box, i++)) ref = candidate;
+    });
+  }
   bool overPoly = false;
   return PartialTarget{ref, closestPointOn(view(snapshot, ref), endPos, overPoly)};
 }
@@ -374,7 +395,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
   bool endReachable = true;
   try {
     // An end on another island: search towards the partial path's end instead (when known).
-    const std::optional<PartialTarget> partial = partialTargetByIsland(snapshot, startRef, endRef, endPos, filter);
+    const std::optional<PartialTarget> partial = partialTargetByIsland(snapshot, startRef, endRef, endPos, filter, scratch.work);
     endReachable = !partial;
     const PolyRef targetRef = partial ? partial->ref : endRef;
     const Vec3 targetPos = partial ? partial->pos : endPos;

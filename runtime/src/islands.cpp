@@ -69,6 +69,7 @@ TileParts buildTileParts(const MeshTile& tile) {
     if (parts.partOf[seed] != UINT16_MAX) continue;
     const auto part = static_cast<uint16_t>(parts.count());
     parts.summary.emplace_back();
+    parts.partBoxes.push_back(tile.surfaceBoxes[seed]);
     parts.partOf[seed] = part;
     stack.push_back(static_cast<uint16_t>(seed));
     while (!stack.empty()) {
@@ -76,6 +77,7 @@ TileParts buildTileParts(const MeshTile& tile) {
       stack.pop_back();
       parts.polys.push_back(poly);
       parts.boxes.push_back(tile.surfaceBoxes[poly]);
+      parts.partBoxes[part].expand(tile.surfaceBoxes[poly]);
       parts.summary[part].add(tile.data.polys[poly]);
       const PolyLinks links = tile.polyLinks[poly];
       for (uint32_t k = links.first; k < links.first + links.count; ++k) {
@@ -112,12 +114,14 @@ std::shared_ptr<const IslandTable> buildIslands(const Snapshot& snapshot) {
   for (uint32_t part = 0; part < partCount; ++part) ++table->firstByIsland[table->islandOfPart[part] + 1];
   std::partial_sum(table->firstByIsland.begin(), table->firstByIsland.end(), table->firstByIsland.begin());
   table->parts.resize(partCount);
+  table->partBoxes.resize(partCount);
   std::vector<uint32_t> cursor(table->firstByIsland.begin(), table->firstByIsland.end() - 1);
   for (uint32_t slot = 0; slot < slots.size(); ++slot) {
     if (slots[slot].tile == nullptr) continue;
     const TileParts& parts = slots[slot].tile->parts;
     for (uint32_t part = 0; part < parts.count(); ++part) {
       const uint32_t island = table->islandOfPart[table->firstPartBySlot[slot] + part];
+      table->partBoxes[cursor[island]] = parts.partBoxes[part];
       table->parts[cursor[island]++] = PartAt{slot, part};
       table->summary[island].add(parts.summary[part]);
     }

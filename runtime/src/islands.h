@@ -35,6 +35,7 @@ struct IslandTable {
   std::vector<uint32_t> islandOfPart;     ///< per snapshot-wide part index
   std::vector<uint32_t> firstByIsland;    ///< island count + 1 offsets into parts
   std::vector<PartAt> parts;              ///< every part, grouped by island, by slot within one
+  std::vector<Aabb> partBoxes;            ///< the box of each of parts (TileParts::partBoxes)
   std::vector<PolySetSummary> summary;    ///< per island
 
   /// Number of islands.
@@ -48,6 +49,10 @@ struct IslandTable {
   std::span<const PartAt> partsOf(uint32_t island) const noexcept {
     return std::span<const PartAt>(parts).subspan(firstByIsland[island], firstByIsland[island + 1] - firstByIsland[island]);
   }
+  /// The boxes of island `island`'s parts, in partsOf order.
+  std::span<const Aabb> partBoxesOf(uint32_t island) const noexcept {
+    return std::span<const Aabb>(partBoxes).subspan(firstByIsland[island], firstByIsland[island + 1] - firstByIsland[island]);
+  }
   /// True when a filter with these terms accepts every polygon of `island` (then every polygon
   /// of the island is reachable from any other). `usableAreas`: bit a set when the filter may
   /// use area a. Conservative: false may also mean "not known".
@@ -58,17 +63,27 @@ struct IslandTable {
   }
 };
 
+/// Calls fn(ref, surfaceBox) for every polygon of part `at` of `snapshot`.
+template <class Fn>
+void forEachPartPoly(const Snapshot& snapshot, PartAt at, Fn&& fn) {
+  const SlotEntry& entry = snapshot.slots()[at.slot];
+  const TileParts& parts = entry.tile->parts;
+  for (uint32_t k = parts.firstByPart[at.part]; k < parts.firstByPart[at.part + 1]; ++k) {
+    fn(encodePolyRef(entry.salt, at.slot, parts.polys[k]), parts.boxes[k]);
+  }
+}
+
+/// Number of polygons of part `at` of `snapshot`.
+inline uint32_t partSize(const Snapshot& snapshot, PartAt at) {
+  const TileParts& parts = snapshot.slots()[at.slot].tile->parts;
+  return parts.firstByPart[at.part + 1] - parts.firstByPart[at.part];
+}
+
 /// Calls fn(ref, surfaceBox) for every polygon of island `island` of `table` (the islands of
-/// `snapshot`), part by part.
+/// `snapshot`), part by part (the island's polygon order).
 template <class Fn>
 void forEachIslandPoly(const Snapshot& snapshot, const IslandTable& table, uint32_t island, Fn&& fn) {
-  for (const PartAt at : table.partsOf(island)) {
-    const SlotEntry& entry = snapshot.slots()[at.slot];
-    const TileParts& parts = entry.tile->parts;
-    for (uint32_t k = parts.firstByPart[at.part]; k < parts.firstByPart[at.part + 1]; ++k) {
-      fn(encodePolyRef(entry.salt, at.slot, parts.polys[k]), parts.boxes[k]);
-    }
-  }
+  for (const PartAt at : table.partsOf(island)) forEachPartPoly(snapshot, at, fn);
 }
 
 /// The parts of a tile whose polyLinks, internalLinks and surfaceBoxes are filled in.

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <vector>
 
@@ -195,4 +196,54 @@ TEST_CASE("a filter that drops part of the start's island: the partial path ends
   CHECK(cut.nodesTouched == 30);
   CHECK(lastCellMinX(query, corridor) == Approx(2.0f));
   for (const PolyRef ref : corridor) CHECK(query.snapshot()->polyOf(ref).second->area != 7);
+}
+
+TEST_CASE("a partial path between islands ends at the start island's nearest polygon, whichever tile part holds it",
+          "[runtime][islands][partial]") {
+  // The start island: three sloped tiles in row 0 (three parts). The goal island: tile (1, 1)
+  // without its row j = 0, so nothing links it to row 0.
+  auto sloped = [](int32_t x, int32_t z) {
+    GridSpec spec = nav::test::gridSpecAt(x, z);
+    spec.height = [](float px, float pz) { return 0.15f * px - 0.1f * pz; };
+    if (z == 1) spec.walkable = [](int, int j) { return j != 0; };
+    return spec;
+  };
+  NavMesh mesh{nav::test::gridParams(sloped(0, 0))};
+  for (int32_t x = 0; x < 3; ++x) REQUIRE(mesh.addTile(nav::test::makeGridTile(sloped(x, 0))).ok());
+  REQUIRE(mesh.addTile(nav::test::makeGridTile(sloped(1, 1))).ok());
+  const auto snapshot = mesh.snapshot();
+  REQUIRE(checkIslands(*snapshot) == 2);
+  std::vector<PolyRef> startIsland;
+  for (int32_t x = 0; x < 3; ++x) {
+    const TileKey key{x, 0, 0};
+    for (uint32_t p = 0; p < snapshot->tileAt(key)->polys.size(); ++p) startIsland.push_back(snapshot->polyRef(key, p));
+  }
+  NavQuery query{mesh};
+  const NearestPoly start = query.findNearestPoly({12.5f, 0.15f * 12.5f - 0.35f, 3.5f}, {});
+  REQUIRE(start.status == QueryStatus::Ok);
+  int partials = 0;
+  for (const float gx : {8.2f, 9.9f, 12.4f, 15.3f}) {
+    for (const float gz : {9.3f, 11.7f, 15.6f}) {
+      for (const float lift : {0.0f, 2.5f, 9.0f}) {
+        const NearestPoly end = query.findNearestPoly({gx, 0.15f * gx - 0.1f * gz, gz}, {});
+        REQUIRE(end.status == QueryStatus::Ok);
+        const Vec3 goal{gx, end.point.y + lift, gz};
+        std::vector<PolyRef> corridor;
+        const PathResult result = query.findPath(start.ref, end.ref, start.point, goal, {}, corridor);
+        REQUIRE(result.status == QueryStatus::Partial);
+        ++partials;
+        float bestSq = INFINITY;
+        for (const PolyRef ref : startIsland) {
+          const PolyPoint point = query.closestPointOnPoly(ref, goal);
+          const float dx = point.point.x - goal.x, dy = point.point.y - goal.y, dz = point.point.z - goal.z;
+          bestSq = std::min(bestSq, dx * dx + dy * dy + dz * dz);
+        }
+        const PolyPoint last = query.closestPointOnPoly(corridor.back(), goal);
+        const float dx = last.point.x - goal.x, dy = last.point.y - goal.y, dz = last.point.z - goal.z;
+        INFO("goal " << goal.x << ", " << goal.y << ", " << goal.z);
+        CHECK(std::sqrt(dx * dx + dy * dy + dz * dz) == Approx(std::sqrt(bestSq)).margin(1e-5));
+      }
+    }
+  }
+  CHECK(partials == 36);
 }

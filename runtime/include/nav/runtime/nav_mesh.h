@@ -111,6 +111,7 @@ struct TileParts {
   std::vector<uint32_t> firstByPart;    ///< part count + 1 offsets into polys and boxes
   std::vector<uint16_t> polys;          ///< polygon indices grouped by part (flood-fill order)
   std::vector<Aabb> boxes;              ///< the surface box of each of polys
+  std::vector<Aabb> partBoxes;          ///< per part: the union of its polygons' surface boxes
   std::vector<PolySetSummary> summary;  ///< per part
   /// Number of parts.
   uint32_t count() const noexcept { return static_cast<uint32_t>(summary.size()); }
