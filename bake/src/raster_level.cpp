@@ -32,6 +32,16 @@ namespace {
 /// Cells per side of one triangle-index bucket.
 constexpr int32_t kBucketCells = 32;
 
+/// Ray triangles per XZ cell of the level's box from which the Embree scene is built with its
+/// fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth of the SAH
+/// build per triangle (oa_dm5: 28.8 M -> 6.3 M instructions) and its tree about 12 % more per
+/// ray, so it pays off only where triangles are dense against the rays. Ray triangles a cell
+/// and bakeLevel instructions (one thread) with the Morton builder: oa_dm5 0.46, -8.6 %; dungeon
+/// 0.047, -3.0 %; ctf_inyard 0.043, 0.0 %; undulating 0.045, +3.4 %; nav_test 0.013, +2.0 %.
+/// The threshold takes oa_dm5's kind of level only. The hits a ray collects, and so the output,
+/// do not depend on the tree: all five levels bake to the same bytes with either builder.
+constexpr double kMortonTrianglesPerCell = 0.1;
+
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists
 /// hold thousands of ids, where it takes a tenth of std::sort's instructions.
 void sortTriangleIds(std::vector<uint32_t>& ids) {
@@ -282,22 +292,31 @@ class EmbreeRasterLevel final : public RasterLevel {
     }
   }
 
+  /// True when the ray triangles are at least kMortonTrianglesPerCell per XZ cell of the level's box.
+  bool denseTriangles() const {
+    const double cellsX = std::max(1.0, double(mesh_.bounds.max.x - mesh_.bounds.min.x) / config_.cellSizeM);
+    const double cellsZ = std::max(1.0, double(mesh_.bounds.max.z - mesh_.bounds.min.z) / config_.cellSizeM);
+    return double(rayTriangles_.size()) >= kMortonTrianglesPerCell * cellsX * cellsZ;
+  }
+
   Status buildScene(int threads) {
     const std::string deviceConfig = "threads=" + std::to_string(threads);
     device_ = rtcNewDevice(deviceConfig.c_str());
     if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     // Steep triangles are captured by the conservative raster; the rays only need the rest.
     for (uint32_t t = 0; t < triangleInfo_.size(); ++t) {
       if (!triangleInfo_[t].steep) rayTriangles_.push_back(t);
     }
+    const RTCBuildQuality quality = denseTriangles() ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH;
+    rtcSetSceneBuildQuality(scene_, quality);
     if (rayTriangles_.empty()) {
       rtcCommitScene(scene_);
       return {};
     }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geometry, quality);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh_.verts.size()));
     auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(

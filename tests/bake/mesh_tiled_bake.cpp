@@ -82,6 +82,35 @@ TEST_CASE("bakeLevel output is byte-identical on 1 and 2 threads and across runs
   CHECK(b == c);
 }
 
+TEST_CASE("a densely tessellated floor (its Embree scene built by the Morton builder) bakes to the same tiles as a coarse one",
+          "[bake][mesh][tiled][determinism]") {
+  // 200 triangles on 100 x 100 cells take the SAH builder; 12,800 (1.28 a cell) the Morton one
+  // (kMortonTrianglesPerCell). The floor is the same surface, so every tile must come out equal.
+  const auto coarse = nav::test::makeFloorMesh(30.0f, 10);
+  const auto dense = nav::test::makeFloorMesh(30.0f, 80);
+  const auto config = planeConfig();
+  nav::bake::BakeOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto coarseBake = bakeOrFail(coarse, config, two);
+  const auto denseBytes = fileBytes(bakeOrFail(dense, config, one));
+  CHECK(denseBytes == fileBytes(bakeOrFail(dense, config, two)));
+  auto a = nav::parseNavFile(fileBytes(coarseBake));
+  auto b = nav::parseNavFile(denseBytes);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(a.value().tiles.size() == 16);
+  REQUIRE(b.value().tiles.size() == a.value().tiles.size());
+  for (size_t i = 0; i < a.value().tiles.size(); ++i) {
+    auto tileA = a.value().loadTile(i);
+    auto tileB = b.value().loadTile(i);
+    REQUIRE(tileA.ok());
+    REQUIRE(tileB.ok());
+    CHECK(tileA.value() == tileB.value());
+    CHECK(a.value().tiles[i].inputHash != b.value().tiles[i].inputHash);  // different triangles
+  }
+}
+
 /// A full two-thread bake of the 30 m floor and its parsed file, the input of incremental bakes.
 struct Baseline {
   nav::bake::InputMesh mesh = nav::test::makeFloorMesh(30.0f, 10);
