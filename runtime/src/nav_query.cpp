@@ -10,6 +10,7 @@
 #include <limits>
 #include <new>
 
+#include "islands.h"
 #include "mesh_access.h"
 #include "query_scratch.h"
 
@@ -291,6 +292,16 @@ PolyPoint NavQuery::closestPointOnPoly(PolyRef ref, const Vec3& pos) noexcept {
   PolyPoint result{QueryStatus::Ok, {}, false};
   result.point = closestPointOn(view(snapshot, ref), pos, result.overPoly);
   return result;
+}
+
+Connection NavQuery::areConnected(PolyRef a, PolyRef b) noexcept {
+  const Snapshot& snapshot = acquire();
+  for (const PolyRef ref : {a, b}) {
+    if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) return Connection{s, false};
+  }
+  const detail::IslandTable* islands = snapshot.islands();  // set in every snapshot that holds a tile
+  const bool connected = islands != nullptr && islands->islandOf(snapshot, a) == islands->islandOf(snapshot, b);
+  return Connection{QueryStatus::Ok, connected};
 }
 
 PolyHeight NavQuery::getPolyHeight(PolyRef ref, const Vec3& pos) noexcept {

@@ -149,8 +149,15 @@ TEST_CASE("islands follow every swap: removing the bridge tile splits them, putt
   CHECK(checkIslands(*mesh.snapshot()) == 1);
   CHECK(pathBetween(query, west, east, {}, corridor).status == QueryStatus::Ok);
 
+  const NearestPoly westPoly = query.findNearestPoly(west, {}), eastPoly = query.findNearestPoly(east, {});
+  CHECK(query.areConnected(westPoly.ref, eastPoly.ref).connected);
   REQUIRE(mesh.removeTile(1, 0, 0).ok());
   CHECK(checkIslands(*mesh.snapshot()) == 2);
+  const Connection apart = query.areConnected(westPoly.ref, eastPoly.ref);  // tiles 0 and 2 kept their refs
+  CHECK(apart.status == QueryStatus::Ok);
+  CHECK_FALSE(apart.connected);
+  CHECK(query.areConnected(westPoly.ref, westPoly.ref).connected);
+  CHECK(query.areConnected(westPoly.ref, PolyRef{}).status == QueryStatus::InvalidInput);
   const PathResult split = pathBetween(query, west, east, {}, corridor);
   CHECK(split.status == QueryStatus::Partial);
   CHECK(lastCellMinX(query, corridor) == Approx(7.0f));  // the cell at the cut, in the goal's row
@@ -162,6 +169,7 @@ TEST_CASE("islands follow every swap: removing the bridge tile splits them, putt
 
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileWithGap(1, -1))).ok());
   CHECK(checkIslands(*mesh.snapshot()) == 1);
+  CHECK(query.areConnected(westPoly.ref, eastPoly.ref).connected);
   const PathResult joined = pathBetween(query, west, east, {}, corridor);
   CHECK(joined.status == QueryStatus::Ok);
   CHECK(joined.complete);

@@ -50,6 +50,12 @@ struct PolyHeight {
   float heightM = 0;                               ///< surface height (detail mesh) at (x, z)
 };
 
+/// Result of areConnected.
+struct Connection {
+  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, StaleRef, InvalidInput
+  bool connected = false;  ///< the two polygons lie on one island (see areConnected)
+};
+
 /// Options of findPath.
 struct PathOptions {
   uint32_t maxNodes = 0;  ///< node budget: 0 = unlimited; when hit the result is Partial
@@ -123,6 +129,11 @@ class NavQuery {
   PolyPoint closestPointOnPoly(PolyRef ref, const Vec3& pos) noexcept;
   /// The detail-mesh height of polygon `ref` at (pos.x, pos.z).
   PolyHeight getPolyHeight(PolyRef ref, const Vec3& pos) noexcept;
+  /// Whether some path may join polygons a and b, in O(1): `connected` is true when they lie on
+  /// one island (joined through internal and cross-tile links, whatever a filter allows: a
+  /// filter that excludes areas between them may still cut them apart), false when no path joins
+  /// them under any filter (findPath would return Partial). Islands are labelled with each snapshot.
+  Connection areConnected(PolyRef a, PolyRef b) noexcept;
 
   /// A* from startRef to endRef; startPos/endPos lie on those polygons. When the goal cannot be
   /// reached, the corridor leads to the reachable polygon closest to endPos (Partial).
