@@ -213,13 +213,12 @@ bool enteredOnStraightLine(const std::vector<SearchNode>& nodes, uint32_t last, 
   return true;
 }
 
-/// Midpoint A* may pick a corridor whose funnelled path bends where a straight line would do
-/// (many corridors cost the same by the midpoint metric). When the straight segment start->end
-/// stays on the mesh, reaches the end polygon, and costs no more than the A* result (its length
-/// times the dearest area it crosses), its polygons become the corridor: a straight path.
-bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef, const Vec3& startPos,
-                         const Vec3& endPos, const QueryFilter& filter, float searchCostM, std::vector<PolyRef>& out) {
-  if (startRef == endRef) return false;
+/// The straight segment start->end over the mesh: when it stays on the mesh (no wall, no polygon
+/// the filter rejects) and reaches the end polygon, `out` holds the polygons it crosses and the
+/// result is its cost, its 3D length times the dearest area cost it crosses; else INFINITY.
+float straightSegmentCost(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef, const Vec3& startPos,
+                          const Vec3& endPos, const QueryFilter& filter, std::vector<PolyRef>& out) {
+  if (startRef == endRef) return INFINITY;
   out.resize(std::max<size_t>(out.size(), 64));
   float maxCostMul = 0;
   RaycastResult ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul, HitHeight::OnSegment);
@@ -227,10 +226,9 @@ bool tryStraightShortcut(const Snapshot& snapshot, PolyRef startRef, PolyRef end
     out.resize(ray.polysNeeded);
     ray = raycastOn(snapshot, startRef, startPos, endPos, filter, out, &maxCostMul, HitHeight::OnSegment);
   }
-  if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return false;
-  if (geo::dist(startPos, endPos) * maxCostMul > searchCostM) return false;
+  if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return INFINITY;
   out.resize(ray.polyCount);
-  return true;
+  return geo::dist(startPos, endPos) * maxCostMul;
 }
 
 /// Lower bounds are shrunk by this factor before they skip a polygon, so that float rounding
@@ -393,20 +391,31 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
   }
   SearchOutcome outcome;
   bool endReachable = true;
+  uint32_t nodesTouched = 0;  // no search: 0
   try {
     // An end on another island: search towards the partial path's end instead (when known).
     const std::optional<PartialTarget> partial = partialTargetByIsland(snapshot, startRef, endRef, endPos, filter, scratch.work);
     endReachable = !partial;
     const PolyRef targetRef = partial ? partial->ref : endRef;
     const Vec3 targetPos = partial ? partial->pos : endPos;
-    PathSearch search(snapshot, scratch, filter, terms.heuristicScale, targetRef, targetPos, options.maxNodes);
-    outcome = search.run(startRef, startPos);
-    if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
-    const bool shortcut = outcome.reached &&
-                          !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, targetPos) &&
-                          tryStraightShortcut(snapshot, startRef, targetRef, startPos, targetPos, filter,
-                                              scratch.nodes[outcome.lastNode].costM, scratch.shortcut);
-    if (shortcut) {
+    // Every path costs at least its 3D length times the cheapest usable area cost, and is at
+    // least as long as the straight segment: a segment that stays on the mesh and crosses no
+    // dearer area is the cheapest path there is, and no search is needed. Otherwise A* runs, and
+    // its corridor still gives way to the segment when that costs no more: midpoint-style A* may
+    // pick one of many equal-cost corridors whose funnelled path bends where a straight line would do.
+    const float straightCostM = straightSegmentCost(snapshot, startRef, targetRef, startPos, targetPos, filter, scratch.shortcut);
+    bool straight = straightCostM <= geo::dist(startPos, targetPos) * terms.heuristicScale;
+    if (straight) {
+      outcome.reached = true;
+    } else {
+      PathSearch search(snapshot, scratch, filter, terms.heuristicScale, targetRef, targetPos, options.maxNodes);
+      outcome = search.run(startRef, startPos);
+      if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
+      nodesTouched = static_cast<uint32_t>(scratch.nodes.size());
+      straight = outcome.reached && straightCostM <= scratch.nodes[outcome.lastNode].costM &&
+                 !enteredOnStraightLine(scratch.nodes, outcome.lastNode, startPos, targetPos);
+    }
+    if (straight) {
       result.polysNeeded = scratch.shortcut.size();
       result.polyCount = std::min(scratch.shortcut.size(), corridor.size());
       std::copy_n(scratch.shortcut.begin(), result.polyCount, corridor.begin());
@@ -420,7 +429,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
   const bool complete = outcome.reached && endReachable;
   result.complete = complete;
   result.budgetHit = outcome.budgetHit;
-  result.nodesTouched = static_cast<uint32_t>(scratch.nodes.size());
+  result.nodesTouched = nodesTouched;
   if (result.polyCount < result.polysNeeded) {
     result.status = QueryStatus::BufferTooSmall;
   } else {

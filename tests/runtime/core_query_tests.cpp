@@ -105,7 +105,7 @@ TEST_CASE("A* across 2x2 tiles finds the straight-line path", "[runtime][core][p
   const auto result = nav::test::queryPath(query, {0.5f, 0, 0.5f}, {15.5f, 0, 15.5f});
   REQUIRE(result.path.status == QueryStatus::Ok);
   CHECK(result.path.complete);
-  CHECK(result.path.nodesTouched > 0);
+  CHECK(result.path.nodesTouched == 0);  // the straight segment stays on the mesh: no search needed
   REQUIRE(result.straight.status == QueryStatus::Ok);
   REQUIRE(result.corners.size() == 2);
   CHECK(result.corners.front().flags == kCornerStart);
@@ -193,11 +193,28 @@ TEST_CASE("unreachable goal gives a partial path to the closest reachable polygo
   CHECK(result.path.nodesTouched < 50);
 }
 
-TEST_CASE("node budget stops the search and reports Partial", "[runtime][core][path]") {
+TEST_CASE("a straight segment over an area dearer than the cheapest usable one is searched, and kept when it costs no more",
+          "[runtime][core][path]") {
   auto mesh = openGrid2x2();
   NavQuery query(*mesh);
+  QueryFilter filter;
+  filter.setAreaCost(kAreaGround, 2.0f);  // every other area (none on this mesh) still costs 1
+  const auto result = nav::test::queryPath(query, {0.5f, 0, 0.5f}, {15.5f, 0, 15.5f}, filter);
+  REQUIRE(result.path.status == QueryStatus::Ok);
+  CHECK(result.path.nodesTouched > 0);  // a cheaper area could have made a detour cheaper: A* ran
+  REQUIRE(result.corners.size() == 2);   // and the straight corridor won
+  CHECK(result.lengthM == Approx(15.0f * std::sqrt(2.0f)).epsilon(1e-4));
+}
+
+TEST_CASE("node budget stops the search and reports Partial", "[runtime][core][path]") {
+  // A wall across the tile with a gap at its far end: no straight way, so A* must search.
+  GridSpec spec;
+  spec.cells = 16;
+  spec.walkable = [](int i, int j) { return i != 8 || j >= 14; };
+  auto mesh = meshOf(spec);
+  NavQuery query(*mesh);
   const NearestPoly a = query.findNearestPoly({0.5f, 0, 0.5f}, {});
-  const NearestPoly b = query.findNearestPoly({15.5f, 0, 15.5f}, {});
+  const NearestPoly b = query.findNearestPoly({15.5f, 0, 0.5f}, {});
   std::vector<PolyRef> corridor;
   PathOptions options;
   options.maxNodes = 10;
