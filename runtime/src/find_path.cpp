@@ -396,6 +396,7 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     // An end on another island: search towards the partial path's end instead (when known).
     const std::optional<PartialTarget> partial = partialTargetByIsland(snapshot, startRef, endRef, endPos, filter, scratch.work);
     endReachable = !partial;
+    if (partial) lastProjection_ = Projection{partial->ref, endPos, partial->pos};
     const PolyRef targetRef = partial ? partial->ref : endRef;
     const Vec3 targetPos = partial ? partial->pos : endPos;
     // Every path costs at least its 3D length times the cheapest usable area cost, and is at

@@ -134,10 +134,14 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     }
   }
   // Clamp the end points onto the first and last polygons; a point findNearestPoly just returned
-  // for that polygon is on it already (the usual nearest -> findPath -> straight path sequence).
+  // for that polygon is on it already (the usual nearest -> findPath -> straight path sequence),
+  // and findPath projected a partial path's goal onto its last polygon already.
   auto clampOnto = [&](PolyRef ref, const Vec3& pos) {
+    if (isSurfacePoint(ref, pos)) return pos;
+    const Projection& known = lastProjection_;
+    if (known.ref == ref && known.from.x == pos.x && known.from.y == pos.y && known.from.z == pos.z) return known.to;
     bool overPoly = false;
-    return isSurfacePoint(ref, pos) ? pos : closestPointOn(view(snapshot, ref), pos, overPoly);
+    return closestPointOn(view(snapshot, ref), pos, overPoly);
   };
   const Vec3 start = clampOnto(corridor.front(), startPos);
   const Vec3 end = clampOnto(corridor.back(), endPos);

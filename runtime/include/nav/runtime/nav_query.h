@@ -206,6 +206,14 @@ class NavQuery {
   void rememberSurfacePoint(PolyRef ref, const Vec3& point) noexcept;
   /// True when `point` is one of the last two remembered points of `ref` (a valid ref).
   bool isSurfacePoint(PolyRef ref, const Vec3& point) const noexcept;
+  /// The last point findPath projected onto a polygon: a partial path's goal `from` and its
+  /// closest point `to` on the polygon `ref` where the path ends (true while `ref` is valid, as
+  /// for SurfacePoint), so that findStraightPath need not project the same goal again.
+  struct Projection {
+    PolyRef ref;  // the polygon (null = none)
+    Vec3 from;    // the goal
+    Vec3 to;      // closestPointOn(ref, from)
+  };
 
   const NavMesh* mesh_;
   detail::ReaderSlot* slot_;          // this query's hazard slot in mesh_ (null: out of memory)
@@ -215,6 +223,7 @@ class NavQuery {
   bool held_ = false;  // hold(): acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
   uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next
+  Projection lastProjection_;      // findPath's last partial-path end (see Projection)
   std::vector<PathCorner> cornerScratch_;  // findStraightPath into a vector: funnel output, kept
 };
 
