@@ -252,8 +252,9 @@ constexpr float kBoundSlack = 0.9999f;
 class NearestToGoal {
  public:
   NearestToGoal(const Snapshot& snapshot, const Vec3& goal, PolyRef seedRef, uint32_t seedIndex)
-      : snapshot_(snapshot), goal_(goal), seed_(seedIndex), best_(seedIndex),
-        bestDistSq_(distSqOf(view(snapshot, seedRef))) {}
+      : snapshot_(snapshot), goal_(goal), seed_(seedIndex), best_(seedIndex) {
+    bestDistSq_ = distSqOf(view(snapshot, seedRef), bestPoint_);
+  }
 
   /// Offers candidate `index`, polygon `ref` with surface box `box` (surfaceBoxOf; the seed is
   /// skipped: it was measured first). True when it became the nearest.
@@ -261,24 +262,29 @@ class NearestToGoal {
     if (index == seed_ || cannotWin(boxDistSq(box, goal_), index)) return false;
     const PolyView p = view(snapshot_, ref);
     if (cannotWin(surfaceDistSqBound(p, box, goal_, bestDistSq_ / kBoundSlack), index)) return false;
-    const float distSq = distSqOf(p);
+    Vec3 point;
+    const float distSq = distSqOf(p, point);
     if (distSq < bestDistSq_ || (distSq == bestDistSq_ && index < best_)) {
       bestDistSq_ = distSq;
       best_ = index;
+      bestPoint_ = point;
       return true;
     }
     return false;
   }
   /// The index of the nearest candidate offered so far.
   uint32_t best() const { return best_; }
+  /// Its closest point to the goal.
+  const Vec3& bestPoint() const { return bestPoint_; }
   /// False when no candidate at a squared distance >= lowerBoundSq and an index >= firstIndex
   /// can win any more.
   bool mayWin(float lowerBoundSq, uint32_t firstIndex) const { return !cannotWin(lowerBoundSq, firstIndex); }
 
  private:
-  float distSqOf(const PolyView& p) const {
+  float distSqOf(const PolyView& p, Vec3& point) const {
     bool overPoly = false;
-    const Vec3 d = geo::sub(closestPointOn(p, goal_, overPoly), goal_);
+    point = closestPointOn(p, goal_, overPoly);
+    const Vec3 d = geo::sub(point, goal_);
     return d.x * d.x + d.y * d.y + d.z * d.z;
   }
   bool cannotWin(float lowerBoundSq, uint32_t index) const {
@@ -290,7 +296,8 @@ class NearestToGoal {
   const Vec3 goal_;
   const uint32_t seed_;
   uint32_t best_;
-  float bestDistSq_;
+  float bestDistSq_ = INFINITY;
+  Vec3 bestPoint_;
 };
 
 /// The node whose polygon lies closest (3D, closest point) to the goal: where a partial path ends
@@ -360,8 +367,7 @@ std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, Pol
       if (nearest.offer(candidate, box, i++)) ref = candidate;
     });
   }
-  bool overPoly = false;
-  return PartialTarget{ref, closestPointOn(view(snapshot, ref), endPos, overPoly)};
+  return PartialTarget{ref, nearest.bestPoint()};
 }
 
 }  // namespace
