@@ -18,6 +18,7 @@ class DisjointSets {
  public:
   explicit DisjointSets(uint32_t count) : parent_(count) { std::iota(parent_.begin(), parent_.end(), 0u); }
 
+  /// The root of x's set.
   uint32_t find(uint32_t x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];  // path halving
