@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
 
   // 6. In a game, hand path.points to the agent's steering. For many agents, submit requests to a
   //    nav::runtime::QueryService (query_service.h): a thread pool with futures or callbacks, where
-  //    a new request for an agent cancels its old one.
+  //    a new request for an agent cancels its old one. To drop goals no path can reach before
+  //    asking for one, NavQuery::areConnected(a, b) answers from the mesh's islands in O(1).
   return nav::runtime::hasResult(path.status) ? 0 : 1;
 }
