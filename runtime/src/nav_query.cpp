@@ -105,14 +105,15 @@ struct NearestSearch {
   /// Measures a polygon the point lies beside: its closest boundary point, and that point's
   /// surface height when the XZ distance alone does not rule it out.
   void measureBeside(uint32_t slot, uint32_t polyIndex, double boxYSq) {
-    const TileData& tile = snapshot.slots()[slot].tile->data;
+    const detail::MeshTile& meshTile = *snapshot.slots()[slot].tile;
+    const TileData& tile = meshTile.data;
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, tile.polys[polyIndex], verts);
     Vec3 point = geo::closestOnPolyBoundaryXZ(verts, count, center);
     const double bx = double{point.x} - center.x, bz = double{point.z} - center.z;
     if (bx * bx + bz * bz + boxYSq >= bestDistSq) return;  // cannot win, whatever its height in the box
     float heightM = 0;
-    if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM)) point.y = heightM;
+    if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM, meshTile.detailRanges.data())) point.y = heightM;
     offer(slot, polyIndex, point, false);
   }
 
@@ -127,7 +128,7 @@ struct NearestSearch {
     if (gap.xzSq <= kOverBoxSlackM * kOverBoxSlackM) {  // the point may lie over the polygon
       float heightM = 0;
       if (geo::pointInPolyXZ(tile, poly, entry.tile->winding[polyIndex], center) &&
-          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM)) {
+          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM, entry.tile->detailRanges.data())) {
         offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
         return;
       }
@@ -313,7 +314,7 @@ PolyHeight NavQuery::getPolyHeight(PolyRef ref, const Vec3& pos) noexcept {
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   float heightM = 0;
   if (!geo::pointInPolyXZ(verts, count, p.winding, pos)) return PolyHeight{QueryStatus::NotFound, 0};
-  if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM)) heightM = heightOn(p, pos);
+  if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailRanges)) heightM = heightOn(p, pos);
   return PolyHeight{QueryStatus::Ok, heightM};
 }
 

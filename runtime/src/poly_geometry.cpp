@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace nav::runtime::geo {
 
@@ -69,10 +71,16 @@ constexpr float kInsideTolerance = 1e-4f;
 /// barycentric weights >= -kInsideTolerance (at most two of them negative) can have it: such a
 /// point lies at most 2 * kInsideTolerance * (max - min) outside. A cheap first reject for the
 /// many detail triangles far from the point (margin doubled, plus 10 um, for rounding).
-bool nearTriangleRange(float u0, float u1, float u2, float v) {
+/// [lo - margin, hi + margin] of coordinates u0, u1, u2 (see nearTriangleRange).
+std::pair<float, float> widenedRange(float u0, float u1, float u2) {
   const float lo = std::min({u0, u1, u2}), hi = std::max({u0, u1, u2});
   const float margin = 4 * kInsideTolerance * (hi - lo) + 1e-5f;
-  return v >= lo - margin && v <= hi + margin;
+  return {lo - margin, hi + margin};
+}
+
+bool nearTriangleRange(float u0, float u1, float u2, float v) {
+  const auto [lo, hi] = widenedRange(u0, u1, u2);
+  return v >= lo && v <= hi;
 }
 
 /// Height at (x, z) on triangle abc when (x, z) lies inside it (within kInsideTolerance).
@@ -109,6 +117,24 @@ struct DetailVertices {
   }
 };
 
+/// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in
+/// range), each skipped unread when (x, z) lies outside its precomputed range.
+bool detailHeightInRanges(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
+                          const DetailTriRange* ranges) {
+  const Poly& poly = tile.polys[polyIndex];
+  const DetailSubMesh& mesh = tile.detailMeshes[polyIndex];
+  const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
+  const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
+  ranges += mesh.triBase;
+  for (uint32_t t = 0; t < mesh.triCount; ++t) {
+    const DetailTriRange& r = ranges[t];
+    if (x < r.minX || x > r.maxX || z < r.minZ || z > r.maxZ) continue;
+    const DetailTri& tri = tris[t];
+    if (triangleHeight(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]], x, z, heightM)) return true;
+  }
+  return false;
+}
+
 /// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in range).
 bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM) {
   const Poly& poly = tile.polys[polyIndex];
@@ -129,9 +155,31 @@ bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, fl
 
 }  // namespace
 
-bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM) {
+DetailTriRange detailTriRange(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto [minX, maxX] = widenedRange(a.x, b.x, c.x);
+  const auto [minZ, maxZ] = widenedRange(a.z, b.z, c.z);
+  return DetailTriRange{minX, maxX, minZ, maxZ};
+}
+
+std::vector<DetailTriRange> detailTriRanges(const TileData& tile) {
+  std::vector<DetailTriRange> ranges(tile.detailTris.size());
+  for (uint32_t p = 0; p < tile.polys.size() && p < tile.detailMeshes.size(); ++p) {
+    const Poly& poly = tile.polys[p];
+    const DetailSubMesh& mesh = tile.detailMeshes[p];
+    const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
+    for (uint32_t t = mesh.triBase; t < mesh.triBase + mesh.triCount; ++t) {
+      const DetailTri& tri = tile.detailTris[t];
+      ranges[t] = detailTriRange(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]]);
+    }
+  }
+  return ranges;
+}
+
+bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
+                   const DetailTriRange* ranges) {
   if (polyIndex < tile.detailMeshes.size() && tile.detailMeshes[polyIndex].triCount > 0 &&
-      detailHeight(tile, polyIndex, x, z, heightM)) {
+      (ranges != nullptr ? detailHeightInRanges(tile, polyIndex, x, z, heightM, ranges)
+                         : detailHeight(tile, polyIndex, x, z, heightM))) {
     return true;
   }
   Vec3 verts[kMaxVerts];

@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "nav/format/geometry.h"
 #include "nav/format/tile.h"
+#include "nav/runtime/nav_mesh.h"
 
 namespace nav::runtime::geo {
 
@@ -83,10 +85,20 @@ Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t);
 float distSqToSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p);
 /// Closest point to p on the polygon boundary in XZ (y interpolated along the edge).
 Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p);
+/// See detail::DetailTriRange (nav_mesh.h: every resident tile keeps one per detail triangle).
+using DetailTriRange = detail::DetailTriRange;
+/// The DetailTriRange of triangle abc.
+DetailTriRange detailTriRange(const Vec3& a, const Vec3& b, const Vec3& c);
+/// The DetailTriRange of every detail triangle of `tile`, in TileData::detailTris order.
+std::vector<DetailTriRange> detailTriRanges(const TileData& tile);
+
 /// Height of the surface of polygon `polyIndex` at (x, z): detail triangles when present, else
 /// the polygon's own fan. False when (x, z) lies outside every triangle. The tile must have
 /// passed validateTile (every NavMesh tile has): detail indices are not checked again.
-bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM);
+/// `ranges` (detailTriRanges of the tile, or null) lets the lookup skip far triangles unread;
+/// the answer is the same either way.
+bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
+                   const DetailTriRange* ranges = nullptr);
 /// The box of polygon `polyIndex`'s vertices and detail vertices (its whole surface).
 Aabb polySurfaceBox(const TileData& tile, uint32_t polyIndex);
 

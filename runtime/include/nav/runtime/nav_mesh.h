@@ -116,6 +116,12 @@ struct TileParts {
   /// Number of parts.
   uint32_t count() const noexcept { return static_cast<uint32_t>(summary.size()); }
 };
+/// The XZ range a point must lie in for a detail triangle's inside test to accept it: the
+/// triangle's own range widened by that test's tolerance (and rounding). A point outside it
+/// lies outside the triangle, so a surface lookup skips the triangle without reading it.
+struct DetailTriRange {
+  float minX, maxX, minZ, maxZ;  ///< metres
+};
 /// A resident tile: immutable geometry plus what the runtime derives from it once.
 struct MeshTile {
   TileData data;             ///< the cooked tile
@@ -133,6 +139,8 @@ struct MeshTile {
   std::vector<InternalLink> internalLinks;
   /// The connected components of its polygons within the tile.
   TileParts parts;
+  /// Per detail triangle (TileData::detailTris order): the range surface lookups test first.
+  std::vector<DetailTriRange> detailRanges;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
