@@ -42,6 +42,13 @@ constexpr int32_t kBucketCells = 32;
 /// do not depend on the tree: all five levels bake to the same bytes with either builder.
 constexpr double kMortonTrianglesPerCell = 0.1;
 
+/// Levels with fewer triangles prepare their triangle facts, index and scene on one thread even
+/// when the bake has more: starting the helper threads and Embree's thread pool costs more than
+/// the split saves. `scene` ms on two threads, split / one thread (medians of 8 runs): nav_test
+/// (1.6 k triangles) 1.1 / 0.63, dungeon (10 k) 2.0 / 1.6, ctf_inyard (28 k) 2.6 / 3.1, oa_dm5
+/// (40 k) 2.6 / 3.3. No result depends on it.
+constexpr size_t kParallelPrepareTriangles = 20000;
+
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists
 /// hold thousands of ids, where it takes a tenth of std::sort's instructions.
 void sortTriangleIds(std::vector<uint32_t>& ids) {
@@ -378,7 +385,8 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();
   auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);
-  const Status built = level->init(std::max(buildThreads, 1));
+  const int prepareThreads = mesh.triangleCount() >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
+  const Status built = level->init(prepareThreads);
   if (!built.ok()) return built.error();
   return std::unique_ptr<RasterLevel>(std::move(level));
 }

@@ -82,12 +82,13 @@ TEST_CASE("bakeLevel output is byte-identical on 1 and 2 threads and across runs
   CHECK(b == c);
 }
 
-TEST_CASE("a densely tessellated floor (its Embree scene built by the Morton builder) bakes to the same tiles as a coarse one",
+TEST_CASE("a densely tessellated floor (Morton-built scene, split preparation) bakes to the same tiles as a coarse one",
           "[bake][mesh][tiled][determinism]") {
-  // 200 triangles on 100 x 100 cells take the SAH builder; 12,800 (1.28 a cell) the Morton one
-  // (kMortonTrianglesPerCell). The floor is the same surface, so every tile must come out equal.
+  // 200 triangles on 100 x 100 cells take the SAH builder; 24,200 (2.42 a cell) the Morton one
+  // (kMortonTrianglesPerCell), and on two threads the split preparation (kParallelPrepareTriangles).
+  // The floor is the same surface, so every tile must come out equal.
   const auto coarse = nav::test::makeFloorMesh(30.0f, 10);
-  const auto dense = nav::test::makeFloorMesh(30.0f, 80);
+  const auto dense = nav::test::makeFloorMesh(30.0f, 110);
   const auto config = planeConfig();
   nav::bake::BakeOptions one, two;
   one.threads = 1;
