@@ -183,7 +183,7 @@ class PathSearch {
   const PolyRef endRef_;
   const Vec3 endPos_;
   const uint32_t maxNodes_;
-  const uint64_t usableAreas_ = filter_.includeAreaMask & ~filter_.excludeAreaMask;  // bit a: area a may be used
+  const uint64_t usableAreas_ = filter_.usableAreaMask();  // worked out once a search
   bool budgetHit_ = false;
 };
 
@@ -335,8 +335,7 @@ std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, Pol
   if (islands == nullptr) return std::nullopt;
   const uint32_t island = islands->islandOf(snapshot, startRef);
   if (island == islands->islandOf(snapshot, endRef)) return std::nullopt;
-  const uint64_t usableAreas = filter.includeAreaMask & ~filter.excludeAreaMask;
-  if (!islands->acceptsAll(island, usableAreas, filter.includeFlags, filter.excludeFlags)) return std::nullopt;
+  if (!islands->acceptsAll(island, filter.usableAreaMask(), filter.includeFlags, filter.excludeFlags)) return std::nullopt;
   // Seed: in the part whose box lies nearest, the polygon whose surface box lies nearest.
   const std::span<const detail::PartAt> parts = islands->partsOf(island);
   const std::span<const Aabb> partBoxes = islands->partBoxesOf(island);

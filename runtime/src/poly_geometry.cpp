@@ -118,33 +118,20 @@ struct DetailVertices {
 };
 
 /// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in
-/// range), each skipped unread when (x, z) lies outside its precomputed range.
-bool detailHeightInRanges(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
-                          const DetailTriRange* ranges) {
+/// range). With the tile's `ranges` a triangle whose range misses (x, z) is skipped unread;
+/// without them a large sub-mesh rejects its triangles by x range once their vertices are read.
+bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
+                  const DetailTriRange* ranges) {
   const Poly& poly = tile.polys[polyIndex];
   const DetailSubMesh& mesh = tile.detailMeshes[polyIndex];
   const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
   const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
-  ranges += mesh.triBase;
+  const bool rejectByRange = ranges == nullptr && mesh.triCount >= kManyDetailTris;
   for (uint32_t t = 0; t < mesh.triCount; ++t) {
-    const DetailTriRange& r = ranges[t];
-    if (x < r.minX || x > r.maxX || z < r.minZ || z > r.maxZ) continue;
-    const DetailTri& tri = tris[t];
-    if (triangleHeight(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]], x, z, heightM)) return true;
-  }
-  return false;
-}
-
-/// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in range).
-bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM) {
-  const Poly& poly = tile.polys[polyIndex];
-  const DetailSubMesh& mesh = tile.detailMeshes[polyIndex];
-  const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
-  const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
-  const uint32_t triCount = mesh.triCount;
-  // Most triangles of a large sub-mesh lie far from the point: reject them by their x range first.
-  const bool rejectByRange = triCount >= kManyDetailTris;
-  for (uint32_t t = 0; t < triCount; ++t) {
+    if (ranges != nullptr) {
+      const DetailTriRange& r = ranges[mesh.triBase + t];
+      if (x < r.minX || x > r.maxX || z < r.minZ || z > r.maxZ) continue;
+    }
     const DetailTri& tri = tris[t];
     const Vec3 &a = verts[tri.v[0]], &b = verts[tri.v[1]], &c = verts[tri.v[2]];
     if (rejectByRange && !nearTriangleRange(a.x, b.x, c.x, x)) continue;
@@ -178,8 +165,7 @@ std::vector<DetailTriRange> detailTriRanges(const TileData& tile) {
 bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
                    const DetailTriRange* ranges) {
   if (polyIndex < tile.detailMeshes.size() && tile.detailMeshes[polyIndex].triCount > 0 &&
-      (ranges != nullptr ? detailHeightInRanges(tile, polyIndex, x, z, heightM, ranges)
-                         : detailHeight(tile, polyIndex, x, z, heightM))) {
+      detailHeight(tile, polyIndex, x, z, heightM, ranges)) {
     return true;
   }
   Vec3 verts[kMaxVerts];

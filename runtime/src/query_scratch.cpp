@@ -23,10 +23,9 @@ bool costsValid(const QueryFilter& filter) {
 /// The cheapest cost multiplier a filter can apply: scales the heuristic to stay admissible.
 float cheapestCost(const QueryFilter& filter) {
   float cheapest = std::numeric_limits<float>::max();
+  const uint64_t usable = filter.usableAreaMask();
   for (int area = 0; area < kAreaCount; ++area) {
-    const uint64_t bit = 1ull << area;
-    const bool usable = (filter.includeAreaMask & bit) != 0 && (filter.excludeAreaMask & bit) == 0;
-    if (usable) cheapest = std::min(cheapest, filter.areaCost[area]);
+    if ((usable >> area) & 1u) cheapest = std::min(cheapest, filter.areaCost[area]);
   }
   return cheapest == std::numeric_limits<float>::max() ? 1.0f : cheapest;
 }

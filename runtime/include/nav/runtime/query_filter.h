@@ -21,11 +21,12 @@ struct QueryFilter {
   uint16_t includeFlags = 0xffff;    ///< a polygon needs at least one of these flag bits
   uint16_t excludeFlags = 0;         ///< a polygon with any of these flag bits is never used
 
+  /// Bit a set when area a may be used (included and not excluded).
+  constexpr uint64_t usableAreaMask() const noexcept { return includeAreaMask & ~excludeAreaMask; }
   /// True when a polygon with this area and flags may be used.
   constexpr bool passes(uint8_t area, uint16_t flags) const noexcept {
     const uint64_t bit = area < kAreaCount ? (1ull << area) : 0;
-    return (includeAreaMask & bit) != 0 && (excludeAreaMask & bit) == 0 &&
-           (flags & includeFlags) != 0 && (flags & excludeFlags) == 0;
+    return (usableAreaMask() & bit) != 0 && (flags & includeFlags) != 0 && (flags & excludeFlags) == 0;
   }
   /// True when `poly` may be used.
   constexpr bool passes(const Poly& poly) const noexcept { return passes(poly.area, poly.flags); }
