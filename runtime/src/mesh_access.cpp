@@ -11,10 +11,10 @@ Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly) {
   Vec3 verts[geo::kMaxVerts];
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   float heightM = 0;
-  overPoly = geo::pointInPolyXZ(verts, count, p.winding, pos) && geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailRanges);
+  overPoly = geo::pointInPolyXZ(verts, count, p.winding, pos) && geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailLookup);
   if (overPoly) return {pos.x, heightM, pos.z};
   Vec3 boundary = geo::closestOnPolyBoundaryXZ(verts, count, pos);
-  if (geo::surfaceHeight(*p.tile, p.index, boundary.x, boundary.z, heightM, p.detailRanges)) boundary.y = heightM;
+  if (geo::surfaceHeight(*p.tile, p.index, boundary.x, boundary.z, heightM, p.detailLookup)) boundary.y = heightM;
   return boundary;
 }
 
@@ -40,7 +40,7 @@ float surfaceDistSqBound(const PolyView& p, const Aabb& surface, const Vec3& pos
 
 float heightOn(const PolyView& p, const Vec3& pos) {
   float heightM = 0;
-  if (geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailRanges)) return heightM;
+  if (geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailLookup)) return heightM;
   bool overPoly = false;
   return closestPointOn(p, pos, overPoly).y;
 }

@@ -17,7 +17,7 @@ struct PolyView {
   uint32_t salt = 0;               ///< slot salt
   uint32_t index = 0;              ///< polygon index in the tile
   float winding = 0;               ///< +1 / -1 (see windingOf); 0 = not filled in
-  const detail::DetailTriRange* detailRanges = nullptr;  ///< MeshTile::detailRanges (null: not filled in)
+  const detail::DetailLookup* detailLookup = nullptr;  ///< MeshTile::detailLookup (null: not filled in)
 };
 
 /// +1 when the polygon runs counter-clockwise in the (x, z) frame, else -1 (precomputed).
@@ -31,7 +31,7 @@ inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
   const detail::SlotEntry& entry = snapshot.slots()[slot];
   const uint32_t index = polyIndexOf(ref);
   return PolyView{&entry.tile->data, &entry.tile->data.polys[index], slot, entry.salt, index,
-                  static_cast<float>(entry.tile->winding[index]), entry.tile->detailRanges.data()};
+                  static_cast<float>(entry.tile->winding[index]), &entry.tile->detailLookup};
 }
 
 /// Snapshot::crossLinksOf without its validity check (the ref was checked already).

@@ -113,7 +113,7 @@ struct NearestSearch {
     const double bx = double{point.x} - center.x, bz = double{point.z} - center.z;
     if (bx * bx + bz * bz + boxYSq >= bestDistSq) return;  // cannot win, whatever its height in the box
     float heightM = 0;
-    if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM, meshTile.detailRanges.data())) point.y = heightM;
+    if (geo::surfaceHeight(tile, polyIndex, point.x, point.z, heightM, &meshTile.detailLookup)) point.y = heightM;
     offer(slot, polyIndex, point, false);
   }
 
@@ -128,7 +128,7 @@ struct NearestSearch {
     if (gap.xzSq <= kOverBoxSlackM * kOverBoxSlackM) {  // the point may lie over the polygon
       float heightM = 0;
       if (geo::pointInPolyXZ(tile, poly, entry.tile->winding[polyIndex], center) &&
-          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM, entry.tile->detailRanges.data())) {
+          geo::surfaceHeight(tile, polyIndex, center.x, center.z, heightM, &entry.tile->detailLookup)) {
         offer(slot, polyIndex, Vec3{center.x, heightM, center.z}, true);
         return;
       }
@@ -314,7 +314,7 @@ PolyHeight NavQuery::getPolyHeight(PolyRef ref, const Vec3& pos) noexcept {
   const int count = geo::polyVerts(*p.tile, *p.poly, verts);
   float heightM = 0;
   if (!geo::pointInPolyXZ(verts, count, p.winding, pos)) return PolyHeight{QueryStatus::NotFound, 0};
-  if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailRanges)) heightM = heightOn(p, pos);
+  if (!geo::surfaceHeight(*p.tile, p.index, pos.x, pos.z, heightM, p.detailLookup)) heightM = heightOn(p, pos);
   return PolyHeight{QueryStatus::Ok, heightM};
 }
 

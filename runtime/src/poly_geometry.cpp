@@ -5,7 +5,9 @@
 #include "poly_geometry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -117,27 +119,117 @@ struct DetailVertices {
   }
 };
 
+/// The cell of coordinate v along one axis of a DetailTriGrid: monotonic in v (a rounded
+/// subtraction and product, then clamped), so every point of a range [lo, hi] falls in a cell
+/// between those of lo and hi. v must be finite.
+inline uint32_t gridCellOf(float v, float minV, float cellsPerM, uint16_t cells) {
+  const float f = (v - minV) * cellsPerM;
+  if (!(f > 0)) return 0;
+  if (f >= static_cast<float>(cells)) return cells - 1u;
+  return static_cast<uint32_t>(f);
+}
+
+/// The first of the listed triangles (local indices, ascending) whose range holds (x, z) and whose
+/// inside test accepts it gives the height.
+template <class Indices>
+bool firstTriangleHeight(const DetailVertices& verts, const DetailTri* tris, const DetailTriRange* ranges,
+                         Indices indices, float x, float z, float& heightM) {
+  for (const uint32_t t : indices) {
+    const DetailTriRange& r = ranges[t];
+    if (x < r.minX || x > r.maxX || z < r.minZ || z > r.maxZ) continue;
+    const DetailTri& tri = tris[t];
+    if (triangleHeight(verts[tri.v[0]], verts[tri.v[1]], verts[tri.v[2]], x, z, heightM)) return true;
+  }
+  return false;
+}
+
+/// 0, 1, ..., count - 1: every triangle of a sub-mesh, for firstTriangleHeight.
+struct AllTriangles {
+  struct Iterator {
+    uint32_t t;
+    uint32_t operator*() const { return t; }
+    Iterator& operator++() { return ++t, *this; }
+    bool operator!=(const Iterator& other) const { return t != other.t; }
+  };
+  uint32_t count;
+  Iterator begin() const { return {0}; }
+  Iterator end() const { return {count}; }
+};
+
 /// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in
-/// range). With the tile's `ranges` a triangle whose range misses (x, z) is skipped unread;
-/// without them a large sub-mesh rejects its triangles by x range once their vertices are read.
+/// range). With the tile's `lookup`, only the triangles of the point's grid cell (or, for a small
+/// sub-mesh, those whose range holds the point) are read; without it a large sub-mesh rejects its
+/// triangles by x range once their vertices are read. Either way the first triangle in order
+/// that holds the point answers.
 bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
-                  const DetailTriRange* ranges) {
+                  const detail::DetailLookup* lookup) {
   const Poly& poly = tile.polys[polyIndex];
   const DetailSubMesh& mesh = tile.detailMeshes[polyIndex];
   const DetailVertices verts{tile.verts.data(), poly.verts, tile.detailVerts.data() + mesh.vertBase, poly.vertCount};
   const DetailTri* tris = tile.detailTris.data() + mesh.triBase;
-  const bool rejectByRange = ranges == nullptr && mesh.triCount >= kManyDetailTris;
-  for (uint32_t t = 0; t < mesh.triCount; ++t) {
-    if (ranges != nullptr) {
-      const DetailTriRange& r = ranges[mesh.triBase + t];
-      if (x < r.minX || x > r.maxX || z < r.minZ || z > r.maxZ) continue;
+  if (lookup != nullptr) {
+    const DetailTriRange* ranges = lookup->ranges.data() + mesh.triBase;
+    const detail::DetailTriGrid& grid = lookup->grids[polyIndex];
+    if (grid.cellsX == 0 || !std::isfinite(x) || !std::isfinite(z)) {
+      return firstTriangleHeight(verts, tris, ranges, AllTriangles{mesh.triCount}, x, z, heightM);
     }
+    const uint32_t cell = grid.firstCell + gridCellOf(x, grid.minX, grid.cellsPerMX, grid.cellsX) +
+                          gridCellOf(z, grid.minZ, grid.cellsPerMZ, grid.cellsZ) * grid.cellsX;
+    const uint16_t* first = lookup->cellTris.data() + lookup->cellStart[cell];
+    const uint16_t* last = lookup->cellTris.data() + lookup->cellStart[cell + 1];
+    return firstTriangleHeight(verts, tris, ranges, std::span<const uint16_t>(first, last), x, z, heightM);
+  }
+  const bool rejectByRange = mesh.triCount >= kManyDetailTris;
+  for (uint32_t t = 0; t < mesh.triCount; ++t) {
     const DetailTri& tri = tris[t];
     const Vec3 &a = verts[tri.v[0]], &b = verts[tri.v[1]], &c = verts[tri.v[2]];
     if (rejectByRange && !nearTriangleRange(a.x, b.x, c.x, x)) continue;
     if (triangleHeight(a, b, c, x, z, heightM)) return true;
   }
   return false;
+}
+
+/// The grid of one sub-mesh of `count` triangles whose ranges are `ranges`, its cells appended
+/// to `lookup`: about one cell a triangle, at most 32 a side, shaped like the ranges' union.
+detail::DetailTriGrid buildDetailGrid(const DetailTriRange* ranges, uint32_t count, detail::DetailLookup& lookup) {
+  constexpr float kCellsPerTriangle = 1.0f;
+  constexpr uint32_t kMaxCellsPerSide = 32;
+  float minX = ranges[0].minX, maxX = ranges[0].maxX, minZ = ranges[0].minZ, maxZ = ranges[0].maxZ;
+  for (uint32_t t = 1; t < count; ++t) {
+    minX = std::min(minX, ranges[t].minX), maxX = std::max(maxX, ranges[t].maxX);
+    minZ = std::min(minZ, ranges[t].minZ), maxZ = std::max(maxZ, ranges[t].maxZ);
+  }
+  const float sizeX = std::max(maxX - minX, 1e-3f), sizeZ = std::max(maxZ - minZ, 1e-3f);
+  const float cellM = std::sqrt(sizeX * sizeZ / (kCellsPerTriangle * static_cast<float>(count)));
+  const auto cellsAlong = [&](float size) {
+    return static_cast<uint16_t>(std::clamp<uint32_t>(static_cast<uint32_t>(std::ceil(size / cellM)), 1, kMaxCellsPerSide));
+  };
+  detail::DetailTriGrid grid;
+  grid.minX = minX;
+  grid.minZ = minZ;
+  grid.cellsX = cellsAlong(sizeX);
+  grid.cellsZ = cellsAlong(sizeZ);
+  grid.cellsPerMX = static_cast<float>(grid.cellsX) / sizeX;
+  grid.cellsPerMZ = static_cast<float>(grid.cellsZ) / sizeZ;
+  grid.firstCell = static_cast<uint32_t>(lookup.cellStart.size());
+  // Per cell, in triangle order: every triangle whose range overlaps the cell (by gridCellOf
+  // of its range's ends, the same rounding a lookup uses).
+  const size_t cells = size_t{grid.cellsX} * grid.cellsZ;
+  std::vector<std::vector<uint16_t>> lists(cells);
+  for (uint32_t t = 0; t < count; ++t) {
+    const uint32_t x0 = gridCellOf(ranges[t].minX, minX, grid.cellsPerMX, grid.cellsX);
+    const uint32_t x1 = gridCellOf(ranges[t].maxX, minX, grid.cellsPerMX, grid.cellsX);
+    const uint32_t z0 = gridCellOf(ranges[t].minZ, minZ, grid.cellsPerMZ, grid.cellsZ);
+    const uint32_t z1 = gridCellOf(ranges[t].maxZ, minZ, grid.cellsPerMZ, grid.cellsZ);
+    for (uint32_t cz = z0; cz <= z1; ++cz) {
+      for (uint32_t cx = x0; cx <= x1; ++cx) lists[cx + cz * grid.cellsX].push_back(static_cast<uint16_t>(t));
+    }
+  }
+  for (const std::vector<uint16_t>& list : lists) {
+    lookup.cellStart.push_back(static_cast<uint32_t>(lookup.cellTris.size()));
+    lookup.cellTris.insert(lookup.cellTris.end(), list.begin(), list.end());
+  }
+  return grid;
 }
 
 }  // namespace
@@ -162,10 +254,23 @@ std::vector<DetailTriRange> detailTriRanges(const TileData& tile) {
   return ranges;
 }
 
+detail::DetailLookup buildDetailLookup(const TileData& tile) {
+  detail::DetailLookup lookup;
+  lookup.ranges = detailTriRanges(tile);
+  lookup.grids.resize(tile.polys.size());
+  for (uint32_t p = 0; p < tile.polys.size() && p < tile.detailMeshes.size(); ++p) {
+    const DetailSubMesh& mesh = tile.detailMeshes[p];
+    if (mesh.triCount < kDetailGridMinTris) continue;
+    lookup.grids[p] = buildDetailGrid(lookup.ranges.data() + mesh.triBase, mesh.triCount, lookup);
+  }
+  lookup.cellStart.push_back(static_cast<uint32_t>(lookup.cellTris.size()));
+  return lookup;
+}
+
 bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
-                   const DetailTriRange* ranges) {
+                   const detail::DetailLookup* lookup) {
   if (polyIndex < tile.detailMeshes.size() && tile.detailMeshes[polyIndex].triCount > 0 &&
-      detailHeight(tile, polyIndex, x, z, heightM, ranges)) {
+      detailHeight(tile, polyIndex, x, z, heightM, lookup)) {
     return true;
   }
   Vec3 verts[kMaxVerts];

@@ -91,14 +91,19 @@ using DetailTriRange = detail::DetailTriRange;
 DetailTriRange detailTriRange(const Vec3& a, const Vec3& b, const Vec3& c);
 /// The DetailTriRange of every detail triangle of `tile`, in TileData::detailTris order.
 std::vector<DetailTriRange> detailTriRanges(const TileData& tile);
+/// Sub-meshes with at least this many detail triangles get a DetailTriGrid.
+inline constexpr uint32_t kDetailGridMinTris = 16;
+/// The detail lookup of `tile` (see detail::DetailLookup): every triangle's range, and a grid
+/// for each sub-mesh of kDetailGridMinTris triangles or more, about one cell a triangle.
+detail::DetailLookup buildDetailLookup(const TileData& tile);
 
 /// Height of the surface of polygon `polyIndex` at (x, z): detail triangles when present, else
 /// the polygon's own fan. False when (x, z) lies outside every triangle. The tile must have
 /// passed validateTile (every NavMesh tile has): detail indices are not checked again.
-/// `ranges` (detailTriRanges of the tile, or null) lets the lookup skip far triangles unread;
-/// the answer is the same either way.
+/// `lookup` (buildDetailLookup of the tile, or null) lets the lookup skip far triangles
+/// unread; the answer is the same either way (the first triangle in order that holds the point).
 bool surfaceHeight(const TileData& tile, uint32_t polyIndex, float x, float z, float& heightM,
-                   const DetailTriRange* ranges = nullptr);
+                   const detail::DetailLookup* lookup = nullptr);
 /// The box of polygon `polyIndex`'s vertices and detail vertices (its whole surface).
 Aabb polySurfaceBox(const TileData& tile, uint32_t polyIndex);
 

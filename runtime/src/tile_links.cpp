@@ -159,7 +159,7 @@ std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t con
   meshTile->data = std::move(tile);
   meshTile->contentHash = contentHash;
   meshTile->parts = detail::buildTileParts(*meshTile);
-  meshTile->detailRanges = geo::detailTriRanges(meshTile->data);
+  meshTile->detailLookup = geo::buildDetailLookup(meshTile->data);
   return meshTile;
 }
 

@@ -1,8 +1,8 @@
 /// @file detail_ranges_tests.cpp
-/// geo::surfaceHeight with a tile's detail-triangle ranges (MeshTile::detailRanges) skips the
-/// triangles whose range misses the point without reading them. It must give exactly the answer
-/// of the plain lookup, found or not and bit for bit, also for points on triangle edges and
-/// vertices, just outside them, and on slivers.
+/// geo::surfaceHeight with a tile's detail lookup (MeshTile::detailLookup: every detail
+/// triangle's range, and a grid for each large sub-mesh) reads only the triangles that may hold
+/// the point. It must give exactly the answer of the plain lookup, found or not and bit for bit,
+/// also for points on triangle edges and vertices, just outside them, and on slivers.
 
 #include <catch2/catch.hpp>
 
@@ -75,8 +75,10 @@ TEST_CASE("surface lookups with detail-triangle ranges answer exactly as without
   int found = 0, missed = 0;
   for (const int n : {2, 5, 9}) {
     const TileData tile = jitteredDetailTile(rng, n, 6.0f);
-    const std::vector<nav::runtime::geo::DetailTriRange> ranges = nav::runtime::geo::detailTriRanges(tile);
-    REQUIRE(ranges.size() == tile.detailTris.size());
+    const nav::runtime::detail::DetailLookup lookup = nav::runtime::geo::buildDetailLookup(tile);
+    REQUIRE(lookup.ranges.size() == tile.detailTris.size());
+    // n = 2 (8 triangles) tests every range; 5 and 9 (50 and 162) use a grid.
+    REQUIRE((lookup.grids[0].cellsX > 0) == (tile.detailTris.size() >= nav::runtime::geo::kDetailGridMinTris));
     // Points: random over and around the polygon, every detail vertex, edge midpoints, and
     // points nudged a few float steps off them.
     std::vector<std::pair<float, float>> points;
@@ -95,7 +97,7 @@ TEST_CASE("surface lookups with detail-triangle ranges answer exactly as without
     for (const auto& [x, z] : points) {
       float plain = -99, ranged = -99;
       const bool a = nav::runtime::geo::surfaceHeight(tile, 0, x, z, plain);
-      const bool b = nav::runtime::geo::surfaceHeight(tile, 0, x, z, ranged, ranges.data());
+      const bool b = nav::runtime::geo::surfaceHeight(tile, 0, x, z, ranged, &lookup);
       INFO("n " << n << " at " << x << ", " << z);
       REQUIRE(a == b);
       if (a) REQUIRE(plain == ranged);  // the same triangle, so the same float

@@ -122,6 +122,22 @@ struct TileParts {
 struct DetailTriRange {
   float minX, maxX, minZ, maxZ;  ///< metres
 };
+/// A uniform XZ grid over one polygon's detail triangles: each cell lists, in triangle order, the
+/// triangles whose DetailTriRange overlaps it, so a lookup reads one short list, not every range.
+struct DetailTriGrid {
+  float minX = 0, minZ = 0;              ///< the grid's corner (the union of its triangles' ranges), metres
+  float cellsPerMX = 0, cellsPerMZ = 0;  ///< inverse cell size along x and z, 1/m
+  uint16_t cellsX = 0, cellsZ = 0;       ///< cells along x and z; 0: no grid (a small sub-mesh)
+  uint32_t firstCell = 0;                ///< its first cell in DetailLookup::cellStart
+};
+/// What a resident tile keeps to find the detail triangle under a point fast (see
+/// geo::buildDetailLookup): every triangle's range, and a grid for each large sub-mesh.
+struct DetailLookup {
+  std::vector<DetailTriRange> ranges;  ///< per detail triangle, in TileData::detailTris order
+  std::vector<DetailTriGrid> grids;    ///< per polygon
+  std::vector<uint32_t> cellStart;     ///< every grid's cells in turn, then one end: offsets into cellTris
+  std::vector<uint16_t> cellTris;      ///< per cell: triangle indices within the sub-mesh, ascending
+};
 /// A resident tile: immutable geometry plus what the runtime derives from it once.
 struct MeshTile {
   TileData data;             ///< the cooked tile
@@ -139,8 +155,8 @@ struct MeshTile {
   std::vector<InternalLink> internalLinks;
   /// The connected components of its polygons within the tile.
   TileParts parts;
-  /// Per detail triangle (TileData::detailTris order): the range surface lookups test first.
-  std::vector<DetailTriRange> detailRanges;
+  /// The detail triangles' ranges and grids, which surface lookups read first.
+  DetailLookup detailLookup;
 };
 /// A slot of the snapshot's tile table (raw pointers into the owners kept by the Snapshot).
 struct SlotEntry {
