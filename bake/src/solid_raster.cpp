@@ -226,14 +226,16 @@ void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {
 
 size_t mergeColumnSpans(std::span<SolidSpan> spans, int32_t mergeClimbCells) {
   if (spans.size() < 2) return spans.size();
-  const auto less = [](const SolidSpan& a, const SolidSpan& b) {
-    if (a.minY != b.minY) return a.minY < b.minY;
-    if (a.maxY != b.maxY) return a.maxY < b.maxY;
-    return a.area < b.area;
+  // Sorted by (minY, maxY), one 64-bit key compare (the sign bits flipped so that unsigned order
+  // is signed order). Spans equal in both may come in any order: the sweep below merges them
+  // into one whose area is the max of theirs, whatever their order.
+  const auto key = [](const SolidSpan& span) {
+    return (uint64_t{static_cast<uint32_t>(span.minY) ^ 0x80000000u} << 32) | (static_cast<uint32_t>(span.maxY) ^ 0x80000000u);
   };
+  const auto less = [key](const SolidSpan& a, const SolidSpan& b) { return key(a) < key(b); };
   // Most columns hold a handful of spans, where insertion sort beats std::sort's setup; wall
-  // columns collect one piece per wall triangle, where its quadratic cost shows. Equal keys are
-  // equal spans, so either sort gives the same result.
+  // columns collect one piece per wall triangle, where its quadratic cost shows. Both give the
+  // same merged column.
   constexpr size_t kInsertionSortMax = 16;
   if (spans.size() > kInsertionSortMax) {
     std::sort(spans.begin(), spans.end(), less);

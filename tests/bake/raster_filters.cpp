@@ -4,6 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <random>
+#include <tuple>
 #include <vector>
 
 #include "raster_scene.h"
@@ -100,6 +103,44 @@ TEST_CASE("merging spans keeps the top's area unless tops are within climb", "[b
   CHECK(apart[1].minY == 10);
   CHECK(apart[1].maxY == 13);
   CHECK(apart[1].area == 2);
+}
+
+TEST_CASE("a merged column does not depend on the order of its spans", "[bake][raster][merge]") {
+  // Columns of 2..40 spans from a small range of heights and areas, so that many share minY, many
+  // share (minY, maxY) with different areas, and tops fall within and beyond climb of each other;
+  // the long ones take std::sort's path, the short ones insertion sort's. Every shuffle must
+  // merge to the same spans as the column sorted by (minY, maxY, area).
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int32_t> base(-3, 6), thick(1, 8);
+  std::uniform_int_distribution<int> area(0, 3);
+  int shuffles = 0;
+  for (int column = 0; column < 400; ++column) {
+    std::vector<SolidSpan> spans(static_cast<size_t>(2 + column % 39));
+    for (SolidSpan& span : spans) {
+      span.minY = base(rng);
+      span.maxY = span.minY + thick(rng);
+      span.area = static_cast<uint8_t>(area(rng));
+    }
+    std::vector<SolidSpan> expected = spans;
+    std::sort(expected.begin(), expected.end(), [](const SolidSpan& a, const SolidSpan& b) {
+      return std::tie(a.minY, a.maxY, a.area) < std::tie(b.minY, b.maxY, b.area);
+    });
+    nav::bake::mergeColumnSpans(expected, 2);
+    for (int k = 0; k < 6; ++k) {
+      std::shuffle(spans.begin(), spans.end(), rng);
+      std::vector<SolidSpan> merged = spans;
+      nav::bake::mergeColumnSpans(merged, 2);
+      REQUIRE(merged.size() == expected.size());
+      for (size_t i = 0; i < merged.size(); ++i) {
+        INFO("column " << column << " span " << i);
+        CHECK(merged[i].minY == expected[i].minY);
+        CHECK(merged[i].maxY == expected[i].maxY);
+        CHECK(merged[i].area == expected[i].area);
+      }
+      ++shuffles;
+    }
+  }
+  CHECK(shuffles == 2400);
 }
 
 TEST_CASE("compact links need a step within climb and shared clearance", "[bake][raster][compact]") {
