@@ -48,6 +48,18 @@ float distM(const Vec3& a, const Vec3& b) {
 /// the next leg when the path must swing out again (docs/benchmarks.md, "Path quality").
 constexpr float kEntryMargin = 0.2f;
 
+/// std::clamp(s, kEntryMargin, 1 - kEntryMargin) as two SSE instructions where there are: GCC
+/// compiles std::clamp's reference-returning min and max to branches here, and the A* loop
+/// mispredicts them often (same value for every finite or infinite s).
+float clampToMargin(float s) {
+#if defined(__SSE__)
+  const __m128 low = _mm_max_ss(_mm_set_ss(s), _mm_set_ss(kEntryMargin));
+  return _mm_cvtss_f32(_mm_min_ss(low, _mm_set_ss(1.0f - kEntryMargin)));
+#else
+  return std::clamp(s, kEntryMargin, 1.0f - kEntryMargin);
+#endif
+}
+
 /// Where the search enters a polygon across portal a-b coming from `from`: the point where the
 /// XZ line from -> goal crosses the portal, clamped into the portal's middle (kEntryMargin).
 /// Midpoints overstate the cost of wide portals the path only grazes, so midpoint A* picks
@@ -62,7 +74,7 @@ Vec3 entryPoint(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& goal
   } else {
     s = geo::distSqXZ(a, goal) < geo::distSqXZ(b, goal) ? 0.0f : 1.0f;  // parallel: the end nearer the goal
   }
-  return geo::lerp(a, b, std::clamp(s, kEntryMargin, 1.0f - kEntryMargin));
+  return geo::lerp(a, b, clampToMargin(s));
 }
 
 /// What the search loop found.
