@@ -6,7 +6,8 @@
 /// an up-facing hit is the top of a solid that extends down to the next down-facing hit (a
 /// closed volume) or is one cell height thick (a one-sided surface). Vertical rays cannot see
 /// walls, so non-walkable triangles are also rasterized conservatively (solid_raster.cpp) and
-/// merged into the same columns.
+/// merged into the same columns. Rays go to Embree sixteen at a time, a 4 x 4 block of
+/// neighbouring cells a packet, which share most of their way down the BVH.
 
 #include "voxelize.h"
 
@@ -146,17 +147,21 @@ void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std
   }
 }
 
-/// Spans of every cell of a tile, stored column after column.
+/// Spans of every cell of a tile: each column's spans lie together in `spans`, the columns in
+/// any order (a ray pass stores them in tracing order, the raster bucketing in column order).
 struct ColumnLists {
   std::vector<SolidSpan> spans;
-  std::vector<uint32_t> columnStart;  ///< cellCount+1 offsets into spans
+  std::vector<uint32_t> first;  ///< per column: the index of its first span in spans
+  std::vector<uint32_t> count;  ///< per column: how many spans it has
 
-  /// The spans of one column.
-  std::span<const SolidSpan> of(size_t column) const {
-    return {spans.data() + columnStart[column], spans.data() + columnStart[column + 1]};
+  /// Empties the lists for a tile of `cellCount` columns.
+  void start(size_t cellCount) {
+    spans.clear();
+    first.assign(cellCount, 0);
+    count.assign(cellCount, 0);
   }
-  /// How many spans one column holds.
-  uint32_t countOf(size_t column) const { return columnStart[column + 1] - columnStart[column]; }
+  /// The spans of one column.
+  std::span<const SolidSpan> of(size_t column) const { return {spans.data() + first[column], count[column]}; }
 };
 
 /// Scratch memory reused across tiles by one thread.
@@ -211,18 +216,38 @@ uint8_t floorEdgeCorners(const ColumnLists& centre, const SolidHeightfield& fiel
   return corners;
 }
 
+/// Side of the square blocks of cells the ray passes walk, cells (4 x 4 = kPacketSize).
+constexpr int32_t kBlockCells = 4;
+
+/// Calls fn(cx, cz, column, blockEnd) for every cell of `field`, block by block (kBlockCells
+/// square, row-major within a block, blocks row-major); blockEnd is true on a block's last cell.
+template <class Fn>
+void forEachCellByBlock(const SolidHeightfield& field, Fn&& fn) {
+  for (int32_t bz = 0; bz < field.depth; bz += kBlockCells) {
+    for (int32_t bx = 0; bx < field.width; bx += kBlockCells) {
+      const int32_t zEnd = std::min(bz + kBlockCells, field.depth), xEnd = std::min(bx + kBlockCells, field.width);
+      for (int32_t cz = bz; cz < zEnd; ++cz) {
+        for (int32_t cx = bx; cx < xEnd; ++cx) {
+          fn(cx, cz, static_cast<uint32_t>(cx + cz * field.width), cz + 1 == zEnd && cx + 1 == xEnd);
+        }
+      }
+    }
+  }
+}
+
 /// Counting sort of the rasterized pieces by column into `sorted`. Within a column, pieces keep
 /// their (deterministic) generation order.
 void bucketByColumn(const std::vector<ColumnSpan>& pieces, size_t cellCount, ColumnLists& sorted) {
-  std::vector<uint32_t>& columnStart = sorted.columnStart;
-  columnStart.assign(cellCount + 1, 0);
-  for (const ColumnSpan& piece : pieces) ++columnStart[piece.column + 1];
-  for (size_t c = 0; c < cellCount; ++c) columnStart[c + 1] += columnStart[c];
+  sorted.start(cellCount);
+  for (const ColumnSpan& piece : pieces) ++sorted.count[piece.column];
+  uint32_t offset = 0;
+  for (size_t c = 0; c < cellCount; ++c) {
+    sorted.first[c] = offset;
+    offset += sorted.count[c];
+  }
   sorted.spans.resize(pieces.size());
-  std::vector<uint32_t>& cursor = columnStart;  // advanced while scattering, restored below
+  std::vector<uint32_t> cursor = sorted.first;
   for (const ColumnSpan& piece : pieces) sorted.spans[cursor[piece.column]++] = piece.span;
-  for (size_t c = cellCount; c > 0; --c) columnStart[c] = columnStart[c - 1];
-  columnStart[0] = 0;
 }
 
 /// Appends `from` at `to`; returns the end of the copy. Columns hold a few spans, where a plain
@@ -304,60 +329,46 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   const auto worldX = [&](int32_t cx, float fraction) { return field.origin.x + (static_cast<float>(cx) + fraction) * field.cellSizeM; };
   const auto worldZ = [&](int32_t cz, float fraction) { return field.origin.z + (static_cast<float>(cz) + fraction) * field.cellSizeM; };
 
-  // Traces the packet and appends each lane's spans to `lists`, lowest first, counting them per
-  // column in columnStart[column + 1]. Packets are filled in column order, so spans stay grouped.
+  // Traces the packet and appends each lane's spans, lowest first, to `lists` under the lane's
+  // column. A column's rays are traced one after the other, so its spans lie together.
   const auto flushInto = [&](ColumnLists& lists) {
     castPacket(input.scene, packet, input.rayOriginY, context);
     for (int lane = 0; lane < packet.count; ++lane) {
-      const size_t before = lists.spans.size();
+      const auto before = static_cast<uint32_t>(lists.spans.size());
       spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
                           lists.spans);
       // The ray runs top down; lowest first leaves the column merge's insertion sort less to do.
-      std::reverse(lists.spans.begin() + static_cast<std::ptrdiff_t>(before), lists.spans.end());
-      lists.columnStart[packet.columns[lane] + 1] += static_cast<uint32_t>(lists.spans.size() - before);
+      std::reverse(lists.spans.begin() + before, lists.spans.end());
+      const uint32_t column = packet.columns[lane];
+      if (lists.count[column] == 0) lists.first[column] = before;
+      lists.count[column] += static_cast<uint32_t>(lists.spans.size()) - before;
     }
     packet.count = 0;
   };
-  const auto startLists = [&](ColumnLists& lists) {
-    lists.spans.clear();
-    lists.columnStart.assign(cellCount + 1, 0);
-  };
-  const auto prefixSum = [&](ColumnLists& lists) {
-    for (size_t c = 0; c < cellCount; ++c) lists.columnStart[c + 1] += lists.columnStart[c];
-  };
 
-  // Pass 1: one ray through every cell centre, sixteen cells per packet.
-  startLists(scratch.centre);
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
-      const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      if (scratch.rayCells[column] == 0) continue;
-      addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
-      if (packet.count == kPacketSize) flushInto(scratch.centre);
-    }
-  }
-  if (packet.count > 0) flushInto(scratch.centre);
-  prefixSum(scratch.centre);
+  // Pass 1: one ray through every cell centre. A packet takes the cells of one 4 x 4 block
+  // (kBlockCells): sixteen neighbouring vertical rays share most of their way down the BVH,
+  // where a row of sixteen cells strays across more of it.
+  scratch.centre.start(cellCount);
+  forEachCellByBlock(field, [&](int32_t cx, int32_t cz, uint32_t column, bool blockEnd) {
+    if (scratch.rayCells[column] != 0) addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
+    if (packet.count == kPacketSize || (blockEnd && packet.count > 0)) flushInto(scratch.centre);
+  });
 
   // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
-  // conservative raster) near the corners on the floor's side, sixteen rays per packet (a
-  // cell's rays may straddle two packets: spans are counted per ray).
-  startLists(scratch.edge);
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
-      const auto column = static_cast<uint32_t>(cx + cz * field.width);
-      if (scratch.rayCells[column] == 0) continue;
-      const uint8_t corners = floorEdgeCorners(scratch.centre, field, cx, cz, input.mergeClimbCells);
-      if (corners == 0) continue;
-      for (int k = 0; k < 4; ++k) {
-        if ((corners & (1u << k)) == 0) continue;
-        addRay(column, worldX(cx, kEdgeSamples[k][0]), worldZ(cz, kEdgeSamples[k][1]));
-        if (packet.count == kPacketSize) flushInto(scratch.edge);
-      }
+  // conservative raster) near the corners on the floor's side, block by block, sixteen rays per
+  // packet (a cell's rays may straddle two packets; they stay in corner order).
+  scratch.edge.start(cellCount);
+  forEachCellByBlock(field, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
+    if (scratch.rayCells[column] == 0) return;
+    const uint8_t corners = floorEdgeCorners(scratch.centre, field, cx, cz, input.mergeClimbCells);
+    for (int k = 0; k < 4 && corners != 0; ++k) {
+      if ((corners & (1u << k)) == 0) continue;
+      addRay(column, worldX(cx, kEdgeSamples[k][0]), worldZ(cz, kEdgeSamples[k][1]));
+      if (packet.count == kPacketSize) flushInto(scratch.edge);
     }
-  }
+  });
   if (packet.count > 0) flushInto(scratch.edge);
-  prefixSum(scratch.edge);
 
   // Pass 3: each column's ray spans plus its rasterized steep pieces, merged.
   mergeColumns(scratch, cellCount, input.mergeClimbCells, field);
