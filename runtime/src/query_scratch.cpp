@@ -1,6 +1,6 @@
 /// @file query_scratch.cpp
-/// The node pool of NavQuery (its binary-heap open list, a textbook indexed min-heap, is inline in
-/// query_scratch.h) and the cached filter terms of findPath.
+/// The node pool of NavQuery (its open list, a short unsorted array that turns into a textbook
+/// indexed min-heap, is inline in query_scratch.h) and the cached filter terms of findPath.
 
 #include "query_scratch.h"
 
@@ -46,6 +46,7 @@ void SearchPool::beginSearch(uint32_t polygonCount) {
   }
   nodes.clear();
   heap.clear();
+  heapOrdered = false;
 }
 
 const FilterTerms& SearchPool::termsOf(const QueryFilter& filter) {

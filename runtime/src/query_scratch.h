@@ -1,8 +1,9 @@
 #pragma once
 /// @file query_scratch.h
 /// Internal: the scratch memory one NavQuery owns - the A* node pool with a per-polygon lookup
-/// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (a binary
-/// min-heap on f with decrease-key, keys stored in the heap array), the terms findPath derives
+/// (dense polygon index -> node, reset in O(1) by a search stamp), the open list (least f
+/// first: an unsorted array while short, then a binary min-heap with decrease-key, keys stored
+/// beside the node indices), the terms findPath derives
 /// from the last filter it saw, and reusable work vectors. Everything grows
 /// on demand and is kept between queries, so warm queries do not allocate.
 ///
@@ -24,7 +25,7 @@ struct SearchNode {
   float costM = 0;                  ///< g: cost from the start
   PolyRef ref;                      ///< polygon
   uint32_t parent = UINT32_MAX;     ///< parent node index, UINT32_MAX for the start
-  uint32_t heapIndex = UINT32_MAX;  ///< position in the open heap, UINT32_MAX when not in it
+  uint32_t heapIndex = UINT32_MAX;  ///< position in the open list, UINT32_MAX when not in it
 };
 
 /// What findPath needs to know about a filter beyond its per-polygon test.
@@ -71,20 +72,37 @@ struct SearchPool {
   /// the last call (a query loop usually passes the same filter every time).
   const FilterTerms& termsOf(const QueryFilter& filter);
 
-  /// Open list operations (min-heap on f = totalM).
+  /// Open list operations (least f = totalM first). While the list is short it is an unsorted
+  /// array: push and decrease-key store in place, pop scans for the least f (ties: the earliest
+  /// entry), which costs fewer (and better predicted) branches than a heap's sifting on the few
+  /// open nodes of a typical search. Once it outgrows kLinearOpenMax it becomes a binary min-heap
+  /// for the rest of the search, so long searches stay O(log n) an operation.
+  static constexpr size_t kLinearOpenMax = 32;
   void push(uint32_t node, float totalM) {
     heap.push_back(HeapEntry{totalM, node});
-    siftUp(heap.size() - 1);
+    nodes[node].heapIndex = static_cast<uint32_t>(heap.size() - 1);
+    if (heapOrdered) {
+      siftUp(heap.size() - 1);
+    } else if (heap.size() > kLinearOpenMax) {
+      makeHeap();
+    }
   }
   /// Removes and returns the node of least f.
   uint32_t pop() {
-    const uint32_t top = heap.front().node;
+    size_t least = 0;
+    if (!heapOrdered) {
+      for (size_t i = 1; i < heap.size(); ++i) {
+        if (heap[i].totalM < heap[least].totalM) least = i;
+      }
+    }
+    const uint32_t top = heap[least].node;
     nodes[top].heapIndex = UINT32_MAX;
     const HeapEntry last = heap.back();
     heap.pop_back();
-    if (!heap.empty()) {
-      heap.front() = last;
-      siftDown(0);
+    if (least < heap.size()) {
+      heap[least] = last;
+      nodes[last.node].heapIndex = static_cast<uint32_t>(least);
+      if (heapOrdered) siftDown(least);
     }
     return top;
   }
@@ -92,11 +110,19 @@ struct SearchPool {
   void decreased(uint32_t node, float totalM) {
     const uint32_t position = nodes[node].heapIndex;
     heap[position].totalM = totalM;
-    siftUp(position);
+    if (heapOrdered) siftUp(position);
   }
   bool openEmpty() const { return heap.empty(); }
+  /// True once the open list is a heap (see push); beginSearch makes it a short list again.
+  /// Read-only outside SearchPool (tests look at it).
+  bool heapOrdered = false;
 
  private:
+  /// Orders the whole open list into a heap (Floyd's bottom-up construction).
+  void makeHeap() {
+    heapOrdered = true;
+    for (size_t i = heap.size() / 2; i-- > 0;) siftDown(i);
+  }
   void siftUp(size_t position) {
     const HeapEntry entry = heap[position];
     while (position > 0) {
