@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -37,13 +38,23 @@ struct HitCollectingContext {
 void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
   auto* context = reinterpret_cast<HitCollectingContext*>(args->context);
   int* const valid = args->valid;
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (valid[i] != -1) continue;
-    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
-    const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
-    const uint32_t triangle = context->rayTriangles[RTCHitN_primID(args->hit, args->N, i)];
-    (*context->laneHits)[lane].push_back(ColumnHit{distanceM, triangle});
-    valid[i] = 0;
+  // The lanes with a hit, 32 at a time as bits: a loop over the set bits needs no per-lane
+  // branch, where testing each lane's flag in turn is mispredicted whenever the set changes.
+  // Every lane is rejected (valid = 0), so traversal goes on.
+  for (unsigned base = 0; base < args->N; base += 32) {
+    const unsigned count = std::min(args->N - base, 32u);
+    uint32_t lanes = 0;
+    for (unsigned k = 0; k < count; ++k) {
+      lanes |= static_cast<uint32_t>(valid[base + k] == -1) << k;
+      valid[base + k] = 0;
+    }
+    for (; lanes != 0; lanes &= lanes - 1) {
+      const unsigned i = base + static_cast<unsigned>(std::countr_zero(lanes));
+      const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+      const float distanceM = RTCRayN_tfar(args->ray, args->N, i);
+      const uint32_t triangle = context->rayTriangles[RTCHitN_primID(args->hit, args->N, i)];
+      (*context->laneHits)[lane].push_back(ColumnHit{distanceM, triangle});
+    }
   }
 }
 
