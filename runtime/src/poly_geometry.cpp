@@ -201,10 +201,13 @@ detail::DetailTriGrid buildDetailGrid(const DetailTriRange* ranges, uint32_t cou
   }
   const float sizeX = std::max(maxX - minX, 1e-3f), sizeZ = std::max(maxZ - minZ, 1e-3f);
   const float cellM = std::sqrt(sizeX * sizeZ / (kCellsPerTriangle * static_cast<float>(count)));
-  const auto cellsAlong = [&](float size) {
-    return static_cast<uint16_t>(std::clamp<uint32_t>(static_cast<uint32_t>(std::ceil(size / cellM)), 1, kMaxCellsPerSide));
-  };
   detail::DetailTriGrid grid;
+  // A validated tile has finite vertices, but a sub-mesh spanning most of the float range
+  // overflows its size: no grid then (its lookups test every range).
+  if (!std::isfinite(sizeX) || !std::isfinite(sizeZ) || !std::isfinite(cellM) || !(cellM > 0)) return grid;
+  const auto cellsAlong = [&](float size) {
+    return static_cast<uint16_t>(std::clamp(std::ceil(size / cellM), 1.0f, static_cast<float>(kMaxCellsPerSide)));
+  };
   grid.minX = minX;
   grid.minZ = minZ;
   grid.cellsX = cellsAlong(sizeX);

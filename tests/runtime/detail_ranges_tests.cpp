@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -106,4 +107,30 @@ TEST_CASE("surface lookups with detail-triangle ranges answer exactly as without
   }
   CHECK(found > 10000);  // both outcomes were exercised
   CHECK(missed > 1000);
+}
+
+TEST_CASE("a sub-mesh too wide for a grid is looked up range by range", "[runtime][geometry][ranges]") {
+  // A detail sub-mesh spanning more than the float range (its width overflows to infinity) gets
+  // no grid; its lookups still answer exactly as the plain one.
+  std::mt19937 rng(7);
+  TileData tile = jitteredDetailTile(rng, 5, 6.0f);
+  const auto stretch = [](Vec3& v) { v.x = v.x * 6e37f - 1.8e38f; };
+  for (Vec3& v : tile.verts) stretch(v);
+  for (Vec3& v : tile.detailVerts) stretch(v);
+  const nav::runtime::detail::DetailLookup lookup = nav::runtime::geo::buildDetailLookup(tile);
+  REQUIRE(tile.detailTris.size() >= nav::runtime::geo::kDetailGridMinTris);
+  CHECK(lookup.grids[0].cellsX == 0);
+  std::uniform_real_distribution<float> x(-1.9e38f, 1.9e38f), z(-0.5f, 6.5f);
+  int found = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const float px = x(rng), pz = z(rng);
+    float plain = -99, looked = -99;
+    const bool a = nav::runtime::geo::surfaceHeight(tile, 0, px, pz, plain);
+    const bool b = nav::runtime::geo::surfaceHeight(tile, 0, px, pz, looked, &lookup);
+    REQUIRE(a == b);
+    // Bit for bit (at these magnitudes the height itself may overflow to NaN in both).
+    if (a) REQUIRE(std::bit_cast<uint32_t>(plain) == std::bit_cast<uint32_t>(looked));
+    found += a ? 1 : 0;
+  }
+  CHECK(found > 100);
 }
