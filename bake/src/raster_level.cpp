@@ -32,6 +32,12 @@ namespace {
 /// Cells per side of one triangle-index bucket.
 constexpr int32_t kBucketCells = 32;
 
+/// Levels whose box covers at most this many tiles build no bucket index: each tile's
+/// triangles are found by testing every triangle's box, which costs less than building the
+/// index, gathering from it and sorting out the duplicates when there are few tiles. The lists
+/// are the same either way (ascending, every triangle whose box reaches the tile).
+constexpr double kScanAllMaxTiles = 16;
+
 /// Ray triangles per XZ cell of the level's box from which the Embree scene is built with its
 /// fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth of the SAH
 /// build per triangle (oa_dm5: 28.8 M -> 6.3 M instructions) and its tree about 12 % more per
@@ -91,16 +97,19 @@ class EmbreeRasterLevel final : public RasterLevel {
   Status init(int buildThreads) {
     triangleInfo_.resize(mesh_.triangleCount());
     triangleBoxes_.resize(mesh_.triangleCount());
+    scanAll_ = levelTilesEstimate() <= kScanAllMaxTiles;
     if (buildThreads < 2) {
       computeTriangleInfo(0, mesh_.triangleCount());
-      buildBuckets();
+      if (!scanAll_) buildBuckets();
       return buildScene(1);
     }
     const size_t half = mesh_.triangleCount() / 2;
     std::thread secondHalf([this, half] { computeTriangleInfo(half, mesh_.triangleCount()); });
     computeTriangleInfo(0, half);
     secondHalf.join();
-    std::thread index([this] { buildBuckets(); });
+    std::thread index([this] {
+      if (!scanAll_) buildBuckets();
+    });
     const Status built = buildScene(buildThreads);
     index.join();
     return built;
@@ -121,16 +130,18 @@ class EmbreeRasterLevel final : public RasterLevel {
   std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const override {
     const TileReach reach = tileReach(rect);
     std::vector<uint32_t> found;
+    if (scanAll_) {  // ascending and unique by construction
+      for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {
+        if (reaches(triangleBoxes_[t], reach)) found.push_back(t);
+      }
+      return found;
+    }
     for (int32_t bz = reach.bucketZ0; bz <= reach.bucketZ1; ++bz) {
       for (int32_t bx = reach.bucketX0; bx <= reach.bucketX1; ++bx) {
         const size_t b = static_cast<size_t>(bx + bz * bucketsX_);
         for (uint32_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k) {
           const uint32_t t = bucketTriangles_[k];
-          const Aabb& box = triangleBoxes_[t];
-          if (box.max.x < reach.minX || box.min.x > reach.maxX || box.max.z < reach.minZ || box.min.z > reach.maxZ) {
-            continue;
-          }
-          found.push_back(t);
+          if (reaches(triangleBoxes_[t], reach)) found.push_back(t);
         }
       }
     }
@@ -142,6 +153,10 @@ class EmbreeRasterLevel final : public RasterLevel {
   size_t triangleCountBound(const TileCellRect& rect) const override {
     const TileReach reach = tileReach(rect);
     size_t count = 0;
+    if (scanAll_) {  // the exact count
+      for (const Aabb& box : triangleBoxes_) count += reaches(box, reach) ? 1 : 0;
+      return count;
+    }
     for (int32_t bz = reach.bucketZ0; bz <= reach.bucketZ1; ++bz) {
       const size_t rowStart = static_cast<size_t>(bz * bucketsX_);
       count += bucketStart_[rowStart + static_cast<size_t>(reach.bucketX1) + 1] -
@@ -201,6 +216,20 @@ class EmbreeRasterLevel final : public RasterLevel {
     int32_t bucketX0 = 0, bucketX1 = 0, bucketZ0 = 0, bucketZ1 = 0;  ///< inclusive bucket range
   };
 
+  /// True when a triangle's box overlaps a tile's reach in XZ.
+  static bool reaches(const Aabb& box, const TileReach& reach) {
+    return box.max.x >= reach.minX && box.min.x <= reach.maxX && box.max.z >= reach.minZ && box.min.z <= reach.maxZ;
+  }
+
+  /// About how many tiles the level's box covers (the mode choice of init; the bake's own grid
+  /// comes from tileGridFor).
+  double levelTilesEstimate() const {
+    const double tileM = static_cast<double>(config_.tileSizeCells) * config_.cellSizeM;
+    const double tilesX = std::ceil(std::max(double(mesh_.bounds.max.x - mesh_.bounds.min.x), 1e-9) / tileM);
+    const double tilesZ = std::ceil(std::max(double(mesh_.bounds.max.z - mesh_.bounds.min.z), 1e-9) / tileM);
+    return tilesX * tilesZ;
+  }
+
   TileReach tileReach(const TileCellRect& rect) const {
     const float cs = config_.cellSizeM;
     TileReach reach;
@@ -208,6 +237,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     reach.minZ = mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
     reach.maxX = reach.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
     reach.maxZ = reach.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+    if (scanAll_) return reach;  // no bucket index
     reach.bucketX0 = bucketOf(reach.minX, mesh_.bounds.min.x, bucketsX_);
     reach.bucketX1 = bucketOf(reach.maxX, mesh_.bounds.min.x, bucketsX_);
     reach.bucketZ0 = bucketOf(reach.minZ, mesh_.bounds.min.z, bucketsZ_);
@@ -355,6 +385,7 @@ class EmbreeRasterLevel final : public RasterLevel {
   std::vector<TriangleInfo> triangleInfo_;
   std::vector<uint32_t> rayTriangles_;     ///< Embree primID -> input triangle
   std::vector<Aabb> triangleBoxes_;
+  bool scanAll_ = false;                   ///< no bucket index: tiles test every triangle (kScanAllMaxTiles)
   int32_t bucketsX_ = 1, bucketsZ_ = 1;
   float inverseBucketM_ = 1.0f;           ///< 1 / bucket size, 1/m
   std::vector<uint32_t> bucketStart_;      ///< per bucket, offset into bucketTriangles_

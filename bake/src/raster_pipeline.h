@@ -56,9 +56,10 @@ class RasterLevel {
   /// (the input hash of an incremental bake is computed over these). Overlap is tested on the
   /// triangles' XZ bounding boxes (conservative: a few triangles just outside may be listed).
   virtual std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const = 0;
-  /// An upper bound of trianglesInTile(rect).size() from the triangle index alone (no per-triangle
-  /// test, no sort): 0 means the tile has no triangle. Cheap enough to call for every tile when
-  /// ordering them by expected cost.
+  /// An upper bound of trianglesInTile(rect).size(): 0 means the tile has no triangle. From the
+  /// triangle index alone (no per-triangle test, no sort), or the exact count on a level of a
+  /// few tiles, which has no index. Cheap enough to call for every tile when ordering them by
+  /// expected cost.
   virtual size_t triangleCountBound(const TileCellRect& rect) const = 0;
   /// Runs voxelize .. watershed for one tile on `tileTriangles` (== trianglesInTile(rect), which
   /// the caller has already gathered). Deterministic: the result depends only on the mesh, the

@@ -4,10 +4,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <thread>
 
 #include "raster_scene.h"
+#include "tiled_bake.h"
 
 using nav::Vec3;
 using nav::test::rasterize;
@@ -222,6 +225,72 @@ TEST_CASE("tile rects and the triangle index follow the global grid", "[bake][ra
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(0, 0)) == std::vector<uint32_t>{0, 1});
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(4, 4)) == std::vector<uint32_t>{2, 3});
   CHECK(level.value()->trianglesInTile(level.value()->tileRect(2, 0)).empty());
+}
+
+namespace {
+
+/// Random triangles (most small, some long slivers) over an extentM x extentM square.
+nav::bake::InputMesh triangleSoup(std::mt19937& rng, float extentM, int triangles) {
+  nav::bake::InputMesh mesh;
+  std::uniform_real_distribution<float> at(0.0f, extentM), offset(-2.0f, 2.0f), height(0.0f, 3.0f);
+  for (int t = 0; t < triangles; ++t) {
+    const float x = at(rng), z = at(rng), reach = (t % 10 == 0) ? 8.0f : 1.0f;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v{std::clamp(x + offset(rng) * reach, 0.0f, extentM), height(rng),
+                   std::clamp(z + offset(rng) * reach, 0.0f, extentM)};
+      mesh.indices.push_back(static_cast<uint32_t>(mesh.verts.size()));
+      mesh.verts.push_back(v);
+      mesh.bounds.expand(v);
+    }
+    mesh.triAreas.push_back(nav::kAreaGround);
+  }
+  return mesh;
+}
+
+/// Every triangle whose XZ box reaches tile `rect` (border included), ascending: what
+/// trianglesInTile must list.
+std::vector<uint32_t> bruteForceTileTriangles(const nav::bake::InputMesh& mesh, const nav::BakeConfig& config,
+                                              const nav::bake::TileCellRect& rect) {
+  const float cs = config.cellSizeM;
+  const float minX = mesh.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
+  const float minZ = mesh.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
+  const float maxX = minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
+  const float maxZ = minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+  std::vector<uint32_t> found;
+  for (uint32_t t = 0; t < mesh.triangleCount(); ++t) {
+    nav::Aabb box;
+    for (int k = 0; k < 3; ++k) box.expand(mesh.verts[mesh.indices[3 * t + k]]);
+    if (box.max.x >= minX && box.min.x <= maxX && box.max.z >= minZ && box.min.z <= maxZ) found.push_back(t);
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on many", "[bake][raster][tiles]") {
+  // 6.4 m tiles: a 20 m level covers 4 x 4 tiles (each tile tests every triangle), a 60 m one
+  // 10 x 10 (the bucket index); both must list exactly the triangles whose box reaches the tile.
+  std::mt19937 rng(11);
+  for (const float extentM : {20.0f, 60.0f}) {
+    const nav::bake::InputMesh mesh = triangleSoup(rng, extentM, 3000);
+    nav::BakeConfig config;
+    config.tileSizeCells = 64;
+    auto level = nav::bake::RasterLevel::create(mesh, config);
+    REQUIRE(level.ok());
+    const auto grid = nav::bake::tileGridFor(mesh, config);
+    size_t listed = 0;
+    for (int32_t z = 0; z < grid.tilesZ; ++z) {
+      for (int32_t x = 0; x < grid.tilesX; ++x) {
+        const auto rect = level.value()->tileRect(x, z);
+        const std::vector<uint32_t> expected = bruteForceTileTriangles(mesh, config, rect);
+        INFO("extent " << extentM << " tile " << x << ", " << z);
+        CHECK(level.value()->trianglesInTile(rect) == expected);
+        CHECK(level.value()->triangleCountBound(rect) >= expected.size());
+        listed += expected.size();
+      }
+    }
+    CHECK(listed > 3000);  // tiles overlap by their borders
+  }
 }
 
 TEST_CASE("cells a floor only partly covers still get its span (edge sub-samples)", "[bake][raster][edges]") {
