@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <string>
 #include <tuple>
@@ -341,11 +342,17 @@ EncodedTile compressTile(const TileData& tile, uint64_t inputHash, int zstdLevel
   std::vector<uint8_t> raw = encodeTile(tile);
   EncodedTile encoded;
   encoded.compressed.resize(ZSTD_compressBound(raw.size()));
-  size_t compressedBytes = ZSTD_compress(encoded.compressed.data(), encoded.compressed.size(), raw.data(), raw.size(), zstdLevel);
-  // ZSTD_compress only fails on a too-small destination or a bad level; the bound rules out the first.
-  if (ZSTD_isError(compressedBytes)) {
-    compressedBytes = ZSTD_compress(encoded.compressed.data(), encoded.compressed.size(), raw.data(), raw.size(), ZSTD_CLEVEL_DEFAULT);
-  }
+  // One compression context per thread, reused tile after tile: ZSTD_compress would set up a
+  // fresh one (allocation and table clearing) for every small tile. ZSTD_compressCCtx resets it
+  // to `zstdLevel` each time, so the frames are the bytes ZSTD_compress writes.
+  thread_local const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> context(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  const auto compress = [&](int level) {
+    if (context == nullptr) return ZSTD_compress(encoded.compressed.data(), encoded.compressed.size(), raw.data(), raw.size(), level);
+    return ZSTD_compressCCtx(context.get(), encoded.compressed.data(), encoded.compressed.size(), raw.data(), raw.size(), level);
+  };
+  size_t compressedBytes = compress(zstdLevel);
+  // Compression only fails on a too-small destination or a bad level; the bound rules out the first.
+  if (ZSTD_isError(compressedBytes)) compressedBytes = compress(ZSTD_CLEVEL_DEFAULT);
   encoded.compressed.resize(compressedBytes);
   TileRecord& r = encoded.record;
   r.x = tile.x;
