@@ -281,7 +281,7 @@ void NavQuery::rememberSurfacePoint(PolyRef ref, const Vec3& point) noexcept {
 
 bool NavQuery::isSurfacePoint(PolyRef ref, const Vec3& point) const noexcept {
   for (const SurfacePoint& known : surfacePoints_) {
-    if (known.ref == ref && known.point.x == point.x && known.point.y == point.y && known.point.z == point.z) return true;
+    if (known.ref == ref && known.point == point) return true;
   }
   return false;
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ranges>
 #include <span>
 #include <utility>
 #include <vector>
@@ -143,19 +144,6 @@ bool firstTriangleHeight(const DetailVertices& verts, const DetailTri* tris, con
   return false;
 }
 
-/// 0, 1, ..., count - 1: every triangle of a sub-mesh, for firstTriangleHeight.
-struct AllTriangles {
-  struct Iterator {
-    uint32_t t;
-    uint32_t operator*() const { return t; }
-    Iterator& operator++() { return ++t, *this; }
-    bool operator!=(const Iterator& other) const { return t != other.t; }
-  };
-  uint32_t count;
-  Iterator begin() const { return {0}; }
-  Iterator end() const { return {count}; }
-};
-
 /// Height from the detail triangles of polygon `polyIndex` (a validated tile: every index in
 /// range). With the tile's `lookup`, only the triangles of the point's grid cell (or, for a small
 /// sub-mesh, those whose range holds the point) are read; without it a large sub-mesh rejects its
@@ -171,7 +159,7 @@ bool detailHeight(const TileData& tile, uint32_t polyIndex, float x, float z, fl
     const DetailTriRange* ranges = lookup->ranges.data() + mesh.triBase;
     const detail::DetailTriGrid& grid = lookup->grids[polyIndex];
     if (grid.cellsX == 0 || !std::isfinite(x) || !std::isfinite(z)) {
-      return firstTriangleHeight(verts, tris, ranges, AllTriangles{mesh.triCount}, x, z, heightM);
+      return firstTriangleHeight(verts, tris, ranges, std::views::iota(0u, uint32_t{mesh.triCount}), x, z, heightM);
     }
     const uint32_t cell = grid.firstCell + gridCellOf(x, grid.minX, grid.cellsPerMX, grid.cellsX) +
                           gridCellOf(z, grid.minZ, grid.cellsPerMZ, grid.cellsZ) * grid.cellsX;
@@ -216,21 +204,27 @@ detail::DetailTriGrid buildDetailGrid(const DetailTriRange* ranges, uint32_t cou
   grid.cellsPerMZ = static_cast<float>(grid.cellsZ) / sizeZ;
   grid.firstCell = static_cast<uint32_t>(lookup.cellStart.size());
   // Per cell, in triangle order: every triangle whose range overlaps the cell (by gridCellOf
-  // of its range's ends, the same rounding a lookup uses).
-  const size_t cells = size_t{grid.cellsX} * grid.cellsZ;
-  std::vector<std::vector<uint16_t>> lists(cells);
-  for (uint32_t t = 0; t < count; ++t) {
+  // of its range's ends, the same rounding a lookup uses), written straight into the lookup's
+  // flat arrays (tiles are cooked on a swap's path): count, place each list's end, then fill
+  // back to front, which leaves every cell's start behind and its list ascending.
+  const auto forEachCellOf = [&](uint32_t t, auto&& fn) {
     const uint32_t x0 = gridCellOf(ranges[t].minX, minX, grid.cellsPerMX, grid.cellsX);
     const uint32_t x1 = gridCellOf(ranges[t].maxX, minX, grid.cellsPerMX, grid.cellsX);
     const uint32_t z0 = gridCellOf(ranges[t].minZ, minZ, grid.cellsPerMZ, grid.cellsZ);
     const uint32_t z1 = gridCellOf(ranges[t].maxZ, minZ, grid.cellsPerMZ, grid.cellsZ);
     for (uint32_t cz = z0; cz <= z1; ++cz) {
-      for (uint32_t cx = x0; cx <= x1; ++cx) lists[cx + cz * grid.cellsX].push_back(static_cast<uint16_t>(t));
+      for (uint32_t cx = x0; cx <= x1; ++cx) fn(cx + cz * grid.cellsX);
     }
-  }
-  for (const std::vector<uint16_t>& list : lists) {
-    lookup.cellStart.push_back(static_cast<uint32_t>(lookup.cellTris.size()));
-    lookup.cellTris.insert(lookup.cellTris.end(), list.begin(), list.end());
+  };
+  const size_t cells = size_t{grid.cellsX} * grid.cellsZ;
+  lookup.cellStart.resize(grid.firstCell + cells, 0);
+  uint32_t* start = lookup.cellStart.data() + grid.firstCell;
+  for (uint32_t t = 0; t < count; ++t) forEachCellOf(t, [&](uint32_t cell) { ++start[cell]; });
+  auto end = static_cast<uint32_t>(lookup.cellTris.size());
+  for (size_t cell = 0; cell < cells; ++cell) start[cell] = end += start[cell];
+  lookup.cellTris.resize(end);
+  for (uint32_t t = count; t-- > 0;) {
+    forEachCellOf(t, [&](uint32_t cell) { lookup.cellTris[--start[cell]] = static_cast<uint16_t>(t); });
   }
   return grid;
 }

@@ -139,7 +139,7 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
   auto clampOnto = [&](PolyRef ref, const Vec3& pos) {
     if (isSurfacePoint(ref, pos)) return pos;
     const Projection& known = lastProjection_;
-    if (known.ref == ref && known.from.x == pos.x && known.from.y == pos.y && known.from.z == pos.z) return known.to;
+    if (known.ref == ref && known.from == pos) return known.to;
     bool overPoly = false;
     return closestPointOn(view(snapshot, ref), pos, overPoly);
   };

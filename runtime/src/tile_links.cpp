@@ -9,7 +9,6 @@
 #include "tile_links.h"
 
 #include "islands.h"
-
 #include "poly_geometry.h"
 
 #include <algorithm>
