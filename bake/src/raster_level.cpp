@@ -36,7 +36,7 @@ constexpr int32_t kBucketCells = 32;
 /// triangles are found by testing every triangle's box, which costs less than building the
 /// index, gathering from it and sorting out the duplicates when there are few tiles. The lists
 /// are the same either way (ascending, every triangle whose box reaches the tile).
-constexpr double kScanAllMaxTiles = 16;
+constexpr int64_t kScanAllMaxTiles = 16;
 
 /// Ray triangles per XZ cell of the level's box from which the Embree scene is built with its
 /// fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth of the SAH
@@ -97,7 +97,8 @@ class EmbreeRasterLevel final : public RasterLevel {
   Status init(int buildThreads) {
     triangleInfo_.resize(mesh_.triangleCount());
     triangleBoxes_.resize(mesh_.triangleCount());
-    scanAll_ = levelTilesEstimate() <= kScanAllMaxTiles;
+    const TileGrid grid = tileGridFor(mesh_, config_);
+    scanAll_ = int64_t{grid.tilesX} * grid.tilesZ <= kScanAllMaxTiles;
     if (buildThreads < 2) {
       computeTriangleInfo(0, mesh_.triangleCount());
       if (!scanAll_) buildBuckets();
@@ -219,15 +220,6 @@ class EmbreeRasterLevel final : public RasterLevel {
   /// True when a triangle's box overlaps a tile's reach in XZ.
   static bool reaches(const Aabb& box, const TileReach& reach) {
     return box.max.x >= reach.minX && box.min.x <= reach.maxX && box.max.z >= reach.minZ && box.min.z <= reach.maxZ;
-  }
-
-  /// About how many tiles the level's box covers (the mode choice of init; the bake's own grid
-  /// comes from tileGridFor).
-  double levelTilesEstimate() const {
-    const double tileM = static_cast<double>(config_.tileSizeCells) * config_.cellSizeM;
-    const double tilesX = std::ceil(std::max(double(mesh_.bounds.max.x - mesh_.bounds.min.x), 1e-9) / tileM);
-    const double tilesZ = std::ceil(std::max(double(mesh_.bounds.max.z - mesh_.bounds.min.z), 1e-9) / tileM);
-    return tilesX * tilesZ;
   }
 
   TileReach tileReach(const TileCellRect& rect) const {
@@ -393,6 +385,20 @@ class EmbreeRasterLevel final : public RasterLevel {
 };
 
 }  // namespace
+
+TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
+  TileGrid grid;
+  grid.originX = mesh.bounds.min.x;
+  grid.originZ = mesh.bounds.min.z;
+  grid.tileSizeM = float(config.tileSizeCells) * config.cellSizeM;
+  auto tilesAlong = [&](float extentM) {
+    const double cells = std::max(1.0, std::ceil(double(extentM) / config.cellSizeM));
+    return int32_t(std::min(1e9, std::ceil(cells / config.tileSizeCells)));
+  };
+  grid.tilesX = tilesAlong(mesh.bounds.max.x - mesh.bounds.min.x);
+  grid.tilesZ = tilesAlong(mesh.bounds.max.z - mesh.bounds.min.z);
+  return grid;
+}
 
 Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,
                                                          int buildThreads) {

@@ -15,6 +15,7 @@
 #include "compact_heightfield.h"
 #include "nav/bake/input_mesh.h"
 #include "nav/format/bake_config.h"
+#include "nav/format/container.h"
 #include "nav/format/result.h"
 
 namespace nav::bake {
@@ -39,6 +40,9 @@ struct RasterTimings {
   double distanceMs = 0;  ///< distance field
   double regionsMs = 0;   ///< watershed, small-region removal and merging
 };
+
+/// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
+TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 
 /// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
 /// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of

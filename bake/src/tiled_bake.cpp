@@ -231,20 +231,6 @@ Status checkGridLimit(const TileGrid& grid) {
 
 }  // namespace
 
-TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
-  TileGrid grid;
-  grid.originX = mesh.bounds.min.x;
-  grid.originZ = mesh.bounds.min.z;
-  grid.tileSizeM = float(config.tileSizeCells) * config.cellSizeM;
-  auto tilesAlong = [&](float extentM) {
-    const double cells = std::max(1.0, std::ceil(double(extentM) / config.cellSizeM));
-    return int32_t(std::min(1e9, std::ceil(cells / config.tileSizeCells)));
-  };
-  grid.tilesX = tilesAlong(mesh.bounds.max.x - mesh.bounds.min.x);
-  grid.tilesZ = tilesAlong(mesh.bounds.max.z - mesh.bounds.min.z);
-  return grid;
-}
-
 uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
                        std::span<const uint32_t> triangles, std::span<const uint64_t> triangleHashes) {
   Hasher h;

@@ -14,9 +14,6 @@
 
 namespace nav::bake {
 
-/// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
-TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
-
 /// Per triangle of `mesh`, a 64-bit hash of its record (the bit patterns of its vertex coordinates,
 /// and its area id), worked out on `threads` threads; the same on any thread count.
 std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads);

@@ -247,18 +247,15 @@ void forEachCellByBlock(const SolidHeightfield& field, Fn&& fn) {
 }
 
 /// Counting sort of the rasterized pieces by column into `sorted`. Within a column, pieces keep
-/// their (deterministic) generation order.
+/// their (deterministic) generation order: each column's first entry is set to its list's end,
+/// then the pieces are placed back to front, which leaves it at the list's start.
 void bucketByColumn(const std::vector<ColumnSpan>& pieces, size_t cellCount, ColumnLists& sorted) {
   sorted.start(cellCount);
   for (const ColumnSpan& piece : pieces) ++sorted.count[piece.column];
-  uint32_t offset = 0;
-  for (size_t c = 0; c < cellCount; ++c) {
-    sorted.first[c] = offset;
-    offset += sorted.count[c];
-  }
+  uint32_t end = 0;
+  for (size_t c = 0; c < cellCount; ++c) sorted.first[c] = end += sorted.count[c];
   sorted.spans.resize(pieces.size());
-  std::vector<uint32_t> cursor = sorted.first;
-  for (const ColumnSpan& piece : pieces) sorted.spans[cursor[piece.column]++] = piece.span;
+  for (auto piece = pieces.rbegin(); piece != pieces.rend(); ++piece) sorted.spans[--sorted.first[piece->column]] = piece->span;
 }
 
 /// Appends `from` at `to`; returns the end of the copy. Columns hold a few spans, where a plain
