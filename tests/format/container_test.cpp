@@ -5,6 +5,9 @@
 
 #include <cstring>
 #include <random>
+#include <thread>
+
+#include <zstd.h>
 
 #include "alloc_probe.h"
 #include "nav/format/container.h"
@@ -313,4 +316,31 @@ TEST_CASE("encodeBakeConfig: every field reaches the bytes that input hashes cov
     INFO("variant " << i);
     CHECK(nav::encodeBakeConfig(variants[i]) != baseBytes);
   }
+}
+
+TEST_CASE("compressTile writes the frame ZSTD_compress writes, call after call and on any thread",
+          "[format][container]") {
+  // compressTile reuses one compression context per thread; every call must still give exactly
+  // the one-shot frame of its own level, whatever the context compressed before.
+  const std::vector<TileData> tiles = test::goldenTiles();
+  const auto oneShot = [](const TileData& tile, int level) {
+    const std::vector<uint8_t> raw = encodeTile(tile);
+    std::vector<uint8_t> frame(ZSTD_compressBound(raw.size()));
+    frame.resize(ZSTD_compress(frame.data(), frame.size(), raw.data(), raw.size(), level));
+    return frame;
+  };
+  // How many (level, tile) calls gave another frame (counted, so the second thread makes no
+  // Catch2 assertion of its own).
+  const auto mismatches = [&] {
+    int count = 0;
+    for (const int level : {3, 9, 1, 19, 3}) {
+      for (const TileData& tile : tiles) count += compressTile(tile, 7, level).compressed == oneShot(tile, level) ? 0 : 1;
+    }
+    return count;
+  };
+  CHECK(mismatches() == 0);
+  int onOtherThread = -1;
+  std::thread other([&] { onOtherThread = mismatches(); });
+  other.join();
+  CHECK(onOtherThread == 0);
 }

@@ -11,7 +11,7 @@ nav_add_test(nav_tests_format
     ${CMAKE_CURRENT_LIST_DIR}/container_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/golden_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/file_io_test.cpp
-  LIBS nav_test_tiles)
+  LIBS nav_test_tiles ${NAV_ZSTD_TARGET})  # zstd: the frame test compares with ZSTD_compress
 
 # Regenerates tests/format/golden/v1.nav (see make_golden.cpp; never part of the test run).
 add_executable(nav_make_golden_v1 ${CMAKE_CURRENT_LIST_DIR}/make_golden.cpp)
