@@ -84,8 +84,19 @@ struct ColumnSpan {
   SolidSpan span;       ///< the triangle's y-range over the column, area kAreaNull
 };
 
+/// True when a non-walkable span `piece` changes nothing in mergeColumnSpans on any column that
+/// also holds `kept`: the two are equal, or `kept` starts lower and ends no lower. Such a piece
+/// sorts after `kept` and meets a merged span already reaching its top, where a non-walkable
+/// area never wins.
+inline bool pieceIsRedundant(const SolidSpan& kept, const SolidSpan& piece) {
+  return (kept.minY == piece.minY && kept.maxY == piece.maxY) || (kept.minY < piece.minY && kept.maxY >= piece.maxY);
+}
+
 /// Clips each steep triangle of `triangleIds` to every cell column it overlaps (Recast's
-/// rasterizeTri idea) and appends one non-walkable span per overlapped column to `out`.
+/// rasterizeTri idea) and appends one non-walkable span per overlapped column to `out`, except
+/// that a piece redundant next to its column's previous piece (pieceIsRedundant) is dropped, and
+/// a previous piece that a new one makes redundant is replaced by it: the merged columns are the
+/// same as with every piece.
 void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
                              std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
                              std::vector<ColumnSpan>& out);

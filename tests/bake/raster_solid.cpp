@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -85,4 +86,68 @@ TEST_CASE("wall raster: a row starting exactly on a cell edge also marks the cel
   REQUIRE(pieces.count({1, 1}) == 1);
   CHECK(pieces.at({1, 1}) == std::pair<int, int>{2, 3});  // the single point at y 0.5
   CHECK(pieces.count({2, 1}) == 1);
+}
+
+TEST_CASE("wall raster: dropping redundant pieces leaves every merged column unchanged", "[bake][raster][walls][merge]") {
+  // Many random steep triangles over the small field, rasterized in one call (which drops a piece
+  // inside its column's previous one, or replaces that one) and one triangle per call (which
+  // keeps every piece). With the same random ray spans (any area, tops within and beyond climb of
+  // the pieces) in each column, both must merge to the same spans.
+  const SolidHeightfield field = smallField();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> x(-0.2f, 3.2f), z(-0.2f, 2.2f), y(0.0f, 2.0f), offset(-0.6f, 0.6f);
+  nav::bake::InputMesh mesh;
+  for (int t = 0; t < 300; ++t) {
+    const Vec3 a{x(rng), y(rng), z(rng)};
+    // Mostly near-vertical walls: the second and third vertex stay close to the first in XZ.
+    mesh.verts.push_back(a);
+    mesh.verts.push_back({a.x + offset(rng), y(rng), a.z + offset(rng) * 0.2f});
+    mesh.verts.push_back({a.x + offset(rng) * 0.2f, y(rng), a.z + offset(rng)});
+    for (uint32_t k = 0; k < 3; ++k) mesh.indices.push_back(static_cast<uint32_t>(3 * t) + k);
+  }
+  std::vector<nav::bake::TriangleInfo> info(300);
+  for (auto& triangle : info) triangle.steep = true;
+  std::vector<uint32_t> ids(300);
+  for (uint32_t t = 0; t < 300; ++t) ids[t] = t;
+
+  std::vector<ColumnSpan> together;
+  nav::bake::rasterizeSteepTriangles(mesh, ids, info, field, together);
+  std::vector<ColumnSpan> separately;
+  for (const uint32_t t : ids) {
+    const uint32_t one[] = {t};
+    nav::bake::rasterizeSteepTriangles(mesh, one, info, field, separately);
+  }
+  REQUIRE(4 * together.size() < 3 * separately.size());  // the case is not vacuous
+
+  const size_t cells = static_cast<size_t>(field.width * field.depth);
+  std::uniform_int_distribution<int32_t> base(-2, 8), thick(1, 6);
+  std::uniform_int_distribution<int> area(0, 3), rays(0, 4);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (size_t column = 0; column < cells; ++column) {
+      std::vector<nav::bake::SolidSpan> withRays;
+      for (int r = rays(rng); r > 0; --r) {
+        nav::bake::SolidSpan span;
+        span.minY = base(rng);
+        span.maxY = span.minY + thick(rng);
+        span.area = static_cast<uint8_t>(area(rng));
+        withRays.push_back(span);
+      }
+      std::vector<nav::bake::SolidSpan> kept = withRays, all = withRays;
+      for (const ColumnSpan& piece : together) {
+        if (piece.column == column) kept.push_back(piece.span);
+      }
+      for (const ColumnSpan& piece : separately) {
+        if (piece.column == column) all.push_back(piece.span);
+      }
+      nav::bake::mergeColumnSpans(kept, 2);
+      nav::bake::mergeColumnSpans(all, 2);
+      INFO("trial " << trial << " column " << column);
+      REQUIRE(kept.size() == all.size());
+      for (size_t i = 0; i < kept.size(); ++i) {
+        CHECK(kept[i].minY == all[i].minY);
+        CHECK(kept[i].maxY == all[i].maxY);
+        CHECK(kept[i].area == all[i].area);
+      }
+    }
+  }
 }
