@@ -151,6 +151,30 @@ class EmbreeRasterLevel final : public RasterLevel {
     return found;
   }
 
+  std::optional<std::vector<std::vector<uint32_t>>> trianglesOfEveryTile(const TileGrid& grid) const override {
+    if (!scanAll_) return std::nullopt;
+    // The reach of a tile along x depends on its column only, along z on its row only, and
+    // reaches() is the conjunction of the two: test each axis once per column or row.
+    std::vector<TileReach> columns, rows;
+    for (int32_t tx = 0; tx < grid.tilesX; ++tx) columns.push_back(tileReach(tileRect(tx, 0)));
+    for (int32_t tz = 0; tz < grid.tilesZ; ++tz) rows.push_back(tileReach(tileRect(0, tz)));
+    std::vector<std::vector<uint32_t>> lists(static_cast<size_t>(grid.tilesX) * static_cast<size_t>(grid.tilesZ));
+    for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {  // ascending by construction
+      const Aabb& box = triangleBoxes_[t];
+      for (int32_t tz = 0; tz < grid.tilesZ; ++tz) {
+        const TileReach& row = rows[static_cast<size_t>(tz)];
+        if (!(box.max.z >= row.minZ && box.min.z <= row.maxZ)) continue;
+        for (int32_t tx = 0; tx < grid.tilesX; ++tx) {
+          const TileReach& column = columns[static_cast<size_t>(tx)];
+          if (box.max.x >= column.minX && box.min.x <= column.maxX) {
+            lists[static_cast<size_t>(tx) + static_cast<size_t>(tz) * static_cast<size_t>(grid.tilesX)].push_back(t);
+          }
+        }
+      }
+    }
+    return lists;
+  }
+
   size_t triangleCountBound(const TileCellRect& rect) const override {
     const TileReach reach = tileReach(rect);
     size_t count = 0;
@@ -400,6 +424,10 @@ TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
   return grid;
 }
 
+int prepareThreadsFor(size_t triangleCount, int buildThreads) {
+  return triangleCount >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
+}
+
 Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,
                                                          int buildThreads) {
   if (mesh.triangleCount() == 0) return makeError(ErrorKind::InvalidInput, "no triangles to bake");
@@ -422,8 +450,7 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();
   auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);
-  const int prepareThreads = mesh.triangleCount() >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
-  const Status built = level->init(prepareThreads);
+  const Status built = level->init(prepareThreadsFor(mesh.triangleCount(), buildThreads));
   if (!built.ok()) return built.error();
   return std::unique_ptr<RasterLevel>(std::move(level));
 }

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct RasterTimings {
 /// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 
+/// The threads RasterLevel::create prepares a level of `triangleCount` triangles on when it may
+/// use `buildThreads`: one below 20 k triangles, where starting helper threads costs more than
+/// the split saves (so the other cores are free for work of their own meanwhile).
+int prepareThreadsFor(size_t triangleCount, int buildThreads);
+
 /// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
 /// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of
 /// triangles. Created once per bake.
@@ -60,6 +66,13 @@ class RasterLevel {
   /// (the input hash of an incremental bake is computed over these). Overlap is tested on the
   /// triangles' XZ bounding boxes (conservative: a few triangles just outside may be listed).
   virtual std::vector<uint32_t> trianglesInTile(const TileCellRect& rect) const = 0;
+  /// The triangle lists of every tile of `grid` (tileGridFor), by grid index (tileX + tileZ *
+  /// tilesX), each equal to trianglesInTile(tileRect(tileX, tileZ)); or nothing on a level that
+  /// gathers its lists one tile at a time from a bucket index (more than 16 tiles), where holding
+  /// every list at once would cost memory and a serial pass. A level of a few tiles fills all its
+  /// lists in one pass over the triangles: each box is tested against the tile columns and rows
+  /// it may reach, instead of every tile testing every box (once for its bound, once for its list).
+  virtual std::optional<std::vector<std::vector<uint32_t>>> trianglesOfEveryTile(const TileGrid& grid) const = 0;
   /// An upper bound of trianglesInTile(rect).size(): 0 means the tile has no triangle. From the
   /// triangle index alone (no per-triangle test, no sort), or the exact count on a level of a
   /// few tiles, which has no index. Cheap enough to call for every tile when ordering them by

@@ -110,17 +110,19 @@ std::optional<EncodedTile> reusableTile(const NavFile* previous, bool configMatc
 /// What the planning pass learns about a grid tile before anything is baked.
 struct TilePlan {
   TileCellRect rect;              ///< cells of the tile
-  size_t triangleCountBound = 0;  ///< RasterLevel::triangleCountBound (0 = nothing to bake)
+  size_t triangleCountBound = 0;  ///< RasterLevel::triangleCountBound, or the list's size (0 = nothing to bake)
+  std::optional<std::vector<uint32_t>> triangles;  ///< the tile's list when the level gave all at once
 };
 
-/// Gathers the tile's triangles, then bakes or reuses it. A tile no triangle reaches has no
-/// geometry (the plan's bound only over-estimates).
+/// Gathers the tile's triangles (unless the plan has them), then bakes or reuses it. A tile no
+/// triangle reaches has no geometry (the plan's bound only over-estimates).
 TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, std::span<const uint64_t> triangleHashes,
                         const BakeConfig& config, const BakeOptions& options, bool configMatches,
-                        const TileCellRect& rect) {
+                        TilePlan& plan) {
   const auto tileStart = Clock::now();
+  const TileCellRect& rect = plan.rect;
   TileOutcome out;
-  const std::vector<uint32_t> triangles = level.trianglesInTile(rect);
+  const std::vector<uint32_t> triangles = plan.triangles ? std::move(*plan.triangles) : level.trianglesInTile(rect);
   if (triangles.empty()) return out;
   out.hasGeometry = true;
   const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles, triangleHashes);
@@ -174,28 +176,35 @@ void parallelFor(size_t count, int threads, const std::atomic<bool>& stop, const
 /// Plans every grid tile, then bakes the tiles with geometry, the most triangles first (so that
 /// a big tile does not start last and leave the other workers idle). Results by grid index.
 std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                                    const BakeOptions& options, const TileGrid& grid, int threads) {
+                                    const BakeOptions& options, const TileGrid& grid, int threads,
+                                    std::vector<uint64_t> triangleHashes) {
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
   const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
   std::atomic<bool> failed{false};
   std::vector<TilePlan> plans(tileCount);
   std::vector<size_t> order;
+  std::optional<std::vector<std::vector<uint32_t>>> lists = level.trianglesOfEveryTile(grid);
   for (size_t index = 0; index < tileCount; ++index) {
     TilePlan& plan = plans[index];
     plan.rect = level.tileRect(int32_t(index % size_t(grid.tilesX)), int32_t(index / size_t(grid.tilesX)));
-    plan.triangleCountBound = level.triangleCountBound(plan.rect);
+    if (lists) {
+      plan.triangleCountBound = (*lists)[index].size();
+      plan.triangles = std::move((*lists)[index]);
+    } else {
+      plan.triangleCountBound = level.triangleCountBound(plan.rect);
+    }
     if (plan.triangleCountBound > 0) order.push_back(index);
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return plans[a].triangleCountBound > plans[b].triangleCountBound; });
 
-  const std::vector<uint64_t> triangleHashes = triangleRecordHashes(mesh, threads);
+  if (triangleHashes.empty()) triangleHashes = triangleRecordHashes(mesh, threads);
   std::vector<TileOutcome> outcomes(tileCount);
   std::mutex progressMutex;
   int32_t done = 0;
   parallelFor(order.size(), threads, failed, [&](size_t k) {
     const size_t index = order[k];
-    outcomes[index] = processTile(level, mesh, triangleHashes, config, options, configMatches, plans[index].rect);
+    outcomes[index] = processTile(level, mesh, triangleHashes, config, options, configMatches, plans[index]);
     if (outcomes[index].error) failed = true;
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
@@ -266,7 +275,7 @@ std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads) {
 }
 
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                             const BakeOptions& options) {
+                             const BakeOptions& options, std::vector<uint64_t> triangleHashes) {
   const auto start = Clock::now();
   BakeResult result;
   result.header.formatVersion = kNavFormatVersion;
@@ -278,7 +287,7 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
   if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
   const int threads = workerCount(options, tileCount);
-  std::vector<TileOutcome> outcomes = runWorkers(level, mesh, config, options, grid, threads);
+  std::vector<TileOutcome> outcomes = runWorkers(level, mesh, config, options, grid, threads, std::move(triangleHashes));
 
   BakeStats& stats = result.stats;
   stats.threads = threads;
@@ -323,10 +332,18 @@ Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, co
   if (Status limit = checkGridLimit(tileGridFor(mesh, config)); !limit.ok()) return limit.error();
   const TileGrid grid = tileGridFor(mesh, config);
   const int threads = workerCount(options, size_t(grid.tilesX) * size_t(grid.tilesZ));
+  // Where the level is prepared on one thread, a second one hashes the triangle records (for
+  // the tiles' input hashes) meanwhile, instead of after it.
+  std::vector<uint64_t> triangleHashes;
+  std::jthread hasher;
+  if (threads >= 2 && prepareThreadsFor(mesh.triangleCount(), threads) == 1) {
+    hasher = std::jthread([&] { triangleHashes = triangleRecordHashes(mesh, 1); });
+  }
   Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config, threads);
+  if (hasher.joinable()) hasher.join();
   if (!level.ok()) return level.error();
   const double sceneMs = millisecondsSince(start);
-  Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options);
+  Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options, std::move(triangleHashes));
   if (!result.ok()) return result;
   result.value().stats.timingsMs["scene"] = sceneMs;
   result.value().stats.timingsMs["bake"] = millisecondsSince(start);

@@ -25,7 +25,9 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
                        std::span<const uint32_t> triangles, std::span<const uint64_t> triangleHashes);
 
 /// bakeLevel() after RasterLevel::create: bakes (or reuses) every tile of the grid on `level`.
+/// `triangleHashes` is triangleRecordHashes(mesh, ...) when the caller has worked it out already,
+/// else empty (it is worked out here).
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                             const BakeOptions& options);
+                             const BakeOptions& options, std::vector<uint64_t> triangleHashes = {});
 
 }  // namespace nav::bake

@@ -268,8 +268,9 @@ std::vector<uint32_t> bruteForceTileTriangles(const nav::bake::InputMesh& mesh, 
 }  // namespace
 
 TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on many", "[bake][raster][tiles]") {
-  // 6.4 m tiles: a 20 m level covers 4 x 4 tiles (each tile tests every triangle), a 60 m one
-  // 10 x 10 (the bucket index); both must list exactly the triangles whose box reaches the tile.
+  // 6.4 m tiles: a 20 m level covers 4 x 4 tiles (each tile tests every triangle, and one pass
+  // lists every tile at once), a 60 m one 10 x 10 (the bucket index); both must list exactly
+  // the triangles whose box reaches the tile.
   std::mt19937 rng(11);
   for (const float extentM : {20.0f, 60.0f}) {
     const nav::bake::InputMesh mesh = triangleSoup(rng, extentM, 3000);
@@ -278,6 +279,9 @@ TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on ma
     auto level = nav::bake::RasterLevel::create(mesh, config);
     REQUIRE(level.ok());
     const auto grid = nav::bake::tileGridFor(mesh, config);
+    // All lists at once only where there is no index: the 4 x 4 level.
+    const auto everyTile = level.value()->trianglesOfEveryTile(grid);
+    REQUIRE(everyTile.has_value() == (grid.tilesX * grid.tilesZ <= 16));
     size_t listed = 0;
     for (int32_t z = 0; z < grid.tilesZ; ++z) {
       for (int32_t x = 0; x < grid.tilesX; ++x) {
@@ -286,6 +290,7 @@ TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on ma
         INFO("extent " << extentM << " tile " << x << ", " << z);
         CHECK(level.value()->trianglesInTile(rect) == expected);
         CHECK(level.value()->triangleCountBound(rect) >= expected.size());
+        if (everyTile) CHECK((*everyTile)[static_cast<size_t>(x + z * grid.tilesX)] == expected);
         listed += expected.size();
       }
     }
