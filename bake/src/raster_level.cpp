@@ -210,8 +210,12 @@ class EmbreeRasterLevel final : public RasterLevel {
 
     start = std::chrono::steady_clock::now();
     if (config_.filterLowHangingObstacles) filterLowHangingObstacles(solid, agent.climbCells);
-    if (config_.filterLedgeSpans) filterLedgeSpans(solid, agent.heightCells, agent.climbCells);
+    // Recast runs the ledge filter before the low-height one. Neither reads an area (each only
+    // clears the areas of spans chosen by their heights and their neighbours' heights), so the
+    // order changes nothing but the work: low spans cleared first are skipped by the ledge
+    // filter, the dearer one (four neighbour columns a span).
     if (config_.filterLowHeightSpans) filterLowHeightSpans(solid, agent.heightCells);
+    if (config_.filterLedgeSpans) filterLedgeSpans(solid, agent.heightCells, agent.climbCells);
     timings.filterMs += elapsedMs(start);
 
     start = std::chrono::steady_clock::now();

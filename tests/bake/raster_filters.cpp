@@ -180,3 +180,40 @@ TEST_CASE("filter switches in the config are honoured", "[bake][raster][filters]
   noErosion.filterLedgeSpans = false;
   CHECK(nav::test::rasterize(platform.mesh(), noErosion).walkable(3.05f, 1.0f, 5));
 }
+
+TEST_CASE("the ledge and low-height filters give the same areas in either order", "[bake][raster][filters]") {
+  // The bake runs low-height before ledge (Recast the other way round) so that the ledge filter
+  // skips the spans already cleared. That is only sound while neither reads an area: random
+  // fields of stacked spans, some walkable, some with low clearance, some at drops, must come
+  // out the same both ways.
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int32_t> gap(0, 14), thick(1, 6), count(0, 4);
+  std::uniform_int_distribution<int> walkable(0, 3);
+  int cleared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<std::vector<SolidSpan>> columns(36);
+    for (auto& column : columns) {
+      int32_t y = gap(rng) - 4;
+      for (int32_t n = count(rng); n > 0; --n) {
+        const int32_t top = y + thick(rng);
+        column.push_back(SolidSpan{y, top, static_cast<uint8_t>(walkable(rng) > 0 ? nav::kAreaGround : nav::kAreaNull)});
+        y = top + 1 + gap(rng);
+      }
+    }
+    const auto original = makeField(6, 6, columns);
+    auto ledgeFirst = original, lowFirst = original, ledgeOnly = original, lowOnly = original;
+    nav::bake::filterLedgeSpans(ledgeOnly, 8, 3);
+    nav::bake::filterLowHeightSpans(lowOnly, 8);
+    nav::bake::filterLedgeSpans(ledgeFirst, 8, 3);
+    nav::bake::filterLowHeightSpans(ledgeFirst, 8);
+    nav::bake::filterLowHeightSpans(lowFirst, 8);
+    nav::bake::filterLedgeSpans(lowFirst, 8, 3);
+    for (size_t s = 0; s < lowFirst.spans.size(); ++s) {
+      INFO("trial " << trial << " span " << s);
+      REQUIRE(lowFirst.spans[s].area == ledgeFirst.spans[s].area);
+      // Walkable spans that only one of the filters clears: both take part in the result.
+      if (original.spans[s].area != nav::kAreaNull && ledgeOnly.spans[s].area != lowOnly.spans[s].area) ++cleared;
+    }
+  }
+  CHECK(cleared > 100);
+}
