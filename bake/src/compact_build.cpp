@@ -16,6 +16,26 @@ namespace {
 
 constexpr int32_t kMaxClearance = 0xffff;
 
+/// Copies the walkable spans of cell c (whose CompactCell is already reset) into `out`, from
+/// span index `next` on; returns the next free index.
+uint32_t copyCell(const SolidHeightfield& field, size_t c, uint32_t next, CompactHeightfield& out) {
+  const uint32_t end = field.columnStart[c + 1];
+  out.cells[c].firstSpan = next;
+  for (uint32_t i = field.columnStart[c]; i < end; ++i) {
+    const SolidSpan& solid = field.spans[i];
+    if (solid.area == kAreaNull) continue;
+    CompactSpan& span = out.spans[next];
+    span = CompactSpan{};
+    span.floorY = solid.maxY;
+    const int64_t ceiling = i + 1 < end ? field.spans[i + 1].minY : int64_t{kMaxClearance} + span.floorY;
+    span.clearance = static_cast<int32_t>(std::clamp<int64_t>(ceiling - span.floorY, 0, kMaxClearance));
+    out.areas[next] = solid.area;
+    ++next;
+  }
+  out.cells[c].spanCount = next - out.cells[c].firstSpan;
+  return next;
+}
+
 void copyWalkableSpans(const SolidHeightfield& field, CompactHeightfield& out) {
   const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
   out.cells.assign(cellCount, CompactCell{});
@@ -23,23 +43,20 @@ void copyWalkableSpans(const SolidHeightfield& field, CompactHeightfield& out) {
   for (const SolidSpan& span : field.spans) walkable += span.area != kAreaNull ? 1 : 0;
   out.spans.resize(walkable);
   out.areas.resize(walkable);
-  uint32_t next = 0;  // cells in index order (cx + cz * width), as the solid columns
-  for (size_t c = 0; c < cellCount; ++c) {
-    const uint32_t end = field.columnStart[c + 1];
-    out.cells[c].firstSpan = next;
-    for (uint32_t i = field.columnStart[c]; i < end; ++i) {
-      const SolidSpan& solid = field.spans[i];
-      if (solid.area == kAreaNull) continue;
-      CompactSpan& span = out.spans[next];
-      span = CompactSpan{};
-      span.floorY = solid.maxY;
-      const int64_t ceiling = i + 1 < end ? field.spans[i + 1].minY : int64_t{kMaxClearance} + span.floorY;
-      span.clearance = static_cast<int32_t>(std::clamp<int64_t>(ceiling - span.floorY, 0, kMaxClearance));
-      out.areas[next] = solid.area;
-      ++next;
-    }
-    out.cells[c].spanCount = next - out.cells[c].firstSpan;
+  // Cells in index order (cx + cz * width), as the solid columns; an empty cell's firstSpan is
+  // the next span's index, inside the box and outside it.
+  const CellBox box = field.columnsToVisit();
+  const auto width = static_cast<size_t>(field.width);
+  uint32_t next = 0;
+  size_t c = 0;
+  const auto skipTo = [&](size_t end) {
+    for (; c < end; ++c) out.cells[c].firstSpan = next;
+  };
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    skipTo(static_cast<size_t>(cz) * width + static_cast<size_t>(box.minX));
+    for (; c <= static_cast<size_t>(cz) * width + static_cast<size_t>(box.maxX); ++c) next = copyCell(field, c, next, out);
   }
+  skipTo(cellCount);
 }
 
 /// Index within the neighbour cell of the first span reachable from `span`, or kNoNeighbour.
@@ -63,8 +80,9 @@ void linkNeighbours(CompactHeightfield& field, const AgentCells& agent) {
   field.linkedSpans.assign(field.spans.size(), {-1, -1, -1, -1});
   std::array<int32_t, 4> cellStep{};  // index offset of the neighbour cell per direction
   for (int dir = 0; dir < 4; ++dir) cellStep[dir] = kDirOffsetX[dir] + kDirOffsetZ[dir] * field.width;
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
+  const CellBox box = field.cellsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       const int32_t c = field.cellIndex(cx, cz);
       const CompactCell& cell = field.cells[static_cast<size_t>(c)];
       if (cell.spanCount == 0) continue;
@@ -101,6 +119,7 @@ void buildCompactHeightfield(const SolidHeightfield& field, const AgentCells& ag
   out.walkableHeightCells = agent.heightCells;
   out.walkableClimbCells = agent.climbCells;
   out.walkableRadiusCells = agent.radiusCells;
+  out.occupied = field.occupied;
   copyWalkableSpans(field, out);
   linkNeighbours(out, agent);
   out.distances.assign(out.spans.size(), 0);

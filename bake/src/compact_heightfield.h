@@ -7,8 +7,10 @@
 ///
 /// Threading: plain data, one per tile in flight; never shared between threads while written.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "nav/format/geometry.h"
@@ -25,6 +27,26 @@ inline constexpr uint8_t kNoNeighbour = 0xff;
 inline constexpr uint16_t kNoRegion = 0;
 /// Bit set in a region id for regions in the tile border (dropped when building contours).
 inline constexpr uint16_t kBorderRegionBit = 0x8000;
+
+/// A rectangle of cells, bounds inclusive; empty while max < min.
+struct CellBox {
+  int32_t minX = 0, minZ = 0, maxX = -1, maxZ = -1;  ///< cells
+
+  /// True when the box holds no cell.
+  bool empty() const { return maxX < minX || maxZ < minZ; }
+  /// Grows the box to hold cells [x0, x1] x [z0, z1] (nothing when that range is empty).
+  void add(int32_t x0, int32_t z0, int32_t x1, int32_t z1) {
+    if (x1 < x0 || z1 < z0) return;
+    if (empty()) {
+      *this = CellBox{x0, z0, x1, z1};
+      return;
+    }
+    minX = std::min(minX, x0);
+    minZ = std::min(minZ, z0);
+    maxX = std::max(maxX, x1);
+    maxZ = std::max(maxZ, z1);
+  }
+};
 
 /// The spans of one cell: spans[firstSpan .. firstSpan + spanCount).
 struct CompactCell {
@@ -63,6 +85,12 @@ struct CompactHeightfield {
   std::vector<std::array<int32_t, 4>> linkedSpans;
   uint16_t maxDistance = 0;         ///< largest value in distances
   uint16_t regionCount = 0;         ///< region ids used are 1 .. regionCount (plus border bit)
+  /// A box outside which every cell is empty (buildCompactHeightfield takes the solid field's);
+  /// unset (fields built by hand): any cell may hold spans.
+  std::optional<CellBox> occupied;
+
+  /// The cells that may hold spans: `occupied`, or the whole field when it is unset.
+  CellBox cellsToVisit() const { return occupied ? *occupied : CellBox{0, 0, width - 1, depth - 1}; }
 
   /// Index of cell (cx, cz).
   int32_t cellIndex(int32_t cx, int32_t cz) const { return cx + cz * width; }

@@ -28,8 +28,9 @@ uint16_t regionOf(const CompactHeightfield& chf, int64_t span) { return span < 0
 /// Per span: bit `dir` set when the edge towards `dir` borders another region (or nothing).
 std::vector<uint8_t> boundaryEdges(const CompactHeightfield& chf) {
   std::vector<uint8_t> edges(chf.spans.size(), 0);
-  for (int32_t cz = 0; cz < chf.depth; ++cz) {
-    for (int32_t cx = 0; cx < chf.width; ++cx) {
+  const CellBox box = chf.cellsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       const CompactCell& cell = chf.cells[chf.cellIndex(cx, cz)];
       for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
         const uint16_t region = chf.regions[s];
@@ -400,8 +401,9 @@ ContourSet buildContours(const CompactHeightfield& chf, const ContourParams& par
                          std::vector<std::string>& warnings) {
   std::vector<uint8_t> edges = boundaryEdges(chf);
   std::map<uint16_t, std::vector<Contour>> byRegion;
-  for (int32_t cz = 0; cz < chf.depth; ++cz) {
-    for (int32_t cx = 0; cx < chf.width; ++cx) {
+  const CellBox box = chf.cellsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       const CompactCell& cell = chf.cells[chf.cellIndex(cx, cz)];
       for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
         if (edges[s] == 0) continue;

@@ -193,7 +193,7 @@ class EmbreeRasterLevel final : public RasterLevel {
   using RasterLevel::rasterizeTile;
 
   Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
-                                           RasterTimings& timings) const override {
+                                           RasterTimings& timings, bool visitWholeField) const override {
     const AgentCells agent = agentCells(config_);
     auto start = std::chrono::steady_clock::now();
     SolidHeightfield solid = emptyField(rect);
@@ -205,6 +205,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     input.tileTriangles = tileTriangles;
     input.rayOriginY = mesh_.bounds.max.y + 1.0f;
     input.mergeClimbCells = agent.climbCells;
+    input.visitWholeField = visitWholeField;
     voxelizeTile(input, solid);
     timings.voxelizeMs += elapsedMs(start);
 

@@ -80,13 +80,16 @@ class RasterLevel {
   virtual size_t triangleCountBound(const TileCellRect& rect) const = 0;
   /// Runs voxelize .. watershed for one tile on `tileTriangles` (== trianglesInTile(rect), which
   /// the caller has already gathered). Deterministic: the result depends only on the mesh, the
-  /// config and the rect.
+  /// config and the rect. The stages visit only the box of cells that the tile's rays and wall
+  /// pieces reach; `visitWholeField` makes them visit every cell (for tests: the result is the
+  /// same, except that CompactHeightfield::occupied stays unset).
   virtual Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
-                                                   RasterTimings& timings) const = 0;
+                                                   RasterTimings& timings, bool visitWholeField = false) const = 0;
   /// Runs voxelize .. watershed for one tile, gathering its triangles first.
-  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings) const {
+  Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, RasterTimings& timings,
+                                           bool visitWholeField = false) const {
     const std::vector<uint32_t> tileTriangles = trianglesInTile(rect);
-    return rasterizeTile(rect, tileTriangles, timings);
+    return rasterizeTile(rect, tileTriangles, timings, visitWholeField);
   }
 };
 

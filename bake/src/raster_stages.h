@@ -8,6 +8,7 @@
 /// different heightfields are safe.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,13 @@ struct SolidHeightfield {
   Vec3 origin;              ///< world position of cell (0, 0)'s min corner; y is the base height
   std::vector<uint32_t> columnStart;  ///< width*depth+1 offsets into spans, index cx + cz*width
   std::vector<SolidSpan> spans;       ///< every column's spans, lowest first within a column
+  /// A box outside which every column is empty (voxelizeTile sets it to the columns its rays
+  /// and wall pieces reach; the stages after it visit only those). Unset: any column may hold
+  /// spans.
+  std::optional<CellBox> occupied;
+
+  /// The columns that may hold spans: `occupied`, or the whole field when it is unset.
+  CellBox columnsToVisit() const { return occupied ? *occupied : CellBox{0, 0, width - 1, depth - 1}; }
 
   /// The spans of cell (cx, cz).
   std::span<const SolidSpan> column(int32_t cx, int32_t cz) const {
@@ -96,10 +104,10 @@ inline bool pieceIsRedundant(const SolidSpan& kept, const SolidSpan& piece) {
 /// rasterizeTri idea) and appends one non-walkable span per overlapped column to `out`, except
 /// that a piece redundant next to its column's previous piece (pieceIsRedundant) is dropped, and
 /// a previous piece that a new one makes redundant is replaced by it: the merged columns are the
-/// same as with every piece.
-void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
-                             std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
-                             std::vector<ColumnSpan>& out);
+/// same as with every piece. Returns the box of the columns that got a piece.
+CellBox rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
+                                std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
+                                std::vector<ColumnSpan>& out);
 
 /// Sorts `spans` by minY and merges overlapping or touching ones in place. When two merged
 /// tops are within `mergeClimbCells`, the top area is the larger id; else the higher top's.

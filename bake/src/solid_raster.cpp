@@ -74,6 +74,7 @@ constexpr uint32_t kNoPiece = UINT32_MAX;
 struct PieceSink {
   std::vector<ColumnSpan>& out;
   std::vector<uint32_t> lastInColumn;  ///< per column: index into out, or kNoPiece
+  CellBox reached;                     ///< the columns that got a piece
 };
 
 /// Appends the solid span of `piece` (the part of a triangle over one column), unless the
@@ -192,6 +193,7 @@ void rasterizeRow(const ClipPolygon& row, int32_t cz, const CellRange& cells, co
   const auto rowStart = static_cast<uint32_t>(cz * field.width);
   if (cells.x0 == cells.x1 && cells.insideX) {
     emitPiece(row, rowStart + static_cast<uint32_t>(cells.x0), field.cellHeightM, out);
+    out.reached.add(cells.x0, cz, cells.x0, cz);
     return;
   }
   // Cells more than one to the left of the row's lowest x hold nothing of it; the extra cell
@@ -201,7 +203,13 @@ void rasterizeRow(const ClipPolygon& row, int32_t cz, const CellRange& cells, co
   SlabWalk<0> walk(row, rowX0, cells.x1, cells.insideX, cs);
   const ClipPolygon* cell = nullptr;
   int32_t cx = 0;
-  while (walk.next(cell, cx)) emitPiece(*cell, rowStart + static_cast<uint32_t>(cx), field.cellHeightM, out);
+  int32_t firstX = -1, lastX = -1;
+  while (walk.next(cell, cx)) {
+    emitPiece(*cell, rowStart + static_cast<uint32_t>(cx), field.cellHeightM, out);
+    if (firstX < 0) firstX = cx;
+    lastX = cx;
+  }
+  if (firstX >= 0) out.reached.add(firstX, cz, lastX, cz);
 }
 
 /// Rasterizes one triangle (field-local coordinates: x, z from the field origin, y above base).
@@ -227,10 +235,10 @@ void rasterizeTriangle(const ClipPolygon& triangle, const SolidHeightfield& fiel
 
 }  // namespace
 
-void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
-                             std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
-                             std::vector<ColumnSpan>& out) {
-  PieceSink sink{out, std::vector<uint32_t>(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), kNoPiece)};
+CellBox rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> triangleIds,
+                                std::span<const TriangleInfo> triangles, const SolidHeightfield& field,
+                                std::vector<ColumnSpan>& out) {
+  PieceSink sink{out, std::vector<uint32_t>(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), kNoPiece), {}};
   for (const uint32_t t : triangleIds) {
     if (!triangles[t].steep) continue;
     ClipPolygon local;
@@ -241,6 +249,7 @@ void rasterizeSteepTriangles(const InputMesh& mesh, std::span<const uint32_t> tr
     }
     rasterizeTriangle(local, field, sink);
   }
+  return sink.reached;
 }
 
 void mergeColumnSpans(std::vector<SolidSpan>& spans, int32_t mergeClimbCells) {

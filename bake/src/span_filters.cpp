@@ -2,6 +2,7 @@
 /// The three solid-heightfield filters of Recast's pipeline (rcFilterLowHangingWalkableObstacles,
 /// rcFilterLedgeSpans, rcFilterWalkableLowHeightSpans), written over SolidHeightfield columns.
 /// Heights are in cell heights; "free space" of a span runs from its top to the next span's bottom.
+/// Each visits only the columns that may hold spans (SolidHeightfield::columnsToVisit).
 
 #include <algorithm>
 #include <array>
@@ -90,8 +91,9 @@ bool isLedge(const SolidHeightfield& field, const std::array<int64_t, 4>& neighb
 }  // namespace
 
 void filterLowHangingObstacles(SolidHeightfield& field, int32_t climbCells) {
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
+  const CellBox box = field.columnsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       std::span<SolidSpan> column = field.column(cx, cz);
       bool previousWalkable = false;
       uint8_t previousArea = kAreaNull;
@@ -113,8 +115,9 @@ void filterLedgeSpans(SolidHeightfield& field, int32_t heightCells, int32_t clim
   LedgeProbe probe;
   probe.heightCells = heightCells;
   probe.climbCells = climbCells;
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
+  const CellBox box = field.columnsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       const size_t c = static_cast<size_t>(cx) + static_cast<size_t>(cz) * static_cast<size_t>(field.width);
       const uint32_t end = field.columnStart[c + 1];
       if (field.columnStart[c] == end) continue;
@@ -131,8 +134,9 @@ void filterLedgeSpans(SolidHeightfield& field, int32_t heightCells, int32_t clim
 }
 
 void filterLowHeightSpans(SolidHeightfield& field, int32_t heightCells) {
-  for (int32_t cz = 0; cz < field.depth; ++cz) {
-    for (int32_t cx = 0; cx < field.width; ++cx) {
+  const CellBox box = field.columnsToVisit();
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
       std::span<SolidSpan> column = field.column(cx, cz);
       for (size_t i = 0; i < column.size(); ++i) {
         if (ceilingAbove(column, i) - column[i].maxY < heightCells) column[i].area = kAreaNull;

@@ -132,8 +132,9 @@ constexpr float kEdgeSampleMax = 0.95f;
 constexpr float kRaySlackCells = 0.01f;
 
 /// Marks the cells where a ray (centre or edge sample) may hit a ray triangle, by the
-/// triangles' XZ boxes: only they cast rays.
-void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
+/// triangles' XZ boxes: only they cast rays. Returns the box of the marked cells.
+CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
+  CellBox marked;
   mask.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), 0);
   const float cs = field.cellSizeM;
   for (const uint32_t t : input.tileTriangles) {
@@ -155,7 +156,9 @@ void markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std
     for (int32_t cz = z0; cz <= z1; ++cz) {
       std::fill(mask.begin() + cz * field.width + x0, mask.begin() + cz * field.width + std::max(x0, x1 + 1), uint8_t{1});
     }
+    marked.add(x0, z0, x1, z1);
   }
+  return marked;
 }
 
 /// Spans of every cell of a tile: each column's spans lie together in `spans`, the columns in
@@ -230,12 +233,15 @@ uint8_t floorEdgeCorners(const ColumnLists& centre, const SolidHeightfield& fiel
 /// Side of the square blocks of cells the ray passes walk, cells (4 x 4 = kPacketSize).
 constexpr int32_t kBlockCells = 4;
 
-/// Calls fn(cx, cz, column, blockEnd) for every cell of `field`, block by block (kBlockCells
-/// square, row-major within a block, blocks row-major); blockEnd is true on a block's last cell.
+/// Calls fn(cx, cz, column, blockEnd) for every cell of the blocks of `field` that overlap
+/// `box`, block by block (kBlockCells square, row-major within a block, blocks row-major);
+/// blockEnd is true on a block's last cell. The blocks are aligned to the field, not to the box.
 template <class Fn>
-void forEachCellByBlock(const SolidHeightfield& field, Fn&& fn) {
-  for (int32_t bz = 0; bz < field.depth; bz += kBlockCells) {
-    for (int32_t bx = 0; bx < field.width; bx += kBlockCells) {
+void forEachCellByBlock(const SolidHeightfield& field, const CellBox& box, Fn&& fn) {
+  if (box.empty()) return;
+  const int32_t firstBlockX = box.minX / kBlockCells * kBlockCells, firstBlockZ = box.minZ / kBlockCells * kBlockCells;
+  for (int32_t bz = firstBlockZ; bz <= box.maxZ; bz += kBlockCells) {
+    for (int32_t bx = firstBlockX; bx <= box.maxX; bx += kBlockCells) {
       const int32_t zEnd = std::min(bz + kBlockCells, field.depth), xEnd = std::min(bx + kBlockCells, field.width);
       for (int32_t cz = bz; cz < zEnd; ++cz) {
         for (int32_t cx = bx; cx < xEnd; ++cx) {
@@ -266,22 +272,33 @@ SolidSpan* appendSpans(std::span<const SolidSpan> from, SolidSpan* to) {
 }
 
 /// Pass 3: each column's centre-ray, edge-ray and rasterized spans, sorted and merged, become
-/// the column of `field`.
+/// the column of `field`. Only the columns in field.occupied hold any; the others stay empty.
 void mergeColumns(const VoxelizeScratch& scratch, size_t cellCount, int32_t mergeClimbCells, SolidHeightfield& field) {
   field.columnStart.resize(cellCount + 1);
   field.spans.resize(scratch.centre.spans.size() + scratch.edge.spans.size() + scratch.raster.spans.size());
   SolidSpan* const base = field.spans.data();
+  const CellBox box = field.columnsToVisit();
+  const auto width = static_cast<size_t>(field.width);
   uint32_t written = 0;
-  for (size_t column = 0; column < cellCount; ++column) {
-    field.columnStart[column] = written;
-    SolidSpan* const first = base + written;
-    SolidSpan* last = appendSpans(scratch.centre.of(column), first);
-    last = appendSpans(scratch.edge.of(column), last);
-    last = appendSpans(scratch.raster.of(column), last);
-    written += static_cast<uint32_t>(
-        mergeColumnSpans(std::span<SolidSpan>(first, static_cast<size_t>(last - first)), mergeClimbCells));
+  size_t column = 0;  // the columns before `column` have their start
+  const auto skipTo = [&](size_t end) {
+    std::fill(field.columnStart.begin() + static_cast<std::ptrdiff_t>(column),
+              field.columnStart.begin() + static_cast<std::ptrdiff_t>(end), written);
+    column = end;
+  };
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    skipTo(static_cast<size_t>(cz) * width + static_cast<size_t>(box.minX));
+    for (; column <= static_cast<size_t>(cz) * width + static_cast<size_t>(box.maxX); ++column) {
+      field.columnStart[column] = written;
+      SolidSpan* const first = base + written;
+      SolidSpan* last = appendSpans(scratch.centre.of(column), first);
+      last = appendSpans(scratch.edge.of(column), last);
+      last = appendSpans(scratch.raster.of(column), last);
+      written += static_cast<uint32_t>(
+          mergeColumnSpans(std::span<SolidSpan>(first, static_cast<size_t>(last - first)), mergeClimbCells));
+    }
   }
-  field.columnStart[cellCount] = written;
+  skipTo(cellCount + 1);
   field.spans.resize(written);
 }
 
@@ -322,9 +339,17 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
 
   const size_t cellCount = static_cast<size_t>(field.width) * static_cast<size_t>(field.depth);
   scratch.rasterPieces.clear();
-  rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterPieces);
+  CellBox occupied = rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterPieces);
   bucketByColumn(scratch.rasterPieces, cellCount, scratch.raster);
-  markRayCells(input, field, scratch.rayCells);
+  CellBox rayCells = markRayCells(input, field, scratch.rayCells);
+  // No column outside the wall pieces' and the rays' cells gets a span: the passes below and
+  // the stages after voxelization visit only this box.
+  occupied.add(rayCells.minX, rayCells.minZ, rayCells.maxX, rayCells.maxZ);
+  field.occupied = occupied;
+  if (input.visitWholeField) {
+    field.occupied.reset();
+    rayCells = field.columnsToVisit();
+  }
 
   const float originAboveBase = input.rayOriginY - field.origin.y;
   RayPacket packet;
@@ -358,7 +383,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   // (kBlockCells): sixteen neighbouring vertical rays share most of their way down the BVH,
   // where a row of sixteen cells strays across more of it.
   scratch.centre.start(cellCount);
-  forEachCellByBlock(field, [&](int32_t cx, int32_t cz, uint32_t column, bool blockEnd) {
+  forEachCellByBlock(field, rayCells, [&](int32_t cx, int32_t cz, uint32_t column, bool blockEnd) {
     if (scratch.rayCells[column] != 0) addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
     if (packet.count == kPacketSize || (blockEnd && packet.count > 0)) flushInto(scratch.centre);
   });
@@ -367,7 +392,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   // conservative raster) near the corners on the floor's side, block by block, sixteen rays per
   // packet (a cell's rays may straddle two packets; they stay in corner order).
   scratch.edge.start(cellCount);
-  forEachCellByBlock(field, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
+  forEachCellByBlock(field, rayCells, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
     if (scratch.rayCells[column] == 0) return;
     const uint8_t corners = floorEdgeCorners(scratch.centre, field, cx, cz, input.mergeClimbCells);
     for (int k = 0; k < 4 && corners != 0; ++k) {

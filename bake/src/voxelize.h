@@ -24,6 +24,9 @@ struct VoxelizeInput {
   std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
   float rayOriginY = 0;                        ///< world height the rays start from (above everything)
   int32_t mergeClimbCells = 0;                 ///< span merge threshold for areas (agent climb)
+  /// Visit every cell and leave SolidHeightfield::occupied unset, instead of only the box of
+  /// the cells that rays or wall pieces reach (tests compare the two; the output is the same).
+  bool visitWholeField = false;
 };
 
 /// Fills `field` (dimensions, origin and cell sizes already set) with merged solid spans.

@@ -93,11 +93,14 @@ class WatershedBuilder {
 
   int32_t neighbour(uint32_t s, int dir) const { return field_.linkedSpans[s][dir]; }
 
+  /// Paints the spans of cells [x0, x1) x [z0, z1) with a new border region (its id is taken
+  /// even when the strip holds no span); only the part within the occupied box can hold any.
   void paintRect(int32_t x0, int32_t x1, int32_t z0, int32_t z1) {
     const uint16_t id = static_cast<uint16_t>(nextRegion_ | kBorderRegionBit);
     ++nextRegion_;
-    for (int32_t cz = z0; cz < z1; ++cz) {
-      for (int32_t cx = x0; cx < x1; ++cx) {
+    const CellBox box = field_.cellsToVisit();
+    for (int32_t cz = std::max(z0, box.minZ); cz < std::min(z1, box.maxZ + 1); ++cz) {
+      for (int32_t cx = std::max(x0, box.minX); cx < std::min(x1, box.maxX + 1); ++cx) {
         const CompactCell& cell = field_.cells[static_cast<size_t>(field_.cellIndex(cx, cz))];
         for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
           if (field_.areas[s] != kAreaNull) field_.regions[s] = id;
@@ -329,8 +332,9 @@ class RegionMerger {
 
  private:
   void collect() {
-    for (int32_t cz = 0; cz < field_.depth; ++cz) {
-      for (int32_t cx = 0; cx < field_.width; ++cx) {
+    const CellBox box = field_.cellsToVisit();
+    for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+      for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
         const CompactCell& cell = field_.cells[static_cast<size_t>(field_.cellIndex(cx, cz))];
         for (uint32_t s = cell.firstSpan; s < cell.firstSpan + cell.spanCount; ++s) {
           collectSpan(s);

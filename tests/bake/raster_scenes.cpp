@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "raster_scene.h"
+#include "contours.h"
 #include "tiled_bake.h"
 
 using nav::Vec3;
@@ -343,4 +344,81 @@ TEST_CASE("RasterLevel::create rejects malformed meshes", "[bake][raster][errors
   badConfig.cellSizeM = -1;
   CHECK_FALSE(nav::bake::RasterLevel::create(scene.mesh(), badConfig).ok());
   CHECK(nav::bake::RasterLevel::create(scene.mesh(), nav::BakeConfig{}).ok());
+}
+
+namespace {
+
+/// True when two compact heightfields hold the same cells, spans, links, distances and regions.
+bool sameCompactField(const nav::bake::CompactHeightfield& a, const nav::bake::CompactHeightfield& b) {
+  if (a.cells.size() != b.cells.size() || a.spans.size() != b.spans.size()) return false;
+  for (size_t c = 0; c < a.cells.size(); ++c) {
+    if (a.cells[c].firstSpan != b.cells[c].firstSpan || a.cells[c].spanCount != b.cells[c].spanCount) return false;
+  }
+  for (size_t s = 0; s < a.spans.size(); ++s) {
+    if (a.spans[s].floorY != b.spans[s].floorY || a.spans[s].clearance != b.spans[s].clearance ||
+        a.spans[s].neighbourLayer != b.spans[s].neighbourLayer) {
+      return false;
+    }
+  }
+  return a.areas == b.areas && a.distances == b.distances && a.regions == b.regions && a.linkedSpans == b.linkedSpans &&
+         a.maxDistance == b.maxDistance && a.regionCount == b.regionCount;
+}
+
+/// True when two contour sets hold the same outlines, vertex for vertex.
+bool sameContours(const nav::bake::ContourSet& a, const nav::bake::ContourSet& b) {
+  if (a.contours.size() != b.contours.size()) return false;
+  for (size_t i = 0; i < a.contours.size(); ++i) {
+    const auto& va = a.contours[i].verts;
+    const auto& vb = b.contours[i].verts;
+    if (a.contours[i].region != b.contours[i].region || va.size() != vb.size()) return false;
+    for (size_t k = 0; k < va.size(); ++k) {
+      if (va[k].x != vb[k].x || va[k].y != vb[k].y || va[k].z != vb[k].z || va[k].flags != vb[k].flags) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("visiting only the cells that rays and walls reach gives the same tile as visiting all",
+          "[bake][raster][tiles]") {
+  // The stages after the wall raster visit only the box of the columns that got a ray or a wall
+  // piece. On tiles that the geometry covers in part (the level's edge tiles, a soup's corners)
+  // that box is smaller than the tile; the heightfield and the contours must be those of a visit
+  // to every cell.
+  SceneBuilder scene;
+  scene.floor(0, 0, 30, 30, 0).box({10, 0, 4}, {11, 2.5f, 26}).box({15, -0.2f, 15}, {25, 0.4f, 25});
+  scene.quad({20, 0, 0}, {20, 0, 10}, {28, 3, 10}, {28, 3, 0}, {0, 1, 0});
+  std::mt19937 rng(3);
+  const nav::bake::InputMesh soup = triangleSoup(rng, 12.0f, 400);
+  int smallerBoxes = 0;
+  for (const nav::bake::InputMesh* mesh : {&scene.mesh(), &soup}) {
+    nav::BakeConfig config;
+    config.tileSizeCells = 64;
+    auto level = nav::bake::RasterLevel::create(*mesh, config);
+    REQUIRE(level.ok());
+    const auto grid = nav::bake::tileGridFor(*mesh, config);
+    for (int32_t z = 0; z < grid.tilesZ; ++z) {
+      for (int32_t x = 0; x < grid.tilesX; ++x) {
+        INFO("tile " << x << ", " << z);
+        const auto rect = level.value()->tileRect(x, z);
+        nav::bake::RasterTimings timings;
+        auto boxed = level.value()->rasterizeTile(rect, timings);
+        auto whole = level.value()->rasterizeTile(rect, timings, true);
+        REQUIRE(boxed.ok());
+        REQUIRE(whole.ok());
+        REQUIRE(boxed.value().occupied.has_value());
+        CHECK_FALSE(whole.value().occupied.has_value());
+        const auto box = *boxed.value().occupied;
+        if (box.empty() || (box.maxX - box.minX + 1) * (box.maxZ - box.minZ + 1) < boxed.value().width * boxed.value().depth) {
+          ++smallerBoxes;
+        }
+        CHECK(sameCompactField(boxed.value(), whole.value()));
+        std::vector<std::string> warnings;
+        CHECK(sameContours(nav::bake::buildContours(boxed.value(), {}, warnings),
+                           nav::bake::buildContours(whole.value(), {}, warnings)));
+      }
+    }
+  }
+  CHECK(smallerBoxes >= 4);
 }
