@@ -38,15 +38,21 @@ constexpr int32_t kBucketCells = 32;
 /// are the same either way (ascending, every triangle whose box reaches the tile).
 constexpr int64_t kScanAllMaxTiles = 16;
 
-/// Ray triangles per XZ cell of the level's box from which the Embree scene is built with its
-/// fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth of the SAH
-/// build per triangle (oa_dm5: 28.8 M -> 6.3 M instructions) and its tree about 12 % more per
-/// ray, so it pays off only where triangles are dense against the rays. Ray triangles a cell
-/// and bakeLevel instructions (one thread) with the Morton builder: oa_dm5 0.46, -8.6 %; dungeon
-/// 0.047, -3.0 %; ctf_inyard 0.043, 0.0 %; undulating 0.045, +3.4 %; nav_test 0.013, +2.0 %.
-/// The threshold takes oa_dm5's kind of level only. The hits a ray collects, and so the output,
-/// do not depend on the tree: all five levels bake to the same bytes with either builder.
-constexpr double kMortonTrianglesPerCell = 0.1;
+/// Ray triangles per cell of their own projected XZ area from which the Embree scene is built
+/// with its fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth
+/// of the SAH build per triangle (oa_dm5: 28.8 M -> 6.3 M instructions) and its tree about 12 %
+/// more per ray, so it pays off where there are many triangles for the rays to trace: the ray
+/// cells go with the projected area of the ray triangles (floors and ceilings), the build cost
+/// with their count. Ray triangles per projected cell at the recast-demo preset, and the
+/// one-thread bake (median ms of 9 interleaved runs each, idle machine) with SAH -> Morton:
+/// oa_dm5 0.214 (Morton since the fifth round, -8.6 % instructions); dungeon 0.076, 16.48 ->
+/// 16.11 (scene 1.47 -> 0.80 ms, voxelize 9.51 -> 9.67); undulating 0.045, 31.56 -> 32.60
+/// (voxelize +1.7 ms); ctf_inyard 0.021, 70.61 -> 70.40; nav_test 0.008, 22.27 -> 22.74. The
+/// threshold lies between undulating and dungeon. At the default 0.1 m cells there are nine
+/// times the cells, so only far denser levels take the Morton builder. The hits a ray collects,
+/// and so the output, do not depend on the tree: all five levels bake to the same bytes with
+/// either builder.
+constexpr double kMortonTrianglesPerCell = 0.06;
 
 /// Levels with fewer triangles prepare their triangle facts, index and scene on one thread even
 /// when the bake has more: starting the helper threads and Embree's thread pool costs more than
@@ -350,11 +356,18 @@ class EmbreeRasterLevel final : public RasterLevel {
     }
   }
 
-  /// True when the ray triangles are at least kMortonTrianglesPerCell per XZ cell of the level's box.
+  /// True when the ray triangles are at least kMortonTrianglesPerCell per cell of their
+  /// projected XZ area.
   bool denseTriangles() const {
-    const double cellsX = std::max(1.0, double(mesh_.bounds.max.x - mesh_.bounds.min.x) / config_.cellSizeM);
-    const double cellsZ = std::max(1.0, double(mesh_.bounds.max.z - mesh_.bounds.min.z) / config_.cellSizeM);
-    return double(rayTriangles_.size()) >= kMortonTrianglesPerCell * cellsX * cellsZ;
+    double projectedM2 = 0;
+    for (const uint32_t t : rayTriangles_) {
+      const Vec3& a = mesh_.verts[mesh_.indices[3 * t]];
+      const Vec3& b = mesh_.verts[mesh_.indices[3 * t + 1]];
+      const Vec3& c = mesh_.verts[mesh_.indices[3 * t + 2]];
+      projectedM2 += std::abs(double(b.x - a.x) * double(c.z - a.z) - double(b.z - a.z) * double(c.x - a.x)) / 2;
+    }
+    const double cells = projectedM2 / (double(config_.cellSizeM) * config_.cellSizeM);
+    return double(rayTriangles_.size()) >= kMortonTrianglesPerCell * cells;
   }
 
   Status buildScene(int threads) {

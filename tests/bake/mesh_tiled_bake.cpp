@@ -84,8 +84,9 @@ TEST_CASE("bakeLevel output is byte-identical on 1 and 2 threads and across runs
 
 TEST_CASE("a densely tessellated floor (Morton-built scene, split preparation) bakes to the same tiles as a coarse one",
           "[bake][mesh][tiled][determinism]") {
-  // 200 triangles on 100 x 100 cells take the SAH builder; 24,200 (2.42 a cell) the Morton one
-  // (kMortonTrianglesPerCell), and on two threads the split preparation (kParallelPrepareTriangles).
+  // 200 triangles on 100 x 100 cells of floor take the SAH builder; 24,200 (2.42 a cell of their
+  // projected area) the Morton one (kMortonTrianglesPerCell), and on two threads the split
+  // preparation (kParallelPrepareTriangles).
   // The floor is the same surface, so every tile must come out equal.
   const auto coarse = nav::test::makeFloorMesh(30.0f, 10);
   const auto dense = nav::test::makeFloorMesh(30.0f, 110);
