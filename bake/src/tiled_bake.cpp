@@ -62,8 +62,9 @@ using Clock = std::chrono::steady_clock;
 
 /// Bumped whenever the mesh half's output for the same input changes, or the hash itself does
 /// (2: triangle records hashed once per level, then combined per tile, instead of FNV-1a over
-/// every record of every tile).
-constexpr uint32_t kInputHashVersion = 2;
+/// every record of every tile; 3: one floor-edge sub-sample per side instead of two, so an
+/// incremental bake re-bakes the tiles an older navbake wrote).
+constexpr uint32_t kInputHashVersion = 3;
 
 /// zstd level of the tile blobs. Level 3 compresses about 3x faster than 9 on our tiles for
 /// files a few percent larger (docs/benchmarks.md, "Speed work").

@@ -123,8 +123,9 @@ int32_t floorCells(float heightM, float cellHeightM) { return floorToInt(heightM
 
 int32_t ceilCells(float heightM, float cellHeightM) { return ceilToInt(heightM / cellHeightM); }
 
-/// Lowest and highest sample position within a cell along x or z, fractions of a cell: the
-/// floor-edge sub-samples (kEdgeSamples) sit there, the centre ray at 0.5 between them.
+/// Lowest and highest sample position within a cell along x or z, fractions of a cell: each
+/// floor-edge sub-sample (kEdgeSamples) sits at one of them across its side and at 0.5 along it,
+/// the centre ray at 0.5 on both axes.
 constexpr float kEdgeSampleMin = 0.05f;
 constexpr float kEdgeSampleMax = 0.95f;
 /// Extra reach of markRayCells beyond a triangle's XZ box, cells: far more than any rounding of
@@ -188,12 +189,16 @@ struct VoxelizeScratch {
   ColumnLists edge;                      ///< spans of the floor-edge sub-samples
 };
 
-/// Sub-sample positions (fractions of a cell) for cells at the edge of a floor: near the four
-/// corners, inset so that a floor ending exactly on a cell edge does not leak into the cell.
-constexpr float kEdgeSamples[4][2] = {{kEdgeSampleMin, kEdgeSampleMin},
-                                      {kEdgeSampleMax, kEdgeSampleMin},
-                                      {kEdgeSampleMin, kEdgeSampleMax},
-                                      {kEdgeSampleMax, kEdgeSampleMax}};
+/// Sub-sample positions (fractions of a cell) for cells at the edge of a floor, one per side
+/// (by direction -x, +z, +x, -z): the middle of the side, inset so that a floor ending exactly
+/// on a cell edge does not leak into the cell. One sample a side, not one near each of its two
+/// corners: a floor that covers only a corner of the cell, past the side's middle (a diagonal
+/// edge), is missed, which moves that outline by less than half a cell, and edge erosion by the
+/// agent radius removes such cells in any case. On the five reference levels the walkable
+/// area moved by at most 0.13 % (dungeon) and the polygon count by at most 4 of 623
+/// (ctf_inyard), while a bake casts a third fewer edge rays (2-3 % of its time).
+constexpr float kEdgeSamples[4][2] = {
+    {kEdgeSampleMin, 0.5f}, {0.5f, kEdgeSampleMax}, {kEdgeSampleMax, 0.5f}, {0.5f, kEdgeSampleMin}};
 
 /// True when no span of `own` lies within climb of `top`.
 bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCells) {
@@ -203,16 +208,12 @@ bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCel
   return true;
 }
 
-/// The corners (bits of kEdgeSamples indices) next to each side, by direction -x, +z, +x, -z.
-constexpr std::array<uint8_t, 4> kSideCorners = {0b0101, 0b1100, 0b1010, 0b0011};
-
-/// The floor-edge corners to sub-sample in cell (cx, cz), as bits of kEdgeSamples indices:
-/// the two corners on each side whose 4-neighbour's centre ray found a walkable floor that this
-/// cell's centre ray has no surface near (within climb). That floor's edge crosses the cell
-/// between the two centres, so the part of the cell it may cover lies towards that side; 0
-/// means no floor edge crosses the cell.
-uint8_t floorEdgeCorners(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
-                         int32_t climbCells) {
+/// The sides of cell (cx, cz) to sub-sample, as bits of kEdgeSamples indices: the sides whose
+/// 4-neighbour's centre ray found a walkable floor that this cell's centre ray has no surface
+/// near (within climb). That floor's edge crosses the cell between the two centres, so the part
+/// of the cell it may cover lies towards that side; 0 means no floor edge crosses the cell.
+uint8_t floorEdgeSides(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
+                       int32_t climbCells) {
   const auto column = static_cast<size_t>(cx + cz * field.width);
   const std::span<const SolidSpan> own = centre.of(column);
   const auto unmatchedFloor = [&](size_t neighbour) {
@@ -222,12 +223,12 @@ uint8_t floorEdgeCorners(const ColumnLists& centre, const SolidHeightfield& fiel
     return false;
   };
   const auto width = static_cast<size_t>(field.width);
-  uint8_t corners = 0;
-  if (cx > 0 && unmatchedFloor(column - 1)) corners |= kSideCorners[0];
-  if (cz + 1 < field.depth && unmatchedFloor(column + width)) corners |= kSideCorners[1];
-  if (cx + 1 < field.width && unmatchedFloor(column + 1)) corners |= kSideCorners[2];
-  if (cz > 0 && unmatchedFloor(column - width)) corners |= kSideCorners[3];
-  return corners;
+  uint8_t sides = 0;
+  if (cx > 0 && unmatchedFloor(column - 1)) sides |= 1u << 0;
+  if (cz + 1 < field.depth && unmatchedFloor(column + width)) sides |= 1u << 1;
+  if (cx + 1 < field.width && unmatchedFloor(column + 1)) sides |= 1u << 2;
+  if (cz > 0 && unmatchedFloor(column - width)) sides |= 1u << 3;
+  return sides;
 }
 
 /// Side of the square blocks of cells the ray passes walk, cells (4 x 4 = kPacketSize).
@@ -388,15 +389,15 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
     if (packet.count == kPacketSize || (blockEnd && packet.count > 0)) flushInto(scratch.centre);
   });
 
-  // Pass 2: sub-sample the cells at floor edges (so partly covered cells count, as in a
-  // conservative raster) near the corners on the floor's side, block by block, sixteen rays per
-  // packet (a cell's rays may straddle two packets; they stay in corner order).
+  // Pass 2: sub-sample the cells at floor edges (so partly covered cells count) at the middle
+  // of each side a floor comes from, block by block, sixteen rays per packet (a cell's rays may
+  // straddle two packets; they stay in side order).
   scratch.edge.start(cellCount);
   forEachCellByBlock(field, rayCells, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
     if (scratch.rayCells[column] == 0) return;
-    const uint8_t corners = floorEdgeCorners(scratch.centre, field, cx, cz, input.mergeClimbCells);
-    for (int k = 0; k < 4 && corners != 0; ++k) {
-      if ((corners & (1u << k)) == 0) continue;
+    const uint8_t sides = floorEdgeSides(scratch.centre, field, cx, cz, input.mergeClimbCells);
+    for (int k = 0; k < 4 && sides != 0; ++k) {
+      if ((sides & (1u << k)) == 0) continue;
       addRay(column, worldX(cx, kEdgeSamples[k][0]), worldZ(cz, kEdgeSamples[k][1]));
       if (packet.count == kPacketSize) flushInto(scratch.edge);
     }

@@ -299,18 +299,42 @@ TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on ma
   }
 }
 
-TEST_CASE("cells a floor only partly covers still get its span (edge sub-samples)", "[bake][raster][edges]") {
-  // The floor ends at x = 5.04: the centre ray of cell [5.0, 5.1) misses it, the corner
-  // sub-samples do not. No erosion and no ledge filter, so the raw coverage is visible.
-  SceneBuilder scene;
-  scene.floor(0, 0, 5.04f, 10, 0);
+namespace {
+
+/// Rasterizes `scene` with no erosion and no ledge filter, so the raw floor coverage is visible.
+nav::test::RasterizedScene rasterizeRawCoverage(const SceneBuilder& scene) {
   auto config = nav::test::singleTileConfig();
   config.agentRadiusM = 0;
   config.filterLedgeSpans = false;
-  const auto r = rasterize(scene.mesh(), config);
+  return rasterize(scene.mesh(), config);
+}
+
+}  // namespace
+
+TEST_CASE("cells a floor only partly covers still get its span (edge sub-samples)", "[bake][raster][edges]") {
+  // The floor ends at x = 5.04: the centre ray of cell [5.0, 5.1) misses it, the sub-sample at
+  // the middle of its -x side does not.
+  SceneBuilder scene;
+  scene.floor(0, 0, 5.04f, 10, 0);
+  const auto r = rasterizeRawCoverage(scene);
   CHECK(r.walkable(4.95f, 0, 5));
   CHECK(r.walkable(5.02f, 0, 5));
   CHECK_FALSE(r.walkable(5.15f, 0, 5));
+}
+
+TEST_CASE("a diagonal floor edge covers the cells whose side middle it reaches, and no cell beyond",
+          "[bake][raster][edges]") {
+  // The floor's edge is the line x + z = 10.08. Cell [5.0, 5.1) x [5.0, 5.1): its centre (10.1)
+  // is off the floor, its -x and -z neighbours' centres (10.0) are on it, and the middle of its
+  // -x side (5.005, 5.05: 10.055) is on it too. Cell [5.1, 5.2) x [5.0, 5.1) starts at 10.1:
+  // the floor does not reach it at all.
+  SceneBuilder scene;
+  scene.triangle({0, 0, 0}, {0, 0, 10.08f}, {10.08f, 0, 0});
+  const auto r = rasterizeRawCoverage(scene);
+  CHECK(r.walkable(4.95f, 0, 5.05f));
+  CHECK(r.walkable(5.05f, 0, 5.05f));
+  CHECK_FALSE(r.walkable(5.15f, 0, 5.05f));
+  CHECK_FALSE(r.walkable(5.15f, 0, 5.15f));
 }
 
 TEST_CASE("small islands lose their region, larger ones keep it", "[bake][raster][regions]") {
