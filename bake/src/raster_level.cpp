@@ -168,11 +168,9 @@ class EmbreeRasterLevel final : public RasterLevel {
     for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {  // ascending by construction
       const Aabb& box = triangleBoxes_[t];
       for (int32_t tz = 0; tz < grid.tilesZ; ++tz) {
-        const TileReach& row = rows[static_cast<size_t>(tz)];
-        if (!(box.max.z >= row.minZ && box.min.z <= row.maxZ)) continue;
+        if (!reachesAlongZ(box, rows[static_cast<size_t>(tz)])) continue;
         for (int32_t tx = 0; tx < grid.tilesX; ++tx) {
-          const TileReach& column = columns[static_cast<size_t>(tx)];
-          if (box.max.x >= column.minX && box.min.x <= column.maxX) {
+          if (reachesAlongX(box, columns[static_cast<size_t>(tx)])) {
             lists[static_cast<size_t>(tx) + static_cast<size_t>(tz) * static_cast<size_t>(grid.tilesX)].push_back(t);
           }
         }
@@ -252,10 +250,12 @@ class EmbreeRasterLevel final : public RasterLevel {
     int32_t bucketX0 = 0, bucketX1 = 0, bucketZ0 = 0, bucketZ1 = 0;  ///< inclusive bucket range
   };
 
+  /// True when a triangle's box overlaps a tile's reach along x.
+  static bool reachesAlongX(const Aabb& box, const TileReach& reach) { return box.max.x >= reach.minX && box.min.x <= reach.maxX; }
+  /// True when a triangle's box overlaps a tile's reach along z.
+  static bool reachesAlongZ(const Aabb& box, const TileReach& reach) { return box.max.z >= reach.minZ && box.min.z <= reach.maxZ; }
   /// True when a triangle's box overlaps a tile's reach in XZ.
-  static bool reaches(const Aabb& box, const TileReach& reach) {
-    return box.max.x >= reach.minX && box.min.x <= reach.maxX && box.max.z >= reach.minZ && box.min.z <= reach.maxZ;
-  }
+  static bool reaches(const Aabb& box, const TileReach& reach) { return reachesAlongX(box, reach) && reachesAlongZ(box, reach); }
 
   TileReach tileReach(const TileCellRect& rect) const {
     const float cs = config_.cellSizeM;

@@ -330,8 +330,8 @@ Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, co
   if (mesh.triAreas.size() != mesh.triangleCount()) {
     return makeError(ErrorKind::InvalidInput, "the level's area list does not match its triangle count");
   }
-  if (Status limit = checkGridLimit(tileGridFor(mesh, config)); !limit.ok()) return limit.error();
   const TileGrid grid = tileGridFor(mesh, config);
+  if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const int threads = workerCount(options, size_t(grid.tilesX) * size_t(grid.tilesZ));
   // Where the level is prepared on one thread, a second one hashes the triangle records (for
   // the tiles' input hashes) meanwhile, instead of after it.

@@ -192,11 +192,11 @@ struct VoxelizeScratch {
 /// Sub-sample positions (fractions of a cell) for cells at the edge of a floor, one per side
 /// (by direction -x, +z, +x, -z): the middle of the side, inset so that a floor ending exactly
 /// on a cell edge does not leak into the cell. One sample a side, not one near each of its two
-/// corners: a floor that covers only a corner of the cell, past the side's middle (a diagonal
-/// edge), is missed, which moves that outline by less than half a cell, and edge erosion by the
-/// agent radius removes such cells in any case. On the five reference levels the walkable
-/// area moved by at most 0.13 % (dungeon) and the polygon count by at most 4 of 623
-/// (ctf_inyard), while a bake casts a third fewer edge rays (2-3 % of its time).
+/// corners: a floor that covers only a corner of the cell, short of the side's middle (a
+/// diagonal edge), is missed, which moves that outline by less than half a cell (an agent
+/// radius of a cell or more erodes such cells away anyway). On the five reference levels the
+/// walkable area moved by at most 0.13 % (dungeon) and the polygon count by at most 4 of 623
+/// (ctf_inyard), while a bake casts a third fewer edge rays (2-5 % of its time).
 constexpr float kEdgeSamples[4][2] = {
     {kEdgeSampleMin, 0.5f}, {0.5f, kEdgeSampleMax}, {kEdgeSampleMax, 0.5f}, {0.5f, kEdgeSampleMin}};
 
@@ -342,14 +342,14 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   scratch.rasterPieces.clear();
   CellBox occupied = rasterizeSteepTriangles(*input.mesh, input.tileTriangles, input.triangles, field, scratch.rasterPieces);
   bucketByColumn(scratch.rasterPieces, cellCount, scratch.raster);
-  CellBox rayCells = markRayCells(input, field, scratch.rayCells);
+  CellBox rayBox = markRayCells(input, field, scratch.rayCells);
   // No column outside the wall pieces' and the rays' cells gets a span: the passes below and
   // the stages after voxelization visit only this box.
-  occupied.add(rayCells.minX, rayCells.minZ, rayCells.maxX, rayCells.maxZ);
+  occupied.add(rayBox.minX, rayBox.minZ, rayBox.maxX, rayBox.maxZ);
   field.occupied = occupied;
   if (input.visitWholeField) {
     field.occupied.reset();
-    rayCells = field.columnsToVisit();
+    rayBox = field.columnsToVisit();
   }
 
   const float originAboveBase = input.rayOriginY - field.origin.y;
@@ -384,7 +384,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   // (kBlockCells): sixteen neighbouring vertical rays share most of their way down the BVH,
   // where a row of sixteen cells strays across more of it.
   scratch.centre.start(cellCount);
-  forEachCellByBlock(field, rayCells, [&](int32_t cx, int32_t cz, uint32_t column, bool blockEnd) {
+  forEachCellByBlock(field, rayBox, [&](int32_t cx, int32_t cz, uint32_t column, bool blockEnd) {
     if (scratch.rayCells[column] != 0) addRay(column, worldX(cx, 0.5f), worldZ(cz, 0.5f));
     if (packet.count == kPacketSize || (blockEnd && packet.count > 0)) flushInto(scratch.centre);
   });
@@ -393,7 +393,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   // of each side a floor comes from, block by block, sixteen rays per packet (a cell's rays may
   // straddle two packets; they stay in side order).
   scratch.edge.start(cellCount);
-  forEachCellByBlock(field, rayCells, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
+  forEachCellByBlock(field, rayBox, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
     if (scratch.rayCells[column] == 0) return;
     const uint8_t sides = floorEdgeSides(scratch.centre, field, cx, cz, input.mergeClimbCells);
     for (int k = 0; k < 4 && sides != 0; ++k) {
