@@ -10,6 +10,7 @@ packages=(
   clang libclang-rt-14-dev llvm   # sanitizers and libFuzzer (scripts/sanitize.sh)
   assimp-testmodels               # broken glTF files for the robustness tests
   time                            # /usr/bin/time -v for memory measurements
+  librecast-dev                   # Recast/Detour for navbench bake --recast (side by side on this machine)
 )
 
 missing=()

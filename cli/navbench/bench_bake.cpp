@@ -5,7 +5,10 @@
 /// uncontended cost), of the slowest single tile ("slowest_tile_ms": with "scene" in the timings,
 /// the part of the bake more threads cannot shorten) and of every per-stage timing. When a Recast reference for the
 /// level exists (../reference/<level>_<preset>.json beside the level's folder, or --reference),
-/// its solo bake time, polygon count and walkable area are reported beside ours.
+/// its solo bake time, polygon count and walkable area are reported beside ours. With `--recast`,
+/// Recast/Detour's solo bake (Debian's librecast-dev, recast_solo.h) runs on the same imported
+/// triangles R times too, each run right after one of ours, and "recast_local" reports it: the
+/// side-by-side figure on this machine ("bake_ms" / its "solo_bake_ms" is "ratio").
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +24,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "recast_solo.h"
 #include "nav/bake/bake.h"
 #include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
@@ -40,6 +44,7 @@ struct BenchBakeOptions {
   int tileSizeCells = 0;  // 0: the preset's
   int repeat = 3;
   bool json = false;
+  bool recast = false;  // also run Recast/Detour's solo bake, interleaved with ours
 };
 
 /// One bake's measurements.
@@ -91,6 +96,33 @@ void addReferenceFields(nlohmann::json& out, const std::optional<nlohmann::json>
   if (detour.contains("walkable_area_xz_m2")) out["recast_walkable_area_m2"] = detour["walkable_area_xz_m2"];
 }
 
+/// The "recast_local" object: Recast's solo bake on this machine, median and best of the runs,
+/// and our bake time as a ratio of it (median to median, best to best).
+nlohmann::json recastLocalJson(const std::vector<RecastSoloResult>& runs, const std::vector<double>& oursMs) {
+  std::vector<double> ms;
+  std::map<std::string, std::vector<double>> byStage;
+  for (const RecastSoloResult& run : runs) {
+    ms.push_back(run.bakeMs);
+    for (const auto& [stage, stageMs] : run.timingsMs) byStage[stage].push_back(stageMs);
+  }
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [stage, values] : byStage) stages[stage] = median(values);
+  const double soloMs = median(ms);
+  const double soloMinMs = *std::min_element(ms.begin(), ms.end());
+  const RecastSoloResult& last = runs.back();
+  return {{"library", recastLibrary()},
+          {"solo_bake_ms", soloMs},
+          {"solo_bake_ms_min", soloMinMs},
+          {"polygons", last.polygons},
+          {"walkable_area_m2", last.walkableAreaM2},
+          {"walkable_radius_cells", last.walkableRadiusCells},
+          {"walkable_climb_cells", last.walkableClimbCells},
+          {"max_edge_len_cells", last.maxEdgeLenCells},
+          {"timings_ms", stages},
+          {"ratio", median(oursMs) / soloMs},
+          {"ratio_min", *std::min_element(oursMs.begin(), oursMs.end()) / soloMinMs}};
+}
+
 int runBenchBake(const BenchBakeOptions& options) {
   Result<BakeConfig> config = bake::presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
@@ -103,7 +135,11 @@ int runBenchBake(const BenchBakeOptions& options) {
 
   bake::BakeOptions bakeOptions;
   bakeOptions.threads = options.threads;
+  if (options.recast && !recastAvailable()) {
+    return fail(kTool, bakeRecastSolo(level.value().mesh, config.value()).error());
+  }
   std::vector<BakeSample> samples;
+  std::vector<RecastSoloResult> recastRuns;
   std::optional<bake::BakeStats> lastStats;
   for (int run = 0; run < options.repeat; ++run) {
     const std::clock_t cpuStart = std::clock();
@@ -114,6 +150,11 @@ int runBenchBake(const BenchBakeOptions& options) {
     if (!baked.ok()) return fail(kTool, baked.error());
     samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs, baked.value().stats.slowestTileMs});
     lastStats = baked.value().stats;
+    if (options.recast) {
+      Result<RecastSoloResult> recast = bakeRecastSolo(level.value().mesh, config.value());
+      if (!recast.ok()) return fail(kTool, recast.error());
+      recastRuns.push_back(recast.value());
+    }
   }
 
   std::vector<double> bakeMs, cpuMs, slowestTileMs;
@@ -137,6 +178,8 @@ int runBenchBake(const BenchBakeOptions& options) {
                         {"slowest_tile_ms", median(slowestTileMs)},
                         {"timings_ms", medianTimings(samples)}};
   addReferenceFields(out, loadReference(options));
+  out["bake_ms_min"] = *std::min_element(bakeMs.begin(), bakeMs.end());
+  if (!recastRuns.empty()) out["recast_local"] = recastLocalJson(recastRuns, bakeMs);
   if (options.json) {
     std::cout << out.dump(2) << '\n';
   } else {
@@ -163,6 +206,8 @@ Subcommand addBenchBake(CLI::App& app) {
   sub->add_option("--reference", options->referencePath,
                   "Recast reference JSON (default: ../reference/<level>_<preset>.json beside the level's folder)");
   sub->add_flag("--json", options->json, "print the result as JSON on stdout");
+  sub->add_flag("--recast", options->recast,
+                "also run Recast/Detour's solo bake (librecast-dev) on the same triangles, each run after one of ours");
   return Subcommand{sub, [options] { return runBenchBake(*options); }};
 }
 

@@ -12,3 +12,8 @@ nav_add_test(nav_tests_cli_navbake
 if(TARGET navbake)
   add_dependencies(nav_tests_cli_navbake navbake navbench navinspect)
 endif()
+# navbench was built with Recast/Detour (cli/CMakeLists.txt found librecast-dev): the --recast
+# test checks the comparison; without it, the test checks the one-line error instead.
+if(NAV_HAVE_RECAST)
+  target_compile_definitions(nav_tests_cli_navbake PRIVATE NAV_EXPECT_RECAST=1)
+endif()

@@ -70,3 +70,40 @@ TEST_CASE("navbench bake: a missing level exits 2", "[cli][navbake][bench]") {
   CHECK(nav::test::lineCount(run.err) == 1);
   CHECK(run.out.empty());
 }
+
+#if NAV_EXPECT_RECAST
+TEST_CASE("navbench bake --recast: Recast's solo bake of the same triangles, beside ours", "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake_recast");
+  const json bench = benchJson({"bake", nav::test::samplePath("courtyard.glb").string(), "--preset", "recast-demo",
+                                "--threads", "1", "--repeat", "3", "--recast", "--json"},
+                               dir);
+  REQUIRE(bench.contains("recast_local"));
+  const json& recast = bench["recast_local"];
+  CHECK(recast["library"].get<std::string>().rfind("librecast-dev ", 0) == 0);
+  // RecastDemo's cell counts for the recast-demo preset (radius 0.6 m / 0.3 m, climb 0.9 m / 0.2 m, 12 m / 0.3 m).
+  CHECK(recast["walkable_radius_cells"] == 2);
+  CHECK(recast["walkable_climb_cells"] == 4);
+  CHECK(recast["max_edge_len_cells"] == 40);
+  // The same level: Recast's navmesh covers about what ours does.
+  const double ours = bench["walkable_area_m2"].get<double>();
+  const double theirs = recast["walkable_area_m2"].get<double>();
+  CHECK(theirs > 0.95 * ours);
+  CHECK(theirs < 1.05 * ours);
+  CHECK(recast["polygons"].get<int>() > 0);
+  CHECK(recast["solo_bake_ms"].get<double>() > 0);
+  CHECK(recast["solo_bake_ms_min"].get<double>() <= recast["solo_bake_ms"].get<double>());
+  CHECK(recast["timings_ms"]["voxelize"].get<double>() > 0);
+  CHECK(recast["ratio"].get<double>() == Approx(bench["bake_ms"].get<double>() / recast["solo_bake_ms"].get<double>()));
+  CHECK(bench["bake_ms_min"].get<double>() <= bench["bake_ms"].get<double>());
+}
+#else
+TEST_CASE("navbench bake --recast: built without librecast-dev, exits 2 with one line", "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake_recast");
+  const nav::test::ToolRun run = nav::test::runTool(
+      "navbench", {"bake", nav::test::samplePath("courtyard.glb").string(), "--recast", "--json"}, dir);
+  CHECK(run.exitCode == 2);
+  CHECK(nav::test::lineCount(run.err) == 1);
+  CHECK(run.err.find("librecast-dev") != std::string::npos);
+  CHECK(run.out.empty());
+}
+#endif
