@@ -7,6 +7,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <span>
 #include <string>
 #include <thread>
@@ -82,6 +84,20 @@ void sortTriangleIds(std::vector<uint32_t>& ids) {
   }
 }
 
+/// The process's Embree device for `threads` build threads, created on first use and kept:
+/// Embree recommends one device per application, and creating one (with its thread pool) costs
+/// 0.2-0.3 ms, 1-2 % of a small level's bake. Devices are thread-safe; they are never released
+/// (the process's exit reclaims them). The map is never destroyed either, so that the devices
+/// stay reachable for leak checkers to the end.
+RTCDevice sharedDevice(int threads) {
+  static std::mutex mutex;
+  static auto* const devices = new std::map<int, RTCDevice>();
+  const std::lock_guard<std::mutex> lock(mutex);
+  RTCDevice& device = (*devices)[threads];
+  if (device == nullptr) device = rtcNewDevice(("threads=" + std::to_string(threads)).c_str());
+  return device;
+}
+
 double elapsedMs(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -93,7 +109,6 @@ class EmbreeRasterLevel final : public RasterLevel {
   EmbreeRasterLevel& operator=(const EmbreeRasterLevel&) = delete;
   ~EmbreeRasterLevel() override {
     if (scene_ != nullptr) rtcReleaseScene(scene_);
-    if (device_ != nullptr) rtcReleaseDevice(device_);
   }
 
   /// Builds the triangle facts, then the triangle index and the Embree scene. With two or more
@@ -371,8 +386,7 @@ class EmbreeRasterLevel final : public RasterLevel {
   }
 
   Status buildScene(int threads) {
-    const std::string deviceConfig = "threads=" + std::to_string(threads);
-    device_ = rtcNewDevice(deviceConfig.c_str());
+    device_ = sharedDevice(threads);
     if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
@@ -414,7 +428,7 @@ class EmbreeRasterLevel final : public RasterLevel {
 
   const InputMesh& mesh_;
   BakeConfig config_;
-  RTCDevice device_ = nullptr;
+  RTCDevice device_ = nullptr;  ///< sharedDevice()'s, not owned
   RTCScene scene_ = nullptr;
   std::vector<TriangleInfo> triangleInfo_;
   std::vector<uint32_t> rayTriangles_;     ///< Embree primID -> input triangle
