@@ -321,6 +321,10 @@ class EmbreeRasterLevel final : public RasterLevel {
       box.expand(a);
       box.expand(b);
       box.expand(c);
+      const Vec3& origin = mesh_.bounds.min;
+      info.rayReachable = !info.steep && boxHoldsRaySample(box.min.x - origin.x, box.max.x - origin.x,
+                                                           box.min.z - origin.z, box.max.z - origin.z,
+                                                           config_.cellSizeM);
     }
   }
 
@@ -390,9 +394,11 @@ class EmbreeRasterLevel final : public RasterLevel {
     if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-    // Steep triangles are captured by the conservative raster; the rays only need the rest.
+    // Steep triangles are captured by the conservative raster; the rays only need the rest,
+    // and of those only the ones a ray sample can reach (oa_dm5: half of them lie between the
+    // sample points, too small to be hit).
     for (uint32_t t = 0; t < triangleInfo_.size(); ++t) {
-      if (!triangleInfo_[t].steep) rayTriangles_.push_back(t);
+      if (triangleInfo_[t].rayReachable) rayTriangles_.push_back(t);
     }
     const RTCBuildQuality quality = denseTriangles() ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH;
     rtcSetSceneBuildQuality(scene_, quality);

@@ -62,7 +62,18 @@ struct TriangleInfo {
   float normalY = 0;        ///< y of the unit geometric normal (ccw = outward)
   bool walkable = false;    ///< up-facing and no steeper than maxSlopeDeg
   bool steep = false;       ///< not walkable and not a flat ceiling (walls, cliffs, steep overhangs): rasterized conservatively
+  /// Not steep, and its XZ box holds a ray sample point (boxHoldsRaySample): only these go
+  /// into the Embree scene and mark the cells that cast rays. A triangle between the sample
+  /// points cannot be hit by any ray.
+  bool rayReachable = false;
 };
+
+/// True when a ray sample point of the cell lattice may lie in the XZ box [minX, maxX] x
+/// [minZ, maxZ] (metres from the lattice origin, the level's bounds.min; cells of cellSizeM).
+/// A cell's samples are its centre and its four floor-edge sub-samples (voxelize.cpp); the box
+/// is widened by the rays' rounding slack, so a false answer means no ray can hit a triangle
+/// inside the box.
+bool boxHoldsRaySample(float minX, float maxX, float minZ, float maxZ, float cellSizeM);
 
 /// Agent limits converted to cells, as Recast rounds them.
 struct AgentCells {

@@ -132,6 +132,25 @@ constexpr float kEdgeSampleMax = 0.95f;
 /// a ray-triangle test, far less than a cell.
 constexpr float kRaySlackCells = 0.01f;
 
+/// True when some k + fraction (k an integer) lies in [low, high], cell units.
+bool holdsFraction(float low, float high, float fraction) { return std::ceil(low - fraction) <= std::floor(high - fraction); }
+
+}  // namespace
+
+bool boxHoldsRaySample(float minX, float maxX, float minZ, float maxZ, float cellSizeM) {
+  const float x0 = minX / cellSizeM - kRaySlackCells, x1 = maxX / cellSizeM + kRaySlackCells;
+  const float z0 = minZ / cellSizeM - kRaySlackCells, z1 = maxZ / cellSizeM + kRaySlackCells;
+  const auto anyOf = [](float low, float high) {
+    return holdsFraction(low, high, kEdgeSampleMin) || holdsFraction(low, high, 0.5f) ||
+           holdsFraction(low, high, kEdgeSampleMax);
+  };
+  // The samples are (0.5, 0.5), (min, 0.5), (max, 0.5), (0.5, min) and (0.5, max) in a cell:
+  // a row of three across x at the middle of z, and a column of three across z at the middle of x.
+  return (anyOf(x0, x1) && holdsFraction(z0, z1, 0.5f)) || (holdsFraction(x0, x1, 0.5f) && anyOf(z0, z1));
+}
+
+namespace {
+
 /// Marks the cells where a ray (centre or edge sample) may hit a ray triangle, by the
 /// triangles' XZ boxes: only they cast rays. Returns the box of the marked cells.
 CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
@@ -139,7 +158,7 @@ CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, 
   mask.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), 0);
   const float cs = field.cellSizeM;
   for (const uint32_t t : input.tileTriangles) {
-    if (input.triangles[t].steep) continue;
+    if (!input.triangles[t].rayReachable) continue;
     float minX = 1e30f, maxX = -1e30f, minZ = 1e30f, maxZ = -1e30f;
     for (int k = 0; k < 3; ++k) {
       const Vec3& p = input.mesh->verts[input.mesh->indices[3 * t + k]];

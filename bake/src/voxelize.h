@@ -18,7 +18,7 @@ namespace nav::bake {
 /// What the voxelizer reads; all of it is shared and read-only.
 struct VoxelizeInput {
   RTCScene scene = nullptr;                    ///< committed scene over the ray triangles
-  std::span<const uint32_t> rayTriangles;      ///< Embree primID -> input triangle (every non-steep one)
+  std::span<const uint32_t> rayTriangles;      ///< Embree primID -> input triangle (every ray-reachable one)
   const InputMesh* mesh = nullptr;             ///< the input triangles
   std::span<const TriangleInfo> triangles;     ///< per-triangle facts
   std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
