@@ -20,18 +20,24 @@ field() { grep -o "\"$2\": *[-0-9.e+]*" "$1" | head -1 | sed 's/.*: *//'; }
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg), commit $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
 echo
-echo "| level | bake ms 1 thread | bake ms 2 threads | Recast solo ms | 1t / Recast | 2t / Recast |"
-echo "|---|---:|---:|---:|---:|---:|"
+# Recast's solo bake side by side (navbench bake --recast) when navbench was built with librecast-dev.
+recast_flag=()
+if "$bin/navbench" bake "$shared/levels/dungeon.glb" --repeat 1 --recast --json > /dev/null 2>&1; then recast_flag=(--recast); fi
+echo "| level | bake ms 1 thread | bake ms 2 threads | Recast solo ms (reference) | 1t / reference | 2t / reference | Recast solo ms here | 1t / here | 2t / here |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 for level in "${levels[@]}"; do
   for threads in 1 2; do
     "$bin/navbench" bake "$shared/levels/$level.glb" --preset recast-demo --threads "$threads" --repeat 7 --json \
-      > "$out/bake_${level}_t$threads.json"
+      "${recast_flag[@]}" > "$out/bake_${level}_t$threads.json"
   done
   one=$(field "$out/bake_${level}_t1.json" bake_ms)
   two=$(field "$out/bake_${level}_t2.json" bake_ms)
   recast=$(field "$out/bake_${level}_t1.json" recast_solo_bake_ms)
-  awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" \
-    'BEGIN { printf "| %s | %.1f | %.1f | %.1f | %.2fx | %.2fx |\n", l, a, b, r, a / r, b / r }'
+  here1=$(field "$out/bake_${level}_t1.json" solo_bake_ms)
+  here2=$(field "$out/bake_${level}_t2.json" solo_bake_ms)
+  awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" -v h1="${here1:-0}" -v h2="${here2:-0}" 'BEGIN {
+    printf "| %s | %.1f | %.1f | %.1f | %.2fx | %.2fx |", l, a, b, r, a / r, b / r
+    if (h1 > 0) printf " %.1f | %.2fx | %.2fx |\n", h1, a / h1, b / h2; else printf " - | - | - |\n" }'
 done
 
 echo
