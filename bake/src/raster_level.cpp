@@ -129,8 +129,15 @@ class EmbreeRasterLevel final : public RasterLevel {
     std::thread secondHalf([this, half] { computeTriangleInfo(half, mesh_.triangleCount()); });
     computeTriangleInfo(0, half);
     secondHalf.join();
-    std::thread index([this] {
-      if (!scanAll_) buildBuckets();
+    // The index thread builds the bucket index, or on a level of a few tiles (no index) every
+    // tile's triangle list, which the bake would otherwise gather after the scene.
+    std::thread index([this, grid] {
+      if (!scanAll_) {
+        buildBuckets();
+        return;
+      }
+      tileListsGrid_ = grid;
+      tileLists_ = listTrianglesOfEveryTile(grid);
     });
     const Status built = buildScene(buildThreads);
     index.join();
@@ -174,24 +181,8 @@ class EmbreeRasterLevel final : public RasterLevel {
 
   std::optional<std::vector<std::vector<uint32_t>>> trianglesOfEveryTile(const TileGrid& grid) const override {
     if (!scanAll_) return std::nullopt;
-    // The reach of a tile along x depends on its column only, along z on its row only, and
-    // reaches() is the conjunction of the two: test each axis once per column or row.
-    std::vector<TileReach> columns, rows;
-    for (int32_t tx = 0; tx < grid.tilesX; ++tx) columns.push_back(tileReach(tileRect(tx, 0)));
-    for (int32_t tz = 0; tz < grid.tilesZ; ++tz) rows.push_back(tileReach(tileRect(0, tz)));
-    std::vector<std::vector<uint32_t>> lists(static_cast<size_t>(grid.tilesX) * static_cast<size_t>(grid.tilesZ));
-    for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {  // ascending by construction
-      const Aabb& box = triangleBoxes_[t];
-      for (int32_t tz = 0; tz < grid.tilesZ; ++tz) {
-        if (!reachesAlongZ(box, rows[static_cast<size_t>(tz)])) continue;
-        for (int32_t tx = 0; tx < grid.tilesX; ++tx) {
-          if (reachesAlongX(box, columns[static_cast<size_t>(tx)])) {
-            lists[static_cast<size_t>(tx) + static_cast<size_t>(tz) * static_cast<size_t>(grid.tilesX)].push_back(t);
-          }
-        }
-      }
-    }
-    return lists;
+    if (tileLists_ && grid.tilesX == tileListsGrid_.tilesX && grid.tilesZ == tileListsGrid_.tilesZ) return tileLists_;
+    return listTrianglesOfEveryTile(grid);
   }
 
   size_t triangleCountBound(const TileCellRect& rect) const override {
@@ -285,6 +276,28 @@ class EmbreeRasterLevel final : public RasterLevel {
     reach.bucketZ0 = bucketOf(reach.minZ, mesh_.bounds.min.z, bucketsZ_);
     reach.bucketZ1 = bucketOf(reach.maxZ, mesh_.bounds.min.z, bucketsZ_);
     return reach;
+  }
+
+  /// trianglesOfEveryTile's lists, worked out: the reach of a tile along x depends on its
+  /// column only, along z on its row only, and reaches() is the conjunction of the two, so each
+  /// axis is tested once per column or row.
+  std::vector<std::vector<uint32_t>> listTrianglesOfEveryTile(const TileGrid& grid) const {
+    std::vector<TileReach> columns, rows;
+    for (int32_t tx = 0; tx < grid.tilesX; ++tx) columns.push_back(tileReach(tileRect(tx, 0)));
+    for (int32_t tz = 0; tz < grid.tilesZ; ++tz) rows.push_back(tileReach(tileRect(0, tz)));
+    std::vector<std::vector<uint32_t>> lists(static_cast<size_t>(grid.tilesX) * static_cast<size_t>(grid.tilesZ));
+    for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {  // ascending by construction
+      const Aabb& box = triangleBoxes_[t];
+      for (int32_t tz = 0; tz < grid.tilesZ; ++tz) {
+        if (!reachesAlongZ(box, rows[static_cast<size_t>(tz)])) continue;
+        for (int32_t tx = 0; tx < grid.tilesX; ++tx) {
+          if (reachesAlongX(box, columns[static_cast<size_t>(tx)])) {
+            lists[static_cast<size_t>(tx) + static_cast<size_t>(tz) * static_cast<size_t>(grid.tilesX)].push_back(t);
+          }
+        }
+      }
+    }
+    return lists;
   }
 
   SolidHeightfield emptyField(const TileCellRect& rect) const {
@@ -444,6 +457,9 @@ class EmbreeRasterLevel final : public RasterLevel {
   float inverseBucketM_ = 1.0f;           ///< 1 / bucket size, 1/m
   std::vector<uint32_t> bucketStart_;      ///< per bucket, offset into bucketTriangles_
   std::vector<uint32_t> bucketTriangles_;  ///< triangle ids, bucket by bucket, ascending
+  /// Every tile's list, worked out during a multi-threaded init on a level of a few tiles.
+  std::optional<std::vector<std::vector<uint32_t>>> tileLists_;
+  TileGrid tileListsGrid_;                 ///< the grid tileLists_ was made for
 };
 
 }  // namespace

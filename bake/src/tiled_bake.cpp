@@ -175,10 +175,12 @@ void parallelFor(size_t count, int threads, const std::atomic<bool>& stop, const
 }
 
 /// Plans every grid tile, then bakes the tiles with geometry, the most triangles first (so that
-/// a big tile does not start last and leave the other workers idle). Results by grid index.
+/// a big tile does not start last and leave the other workers idle). Results by grid index;
+/// `planMs`: the wall time before the first tile starts (the lists, the order, the hashes).
 std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
                                     const BakeOptions& options, const TileGrid& grid, int threads,
-                                    std::vector<uint64_t> triangleHashes) {
+                                    std::vector<uint64_t> triangleHashes, double& planMs) {
+  const auto start = Clock::now();
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
   const bool configMatches = options.previous != nullptr && options.previous->header.config == config;
   std::atomic<bool> failed{false};
@@ -200,6 +202,7 @@ std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& m
                    [&](size_t a, size_t b) { return plans[a].triangleCountBound > plans[b].triangleCountBound; });
 
   if (triangleHashes.empty()) triangleHashes = triangleRecordHashes(mesh, threads);
+  planMs = millisecondsSince(start);
   std::vector<TileOutcome> outcomes(tileCount);
   std::mutex progressMutex;
   int32_t done = 0;
@@ -288,10 +291,13 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
   if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
   const int threads = workerCount(options, tileCount);
-  std::vector<TileOutcome> outcomes = runWorkers(level, mesh, config, options, grid, threads, std::move(triangleHashes));
+  double planMs = 0;
+  std::vector<TileOutcome> outcomes =
+      runWorkers(level, mesh, config, options, grid, threads, std::move(triangleHashes), planMs);
 
   BakeStats& stats = result.stats;
   stats.threads = threads;
+  stats.timingsMs["plan"] = planMs;
   for (const char* key : {"voxelize", "filter", "compact", "erode", "distance", "regions", "contours", "polygons",
                           "detail", "assemble", "compress"}) {
     stats.timingsMs[key] = 0;
@@ -333,11 +339,12 @@ Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, co
   const TileGrid grid = tileGridFor(mesh, config);
   if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const int threads = workerCount(options, size_t(grid.tilesX) * size_t(grid.tilesZ));
-  // Where the level is prepared on one thread, a second one hashes the triangle records (for
-  // the tiles' input hashes) meanwhile, instead of after it.
+  // With two or more threads, one more hashes the triangle records (for the tiles' input
+  // hashes) while the level is prepared, instead of after it: the scene build does not keep
+  // both cores busy (on a level prepared on one thread it keeps one).
   std::vector<uint64_t> triangleHashes;
   std::jthread hasher;
-  if (threads >= 2 && prepareThreadsFor(mesh.triangleCount(), threads) == 1) {
+  if (threads >= 2) {
     hasher = std::jthread([&] { triangleHashes = triangleRecordHashes(mesh, 1); });
   }
   Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config, threads);

@@ -121,7 +121,7 @@ TEST_CASE("a RasterLevel built on 2 threads rasterizes every tile as one built o
   CHECK(tilesWithSpans >= 2);
 }
 
-TEST_CASE("bakeLevel reports the scene build and the slowest tile", "[bake][schedule][stats]") {
+TEST_CASE("bakeLevel reports the scene build, the planning and the slowest tile", "[bake][schedule][stats]") {
   const nav::bake::InputMesh mesh = courtyardMesh();
   nav::BakeConfig config;
   config.tileSizeCells = 64;
@@ -133,10 +133,13 @@ TEST_CASE("bakeLevel reports the scene build and the slowest tile", "[bake][sche
     REQUIRE(result.ok());
     const nav::bake::BakeStats& stats = result.value().stats;
     REQUIRE(stats.timingsMs.count("scene") == 1);
+    REQUIRE(stats.timingsMs.count("plan") == 1);
     REQUIRE(stats.timingsMs.count("bake") == 1);
     CHECK(stats.timingsMs.at("scene") > 0);
+    CHECK(stats.timingsMs.at("plan") > 0);
     CHECK(stats.slowestTileMs > 0);
-    // One tile and the scene build are parts of the whole bake's wall time.
-    CHECK(stats.slowestTileMs + stats.timingsMs.at("scene") <= stats.timingsMs.at("bake"));
+    // One tile, the scene build and the planning before the tiles are parts of the whole
+    // bake's wall time, one after the other.
+    CHECK(stats.slowestTileMs + stats.timingsMs.at("scene") + stats.timingsMs.at("plan") <= stats.timingsMs.at("bake"));
   }
 }
