@@ -331,9 +331,8 @@ class EmbreeRasterLevel final : public RasterLevel {
       // than the slope limit face the rays squarely and are left to them.
       info.steep = !info.walkable && info.normalY > -walkableNormalY;
       Aabb& box = triangleBoxes_[t];
-      box.expand(a);
-      box.expand(b);
-      box.expand(c);
+      box.min = {std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
+      box.max = {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
       const Vec3& origin = mesh_.bounds.min;
       info.rayReachable = !info.steep && boxHoldsRaySample(box.min.x - origin.x, box.max.x - origin.x,
                                                            box.min.z - origin.z, box.max.z - origin.z,

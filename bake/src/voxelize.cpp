@@ -132,8 +132,10 @@ constexpr float kEdgeSampleMax = 0.95f;
 /// a ray-triangle test, far less than a cell.
 constexpr float kRaySlackCells = 0.01f;
 
-/// True when some k + fraction (k an integer) lies in [low, high], cell units.
-bool holdsFraction(float low, float high, float fraction) { return std::ceil(low - fraction) <= std::floor(high - fraction); }
+/// True when some k + fraction (k an integer) lies in [low, high], cell units (within int32).
+bool holdsFraction(float low, float high, float fraction) {
+  return ceilToInt(low - fraction) <= floorToInt(high - fraction);
+}
 
 }  // namespace
 
