@@ -18,6 +18,10 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "cell_math.h"
 
 namespace nav::bake {
@@ -33,6 +37,27 @@ struct HitCollectingContext {
   const uint32_t* rayTriangles = nullptr;  ///< Embree primID -> input triangle
 };
 
+/// The lanes of valid[0, count) (count <= 32) that hold a hit (-1), as bits; sets every lane to
+/// 0 (rejected). Four lanes at a time with SSE2 where the compiler has it (every x86-64).
+uint32_t takeValidLanes(int* valid, unsigned count) {
+  uint32_t lanes = 0;
+  unsigned k = 0;
+#if defined(__SSE2__)
+  const __m128i hit = _mm_set1_epi32(-1);
+  for (; k + 4 <= count; k += 4) {
+    const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(valid + k));
+    const auto bits = static_cast<uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, hit))));
+    lanes |= bits << k;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(valid + k), _mm_setzero_si128());
+  }
+#endif
+  for (; k < count; ++k) {
+    lanes |= static_cast<uint32_t>(valid[k] == -1) << k;
+    valid[k] = 0;
+  }
+  return lanes;
+}
+
 /// Embree intersection filter: records each hit under its ray's id and rejects it so that
 /// traversal goes on to the next surface.
 void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
@@ -43,11 +68,7 @@ void recordAndRejectHit(const RTCFilterFunctionNArguments* args) {
   // Every lane is rejected (valid = 0), so traversal goes on.
   for (unsigned base = 0; base < args->N; base += 32) {
     const unsigned count = std::min(args->N - base, 32u);
-    uint32_t lanes = 0;
-    for (unsigned k = 0; k < count; ++k) {
-      lanes |= static_cast<uint32_t>(valid[base + k] == -1) << k;
-      valid[base + k] = 0;
-    }
+    uint32_t lanes = takeValidLanes(valid + base, count);
     for (; lanes != 0; lanes &= lanes - 1) {
       const unsigned i = base + static_cast<unsigned>(std::countr_zero(lanes));
       const unsigned lane = RTCRayN_id(args->ray, args->N, i);
@@ -229,6 +250,17 @@ bool noSurfaceNear(std::span<const SolidSpan> own, int32_t top, int32_t climbCel
   return true;
 }
 
+/// True when two columns hold as many spans and each pair of k-th spans has its tops within
+/// climb: then no span of `theirs` lacks one of `own` near it. The common case inside a floor,
+/// tested in one pass instead of every span against every span.
+bool spanBySpanWithinClimb(std::span<const SolidSpan> own, std::span<const SolidSpan> theirs, int32_t climbCells) {
+  if (own.size() != theirs.size()) return false;
+  for (size_t k = 0; k < own.size(); ++k) {
+    if (std::abs(own[k].maxY - theirs[k].maxY) > climbCells) return false;
+  }
+  return true;
+}
+
 /// The sides of cell (cx, cz) to sub-sample, as bits of kEdgeSamples indices: the sides whose
 /// 4-neighbour's centre ray found a walkable floor that this cell's centre ray has no surface
 /// near (within climb). That floor's edge crosses the cell between the two centres, so the part
@@ -238,7 +270,9 @@ uint8_t floorEdgeSides(const ColumnLists& centre, const SolidHeightfield& field,
   const auto column = static_cast<size_t>(cx + cz * field.width);
   const std::span<const SolidSpan> own = centre.of(column);
   const auto unmatchedFloor = [&](size_t neighbour) {
-    for (const SolidSpan& floor : centre.of(neighbour)) {
+    const std::span<const SolidSpan> theirs = centre.of(neighbour);
+    if (spanBySpanWithinClimb(own, theirs, climbCells)) return false;  // each of theirs has one of ours near
+    for (const SolidSpan& floor : theirs) {
       if (floor.area != kAreaNull && noSurfaceNear(own, floor.maxY, climbCells)) return true;
     }
     return false;
