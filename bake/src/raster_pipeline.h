@@ -81,8 +81,8 @@ class RasterLevel {
   /// Runs voxelize .. watershed for one tile on `tileTriangles` (== trianglesInTile(rect), which
   /// the caller has already gathered). Deterministic: the result depends only on the mesh, the
   /// config and the rect. The stages visit only the box of cells that the tile's rays and wall
-  /// pieces reach; `visitWholeField` makes them visit every cell (for tests: the result is the
-  /// same, except that CompactHeightfield::occupied stays unset).
+  /// pieces reach; `visitWholeField` makes them visit every cell and cast rays in every cell
+  /// (for tests: the result is the same, except that CompactHeightfield::occupied stays unset).
   virtual Result<CompactHeightfield> rasterizeTile(const TileCellRect& rect, std::span<const uint32_t> tileTriangles,
                                                    RasterTimings& timings, bool visitWholeField = false) const = 0;
   /// Runs voxelize .. watershed for one tile, gathering its triangles first.

@@ -16,6 +16,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -174,11 +175,29 @@ bool boxHoldsRaySample(float minX, float maxX, float minZ, float maxZ, float cel
 
 namespace {
 
-/// Marks the cells where a ray (centre or edge sample) may hit a ray triangle, by the
-/// triangles' XZ boxes: only they cast rays. Returns the box of the marked cells.
+/// The cells [first, second] of a row of `count` (clamped) whose sample point at `fraction` of
+/// a cell lies in [low, high], cell units.
+std::pair<int32_t, int32_t> cellsWithSample(float low, float high, float fraction, int32_t count) {
+  return {std::max(0, ceilToInt(low - fraction)), std::min(count - 1, floorToInt(high - fraction))};
+}
+
+/// Boxes narrower than this on both axes (cells) mark exactly the cells with a sample point in
+/// them; wider ones mark every cell with a sample position across each axis.
+constexpr float kExactMarkMaxCells = 2.0f;
+
+/// Marks the cells where a ray (centre or edge sample) may hit a ray triangle: those with one
+/// of their five sample points in some ray-reachable triangle's XZ box (widened by
+/// kRaySlackCells against rounding). Only they cast rays; a cell whose samples all miss every
+/// box would trace rays that hit nothing. Returns the box of the marked cells.
 CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, std::vector<uint8_t>& mask) {
   CellBox marked;
   mask.assign(static_cast<size_t>(field.width) * static_cast<size_t>(field.depth), 0);
+  const auto fill = [&](std::pair<int32_t, int32_t> xs, std::pair<int32_t, int32_t> zs) {
+    for (int32_t cz = zs.first; cz <= zs.second && xs.first <= xs.second; ++cz) {
+      std::fill(mask.begin() + cz * field.width + xs.first, mask.begin() + cz * field.width + xs.second + 1, uint8_t{1});
+    }
+    marked.add(xs.first, zs.first, xs.second, zs.second);
+  };
   const float cs = field.cellSizeM;
   for (const uint32_t t : input.tileTriangles) {
     if (!input.triangles[t].rayReachable) continue;
@@ -190,16 +209,22 @@ CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, 
       minZ = std::min(minZ, p.z - field.origin.z);
       maxZ = std::max(maxZ, p.z - field.origin.z);
     }
-    // Cells with a sample point (c + f) * cs, f in [kEdgeSampleMin, kEdgeSampleMax], inside
-    // [min, max], widened by kRaySlackCells against rounding.
-    const auto x0 = std::max(0, static_cast<int32_t>(std::ceil(minX / cs - kEdgeSampleMax - kRaySlackCells)));
-    const auto x1 = std::min(field.width - 1, static_cast<int32_t>(std::floor(maxX / cs - kEdgeSampleMin + kRaySlackCells)));
-    const auto z0 = std::max(0, static_cast<int32_t>(std::ceil(minZ / cs - kEdgeSampleMax - kRaySlackCells)));
-    const auto z1 = std::min(field.depth - 1, static_cast<int32_t>(std::floor(maxZ / cs - kEdgeSampleMin + kRaySlackCells)));
-    for (int32_t cz = z0; cz <= z1; ++cz) {
-      std::fill(mask.begin() + cz * field.width + x0, mask.begin() + cz * field.width + std::max(x0, x1 + 1), uint8_t{1});
+    const float x0 = minX / cs - kRaySlackCells, x1 = maxX / cs + kRaySlackCells;
+    const float z0 = minZ / cs - kRaySlackCells, z1 = maxZ / cs + kRaySlackCells;
+    const auto anyXs = std::pair{std::max(0, ceilToInt(x0 - kEdgeSampleMax)), std::min(field.width - 1, floorToInt(x1 - kEdgeSampleMin))};
+    const auto anyZs = std::pair{std::max(0, ceilToInt(z0 - kEdgeSampleMax)), std::min(field.depth - 1, floorToInt(z1 - kEdgeSampleMin))};
+    if (x1 - x0 >= kExactMarkMaxCells || z1 - z0 >= kExactMarkMaxCells) {
+      // A large box: every cell with a sample position in it across x and across z, which
+      // adds only cells at the box's corners to the exact set below.
+      fill(anyXs, anyZs);
+      continue;
     }
-    marked.add(x0, z0, x1, z1);
+    const auto middleXs = cellsWithSample(x0, x1, 0.5f, field.width);
+    const auto middleZs = cellsWithSample(z0, z1, 0.5f, field.depth);
+    // The centre and the sub-samples on the -x and +x sides lie on the cell's middle row,
+    // those on the -z and +z sides on its middle column.
+    fill(anyXs, middleZs);
+    fill(middleXs, anyZs);
   }
   return marked;
 }
@@ -405,6 +430,7 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   if (input.visitWholeField) {
     field.occupied.reset();
     rayBox = field.columnsToVisit();
+    std::fill(scratch.rayCells.begin(), scratch.rayCells.end(), uint8_t{1});
   }
 
   const float originAboveBase = input.rayOriginY - field.origin.y;

@@ -24,8 +24,10 @@ struct VoxelizeInput {
   std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
   float rayOriginY = 0;                        ///< world height the rays start from (above everything)
   int32_t mergeClimbCells = 0;                 ///< span merge threshold for areas (agent climb)
-  /// Visit every cell and leave SolidHeightfield::occupied unset, instead of only the box of
-  /// the cells that rays or wall pieces reach (tests compare the two; the output is the same).
+  /// Visit every cell, cast rays in every one and leave SolidHeightfield::occupied unset,
+  /// instead of casting them only where a ray triangle's box holds a sample point and visiting
+  /// only the box of the cells that rays or wall pieces reach (tests compare the two; the output
+  /// is the same).
   bool visitWholeField = false;
 };
 

@@ -248,6 +248,30 @@ nav::bake::InputMesh triangleSoup(std::mt19937& rng, float extentM, int triangle
   return mesh;
 }
 
+/// `triangles` up-facing floor triangles 2 cm to 35 cm across at random over [1, extentM - 1]^2,
+/// heights 0 .. 0.3 m: many are smaller than a cell and lie between the ray sample points, some
+/// cover only a floor-edge sub-sample of a cell.
+nav::bake::InputMesh tinyFloorTriangles(std::mt19937& rng, float extentM, int triangles) {
+  nav::bake::InputMesh mesh;
+  std::uniform_real_distribution<float> at(1.0f, extentM - 1.0f), size(0.02f, 0.35f), unit(-1.0f, 1.0f),
+      height(0.0f, 0.3f);
+  for (int t = 0; t < triangles; ++t) {
+    const float x = at(rng), z = at(rng), s = size(rng), y = height(rng);
+    Vec3 v[3];
+    for (Vec3& p : v) p = {x + s * unit(rng), y, z + s * unit(rng)};
+    // Counter-clockwise seen from above (an up-facing normal): swap two corners if needed.
+    const float normalY = (v[1].z - v[0].z) * (v[2].x - v[0].x) - (v[1].x - v[0].x) * (v[2].z - v[0].z);
+    if (normalY < 0) std::swap(v[1], v[2]);
+    for (const Vec3& p : v) {
+      mesh.indices.push_back(static_cast<uint32_t>(mesh.verts.size()));
+      mesh.verts.push_back(p);
+      mesh.bounds.expand(p);
+    }
+    mesh.triAreas.push_back(nav::kAreaGround);
+  }
+  return mesh;
+}
+
 /// Every triangle whose XZ box reaches tile `rect` (border included), ascending: what
 /// trianglesInTile must list.
 std::vector<uint32_t> bruteForceTileTriangles(const nav::bake::InputMesh& mesh, const nav::BakeConfig& config,
@@ -406,17 +430,20 @@ bool sameContours(const nav::bake::ContourSet& a, const nav::bake::ContourSet& b
 
 TEST_CASE("visiting only the cells that rays and walls reach gives the same tile as visiting all",
           "[bake][raster][tiles]") {
-  // The stages after the wall raster visit only the box of the columns that got a ray or a wall
+  // Rays are cast only in the cells where a ray triangle's box holds a sample point, and the
+  // stages after the wall raster visit only the box of the columns that got a ray or a wall
   // piece. On tiles that the geometry covers in part (the level's edge tiles, a soup's corners)
-  // that box is smaller than the tile; the heightfield and the contours must be those of a visit
-  // to every cell.
+  // that box is smaller than the tile; the heightfield and the contours must be those of rays
+  // in every cell and a visit to every cell. The tiny floor triangles, many between the sample
+  // points, check the first.
   SceneBuilder scene;
   scene.floor(0, 0, 30, 30, 0).box({10, 0, 4}, {11, 2.5f, 26}).box({15, -0.2f, 15}, {25, 0.4f, 25});
   scene.quad({20, 0, 0}, {20, 0, 10}, {28, 3, 10}, {28, 3, 0}, {0, 1, 0});
   std::mt19937 rng(3);
   const nav::bake::InputMesh soup = triangleSoup(rng, 12.0f, 400);
+  const nav::bake::InputMesh tiny = tinyFloorTriangles(rng, 8.0f, 1500);
   int smallerBoxes = 0;
-  for (const nav::bake::InputMesh* mesh : {&scene.mesh(), &soup}) {
+  for (const nav::bake::InputMesh* mesh : {&scene.mesh(), &soup, &tiny}) {
     nav::BakeConfig config;
     config.tileSizeCells = 64;
     auto level = nav::bake::RasterLevel::create(*mesh, config);
