@@ -187,6 +187,13 @@ int runBenchBake(const BenchBakeOptions& options) {
                 out["level"].get<std::string>().c_str(), options.preset.c_str(), lastStats->threads,
                 median(bakeMs), options.repeat, static_cast<long long>(lastStats->polygons),
                 lastStats->walkableAreaM2);
+    if (out.contains("recast_local")) {
+      const nlohmann::json& recast = out["recast_local"];
+      std::printf("  Recast solo here (%s): %.1f ms median, %lld polygons, %.1f m2; ours is %.2fx of it (best runs %.2fx)\n",
+                  recast["library"].get<std::string>().c_str(), recast["solo_bake_ms"].get<double>(),
+                  static_cast<long long>(recast["polygons"].get<int64_t>()), recast["walkable_area_m2"].get<double>(),
+                  recast["ratio"].get<double>(), recast["ratio_min"].get<double>());
+    }
   }
   return kExitOk;
 }

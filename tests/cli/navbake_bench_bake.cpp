@@ -95,6 +95,14 @@ TEST_CASE("navbench bake --recast: Recast's solo bake of the same triangles, bes
   CHECK(recast["timings_ms"]["voxelize"].get<double>() > 0);
   CHECK(recast["ratio"].get<double>() == Approx(bench["bake_ms"].get<double>() / recast["solo_bake_ms"].get<double>()));
   CHECK(bench["bake_ms_min"].get<double>() <= bench["bake_ms"].get<double>());
+
+  // Without --json: a second line with Recast's time and the ratio.
+  const nav::test::ToolRun text = nav::test::runTool(
+      "navbench", {"bake", nav::test::samplePath("courtyard.glb").string(), "--repeat", "1", "--recast"}, dir);
+  REQUIRE(text.exitCode == 0);
+  CHECK(nav::test::lineCount(text.out) == 2);
+  CHECK(text.out.find("Recast solo here (librecast-dev ") != std::string::npos);
+  CHECK(text.out.find("x of it") != std::string::npos);
 }
 #else
 TEST_CASE("navbench bake --recast: built without librecast-dev, exits 2 with one line", "[cli][navbake][bench]") {
