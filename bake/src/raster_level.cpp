@@ -63,6 +63,12 @@ constexpr double kMortonTrianglesPerCell = 0.06;
 /// (40 k) 2.6 / 3.3. No result depends on it.
 constexpr size_t kParallelPrepareTriangles = 20000;
 
+/// The threads a level of `triangleCount` triangles is prepared on when `buildThreads` may be
+/// used: one below kParallelPrepareTriangles.
+int prepareThreadsFor(size_t triangleCount, int buildThreads) {
+  return triangleCount >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
+}
+
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists
 /// hold thousands of ids, where it takes a tenth of std::sort's instructions.
 void sortTriangleIds(std::vector<uint32_t>& ids) {
@@ -475,10 +481,6 @@ TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
   grid.tilesX = tilesAlong(mesh.bounds.max.x - mesh.bounds.min.x);
   grid.tilesZ = tilesAlong(mesh.bounds.max.z - mesh.bounds.min.z);
   return grid;
-}
-
-int prepareThreadsFor(size_t triangleCount, int buildThreads) {
-  return triangleCount >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
 }
 
 Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,

@@ -45,11 +45,6 @@ struct RasterTimings {
 /// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 
-/// The threads RasterLevel::create prepares a level of `triangleCount` triangles on when it may
-/// use `buildThreads`: one below 20 k triangles, where starting helper threads costs more than
-/// the split saves (so the other cores are free for work of their own meanwhile).
-int prepareThreadsFor(size_t triangleCount, int buildThreads);
-
 /// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
 /// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of
 /// triangles. Created once per bake.

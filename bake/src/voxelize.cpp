@@ -175,10 +175,11 @@ bool boxHoldsRaySample(float minX, float maxX, float minZ, float maxZ, float cel
 
 namespace {
 
-/// The cells [first, second] of a row of `count` (clamped) whose sample point at `fraction` of
-/// a cell lies in [low, high], cell units.
-std::pair<int32_t, int32_t> cellsWithSample(float low, float high, float fraction, int32_t count) {
-  return {std::max(0, ceilToInt(low - fraction)), std::min(count - 1, floorToInt(high - fraction))};
+/// The cells [first, second] of a row of `count` (clamped) with a sample position between
+/// `lowFraction` and `highFraction` of a cell that lies in [low, high], cell units.
+std::pair<int32_t, int32_t> cellsWithSample(float low, float high, float lowFraction, float highFraction,
+                                            int32_t count) {
+  return {std::max(0, ceilToInt(low - highFraction)), std::min(count - 1, floorToInt(high - lowFraction))};
 }
 
 /// Boxes narrower than this on both axes (cells) mark exactly the cells with a sample point in
@@ -211,16 +212,16 @@ CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, 
     }
     const float x0 = minX / cs - kRaySlackCells, x1 = maxX / cs + kRaySlackCells;
     const float z0 = minZ / cs - kRaySlackCells, z1 = maxZ / cs + kRaySlackCells;
-    const auto anyXs = std::pair{std::max(0, ceilToInt(x0 - kEdgeSampleMax)), std::min(field.width - 1, floorToInt(x1 - kEdgeSampleMin))};
-    const auto anyZs = std::pair{std::max(0, ceilToInt(z0 - kEdgeSampleMax)), std::min(field.depth - 1, floorToInt(z1 - kEdgeSampleMin))};
+    const auto anyXs = cellsWithSample(x0, x1, kEdgeSampleMin, kEdgeSampleMax, field.width);
+    const auto anyZs = cellsWithSample(z0, z1, kEdgeSampleMin, kEdgeSampleMax, field.depth);
     if (x1 - x0 >= kExactMarkMaxCells || z1 - z0 >= kExactMarkMaxCells) {
       // A large box: every cell with a sample position in it across x and across z, which
       // adds only cells at the box's corners to the exact set below.
       fill(anyXs, anyZs);
       continue;
     }
-    const auto middleXs = cellsWithSample(x0, x1, 0.5f, field.width);
-    const auto middleZs = cellsWithSample(z0, z1, 0.5f, field.depth);
+    const auto middleXs = cellsWithSample(x0, x1, 0.5f, 0.5f, field.width);
+    const auto middleZs = cellsWithSample(z0, z1, 0.5f, 0.5f, field.depth);
     // The centre and the sub-samples on the -x and +x sides lie on the cell's middle row,
     // those on the -z and +z sides on its middle column.
     fill(anyXs, middleZs);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "raster_scene.h"
 #include "contours.h"
@@ -295,13 +296,15 @@ std::vector<uint32_t> bruteForceTileTriangles(const nav::bake::InputMesh& mesh, 
 TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on many", "[bake][raster][tiles]") {
   // 6.4 m tiles: a 20 m level covers 4 x 4 tiles (each tile tests every triangle, and one pass
   // lists every tile at once), a 60 m one 10 x 10 (the bucket index); both must list exactly
-  // the triangles whose box reaches the tile.
+  // the triangles whose box reaches the tile. The 20,000-triangle levels are prepared on two
+  // threads, where the lists or the index are made on the second one while Embree builds.
   std::mt19937 rng(11);
-  for (const float extentM : {20.0f, 60.0f}) {
-    const nav::bake::InputMesh mesh = triangleSoup(rng, extentM, 3000);
+  for (const auto& [extentM, triangles, buildThreads] : {std::tuple{20.0f, 3000, 1}, std::tuple{60.0f, 3000, 1},
+                                                         std::tuple{20.0f, 20000, 2}, std::tuple{60.0f, 20000, 2}}) {
+    const nav::bake::InputMesh mesh = triangleSoup(rng, extentM, triangles);
     nav::BakeConfig config;
     config.tileSizeCells = 64;
-    auto level = nav::bake::RasterLevel::create(mesh, config);
+    auto level = nav::bake::RasterLevel::create(mesh, config, buildThreads);
     REQUIRE(level.ok());
     const auto grid = nav::bake::tileGridFor(mesh, config);
     // All lists at once only where there is no index: the 4 x 4 level.
@@ -312,14 +315,14 @@ TEST_CASE("tile triangle lists are the brute-force lists, on few tiles and on ma
       for (int32_t x = 0; x < grid.tilesX; ++x) {
         const auto rect = level.value()->tileRect(x, z);
         const std::vector<uint32_t> expected = bruteForceTileTriangles(mesh, config, rect);
-        INFO("extent " << extentM << " tile " << x << ", " << z);
+        INFO("extent " << extentM << ", " << triangles << " triangles, tile " << x << ", " << z);
         CHECK(level.value()->trianglesInTile(rect) == expected);
         CHECK(level.value()->triangleCountBound(rect) >= expected.size());
         if (everyTile) CHECK((*everyTile)[static_cast<size_t>(x + z * grid.tilesX)] == expected);
         listed += expected.size();
       }
     }
-    CHECK(listed > 3000);  // tiles overlap by their borders
+    CHECK(listed > size_t(triangles));  // tiles overlap by their borders
   }
 }
 
