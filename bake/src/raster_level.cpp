@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <span>
@@ -18,6 +19,7 @@
 #include "raster_pipeline.h"
 #include "raster_stages.h"
 #include "voxelize.h"
+#include "worker_pool.h"
 
 namespace nav::bake {
 
@@ -56,18 +58,15 @@ constexpr int64_t kScanAllMaxTiles = 16;
 /// either builder.
 constexpr double kMortonTrianglesPerCell = 0.06;
 
-/// Levels with fewer triangles prepare their triangle facts, index and scene on one thread even
-/// when the bake has more: starting the helper threads and Embree's thread pool costs more than
-/// the split saves. `scene` ms on two threads, split / one thread (medians of 8 runs): nav_test
-/// (1.6 k triangles) 1.1 / 0.63, dungeon (10 k) 2.0 / 1.6, ctf_inyard (28 k) 2.6 / 3.1, oa_dm5
-/// (40 k) 2.6 / 3.3. No result depends on it.
-constexpr size_t kParallelPrepareTriangles = 20000;
+/// Triangles per chunk of the facts pass, which the pool's threads take in turn.
+constexpr size_t kFactsChunkTriangles = 4096;
 
-/// The threads a level of `triangleCount` triangles is prepared on when `buildThreads` may be
-/// used: one below kParallelPrepareTriangles.
-int prepareThreadsFor(size_t triangleCount, int buildThreads) {
-  return triangleCount >= kParallelPrepareTriangles ? std::max(buildThreads, 1) : 1;
-}
+/// Ray triangles from which the Embree scene is built on all of the bake's threads. Below, one
+/// thread builds it while another makes the triangle index: a small scene builds no faster on
+/// two (oa_dm5, 6,600 ray triangles: 0.62 ms on two Embree threads, 0.58 ms on one; the five
+/// reference levels have 1,000 to 6,600). A 500 m generated terrain (76,000) takes 24 ms to
+/// prepare on one thread, 15 ms with the build on two.
+constexpr size_t kParallelSceneTriangles = 20000;
 
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists
 /// hold thousands of ids, where it takes a tenth of std::sort's instructions.
@@ -117,36 +116,36 @@ class EmbreeRasterLevel final : public RasterLevel {
     if (scene_ != nullptr) rtcReleaseScene(scene_);
   }
 
-  /// Builds the triangle facts, then the triangle index and the Embree scene. With two or more
-  /// `buildThreads` the facts are computed in two halves on two threads, then the index is built
-  /// on a thread of its own while Embree builds the scene with `buildThreads` threads (neither
-  /// depends on the other, and no result depends on the threads).
-  Status init(int buildThreads) {
+  /// Builds the triangle facts, then, at the same time, the Embree scene and the triangle index
+  /// (followed by `sideJob`, if any), on the threads of `pool`: the facts in chunks that the
+  /// threads take in turn, then the scene on one thread while another makes the index. On one
+  /// thread everything runs in that order. No result depends on the threads.
+  Status init(WorkerPool& pool, const std::function<void()>& sideJob) {
     triangleInfo_.resize(mesh_.triangleCount());
     triangleBoxes_.resize(mesh_.triangleCount());
     const TileGrid grid = tileGridFor(mesh_, config_);
     scanAll_ = int64_t{grid.tilesX} * grid.tilesZ <= kScanAllMaxTiles;
-    if (buildThreads < 2) {
-      computeTriangleInfo(0, mesh_.triangleCount());
-      if (!scanAll_) buildBuckets();
-      return buildScene(1);
-    }
-    const size_t half = mesh_.triangleCount() / 2;
-    std::thread secondHalf([this, half] { computeTriangleInfo(half, mesh_.triangleCount()); });
-    computeTriangleInfo(0, half);
-    secondHalf.join();
-    // The index thread builds the bucket index, or on a level of a few tiles (no index) every
-    // tile's triangle list, which the bake would otherwise gather after the scene.
-    std::thread index([this, grid] {
-      if (!scanAll_) {
-        buildBuckets();
+    const size_t chunks = (mesh_.triangleCount() + kFactsChunkTriangles - 1) / kFactsChunkTriangles;
+    pool.run(chunks, [this](size_t chunk) {
+      computeTriangleInfo(chunk * kFactsChunkTriangles,
+                          std::min(mesh_.triangleCount(), (chunk + 1) * kFactsChunkTriangles));
+    });
+    Status built;
+    pool.run(2, [&](size_t job) {
+      if (job == 0) {
+        built = buildScene(pool.threads());
         return;
       }
-      tileListsGrid_ = grid;
-      tileLists_ = listTrianglesOfEveryTile(grid);
+      // The bucket index, or on a level of a few tiles (no index) every tile's triangle list,
+      // which the bake would otherwise gather after the scene.
+      if (!scanAll_) {
+        buildBuckets();
+      } else {
+        tileListsGrid_ = grid;
+        tileLists_ = listTrianglesOfEveryTile(grid);
+      }
+      if (sideJob) sideJob();
     });
-    const Status built = buildScene(buildThreads);
-    index.join();
     return built;
   }
 
@@ -407,17 +406,19 @@ class EmbreeRasterLevel final : public RasterLevel {
     return double(rayTriangles_.size()) >= kMortonTrianglesPerCell * cells;
   }
 
+  /// Builds scene_ over the ray-reachable triangles, on `threads` Embree threads when they are
+  /// kParallelSceneTriangles or more, else on one.
   Status buildScene(int threads) {
-    device_ = sharedDevice(threads);
-    if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
-    scene_ = rtcNewScene(device_);
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     // Steep triangles are captured by the conservative raster; the rays only need the rest,
     // and of those only the ones a ray sample can reach (oa_dm5: half of them lie between the
     // sample points, too small to be hit).
     for (uint32_t t = 0; t < triangleInfo_.size(); ++t) {
       if (triangleInfo_[t].rayReachable) rayTriangles_.push_back(t);
     }
+    device_ = sharedDevice(rayTriangles_.size() >= kParallelSceneTriangles ? threads : 1);
+    if (device_ == nullptr) return makeError(ErrorKind::Internal, "embree: cannot create a device");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     const RTCBuildQuality quality = denseTriangles() ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH;
     rtcSetSceneBuildQuality(scene_, quality);
     if (rayTriangles_.empty()) {
@@ -485,6 +486,12 @@ TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
 
 Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,
                                                          int buildThreads) {
+  WorkerPool pool(std::max(buildThreads, 1));
+  return create(mesh, config, pool, {});
+}
+
+Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, const BakeConfig& config,
+                                                         WorkerPool& pool, const std::function<void()>& sideJob) {
   if (mesh.triangleCount() == 0) return makeError(ErrorKind::InvalidInput, "no triangles to bake");
   if (mesh.triAreas.size() != mesh.triangleCount()) {
     return makeError(ErrorKind::InvalidInput, "mesh has " + std::to_string(mesh.triAreas.size()) + " area ids for " +
@@ -505,7 +512,7 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();
   auto level = std::make_unique<EmbreeRasterLevel>(mesh, config);
-  const Status built = level->init(prepareThreadsFor(mesh.triangleCount(), buildThreads));
+  const Status built = level->init(pool, sideJob);
   if (!built.ok()) return built.error();
   return std::unique_ptr<RasterLevel>(std::move(level));
 }

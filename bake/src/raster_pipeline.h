@@ -8,6 +8,7 @@
 /// may call rasterizeTile() on the same RasterLevel concurrently, each with its own output.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -18,6 +19,7 @@
 #include "nav/format/bake_config.h"
 #include "nav/format/container.h"
 #include "nav/format/result.h"
+#include "worker_pool.h"
 
 namespace nav::bake {
 
@@ -54,6 +56,12 @@ class RasterLevel {
   /// on up to `buildThreads` threads (the result is the same for any count).
   static Result<std::unique_ptr<RasterLevel>> create(const InputMesh& mesh, const BakeConfig& config,
                                                      int buildThreads = 1);
+  /// The same on the threads of `pool`. `sideJob`, if given, runs once before create() returns,
+  /// on another thread than the Embree build when the pool has two or more: the bake hashes
+  /// the triangle records there. It must not touch the RasterLevel, and does not run when
+  /// create() fails validation.
+  static Result<std::unique_ptr<RasterLevel>> create(const InputMesh& mesh, const BakeConfig& config,
+                                                     WorkerPool& pool, const std::function<void()>& sideJob);
   virtual ~RasterLevel() = default;
   /// The cell rect of tile (tileX, tileZ), border from the config (agent radius + 3 cells).
   virtual TileCellRect tileRect(int32_t tileX, int32_t tileZ) const = 0;

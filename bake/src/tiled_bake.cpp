@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -178,7 +179,7 @@ void parallelFor(size_t count, int threads, const std::atomic<bool>& stop, const
 /// a big tile does not start last and leave the other workers idle). Results by grid index;
 /// `planMs`: the wall time before the first tile starts (the lists, the order, the hashes).
 std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                                    const BakeOptions& options, const TileGrid& grid, int threads,
+                                    const BakeOptions& options, const TileGrid& grid, WorkerPool& pool,
                                     std::vector<uint64_t> triangleHashes, double& planMs) {
   const auto start = Clock::now();
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
@@ -201,20 +202,23 @@ std::vector<TileOutcome> runWorkers(const RasterLevel& level, const InputMesh& m
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return plans[a].triangleCountBound > plans[b].triangleCountBound; });
 
-  if (triangleHashes.empty()) triangleHashes = triangleRecordHashes(mesh, threads);
+  if (triangleHashes.empty()) triangleHashes = triangleRecordHashes(mesh, pool.threads());
   planMs = millisecondsSince(start);
   std::vector<TileOutcome> outcomes(tileCount);
   std::mutex progressMutex;
   int32_t done = 0;
-  parallelFor(order.size(), threads, failed, [&](size_t k) {
-    const size_t index = order[k];
-    outcomes[index] = processTile(level, mesh, triangleHashes, config, options, configMatches, plans[index]);
-    if (outcomes[index].error) failed = true;
-    if (options.progress) {
-      std::lock_guard<std::mutex> lock(progressMutex);
-      options.progress(++done, int32_t(order.size()));
-    }
-  });
+  pool.run(
+      order.size(),
+      [&](size_t k) {
+        const size_t index = order[k];
+        outcomes[index] = processTile(level, mesh, triangleHashes, config, options, configMatches, plans[index]);
+        if (outcomes[index].error) failed = true;
+        if (options.progress) {
+          std::lock_guard<std::mutex> lock(progressMutex);
+          options.progress(++done, int32_t(order.size()));
+        }
+      },
+      failed);
   return outcomes;
 }
 
@@ -279,7 +283,7 @@ std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads) {
 }
 
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                             const BakeOptions& options, std::vector<uint64_t> triangleHashes) {
+                             const BakeOptions& options, std::vector<uint64_t> triangleHashes, WorkerPool* pool) {
   const auto start = Clock::now();
   BakeResult result;
   result.header.formatVersion = kNavFormatVersion;
@@ -290,10 +294,12 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
   const TileGrid& grid = result.header.grid;
   if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const size_t tileCount = size_t(grid.tilesX) * size_t(grid.tilesZ);
-  const int threads = workerCount(options, tileCount);
+  std::optional<WorkerPool> ownPool;
+  if (pool == nullptr) pool = &ownPool.emplace(workerCount(options, tileCount));
+  const int threads = pool->threads();
   double planMs = 0;
   std::vector<TileOutcome> outcomes =
-      runWorkers(level, mesh, config, options, grid, threads, std::move(triangleHashes), planMs);
+      runWorkers(level, mesh, config, options, grid, *pool, std::move(triangleHashes), planMs);
 
   BakeStats& stats = result.stats;
   stats.threads = threads;
@@ -339,19 +345,18 @@ Result<BakeResult> bakeLevel(const InputMesh& mesh, const BakeConfig& config, co
   const TileGrid grid = tileGridFor(mesh, config);
   if (Status limit = checkGridLimit(grid); !limit.ok()) return limit.error();
   const int threads = workerCount(options, size_t(grid.tilesX) * size_t(grid.tilesZ));
-  // With two or more threads, one more hashes the triangle records (for the tiles' input
-  // hashes) while the level is prepared, instead of after it: the scene build does not keep
-  // both cores busy (on a level prepared on one thread it keeps one).
+  // The bake's threads start here, once: the prepare and the tiles share them.
+  WorkerPool pool(threads);
+  // With two or more threads, the triangle records are hashed (for the tiles' input hashes)
+  // during the prepare, on another thread than the Embree build, instead of after it. On one,
+  // bakeTiles hashes them.
   std::vector<uint64_t> triangleHashes;
-  std::jthread hasher;
-  if (threads >= 2) {
-    hasher = std::jthread([&] { triangleHashes = triangleRecordHashes(mesh, 1); });
-  }
-  Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config, threads);
-  if (hasher.joinable()) hasher.join();
+  std::function<void()> hashRecords;
+  if (threads >= 2) hashRecords = [&] { triangleHashes = triangleRecordHashes(mesh, 1); };
+  Result<std::unique_ptr<RasterLevel>> level = RasterLevel::create(mesh, config, pool, hashRecords);
   if (!level.ok()) return level.error();
   const double sceneMs = millisecondsSince(start);
-  Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options, std::move(triangleHashes));
+  Result<BakeResult> result = bakeTiles(*level.value(), mesh, config, options, std::move(triangleHashes), &pool);
   if (!result.ok()) return result;
   result.value().stats.timingsMs["scene"] = sceneMs;
   result.value().stats.timingsMs["bake"] = millisecondsSince(start);

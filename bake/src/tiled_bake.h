@@ -3,7 +3,8 @@
 /// Internal to nav::bake: the tiled, parallel bake over an existing RasterLevel (bakeLevel() creates
 /// the Embree one; tests may pass their own), and the per-tile input hash of incremental bakes.
 ///
-/// Threading: bakeTiles() runs BakeOptions::threads workers against the (read-only) RasterLevel.
+/// Threading: bakeTiles() runs its tiles on the threads of a WorkerPool against the (read-only)
+/// RasterLevel.
 
 #include <cstdint>
 #include <span>
@@ -11,6 +12,7 @@
 
 #include "nav/bake/bake.h"
 #include "raster_pipeline.h"
+#include "worker_pool.h"
 
 namespace nav::bake {
 
@@ -26,8 +28,10 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
 
 /// bakeLevel() after RasterLevel::create: bakes (or reuses) every tile of the grid on `level`.
 /// `triangleHashes` is triangleRecordHashes(mesh, ...) when the caller has worked it out already,
-/// else empty (it is worked out here).
+/// else empty (it is worked out here). The tiles run on the threads of `pool`, or when it is
+/// null on a pool of their own (BakeOptions::threads, at most one per tile).
 Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, const BakeConfig& config,
-                             const BakeOptions& options, std::vector<uint64_t> triangleHashes = {});
+                             const BakeOptions& options, std::vector<uint64_t> triangleHashes = {},
+                             WorkerPool* pool = nullptr);
 
 }  // namespace nav::bake
