@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -32,6 +33,11 @@ AgentCells agentCells(const BakeConfig& config) {
 }
 
 namespace {
+
+/// A triangle's box in the XZ plane, world metres; left uninitialised until written.
+struct XZBox {
+  float minX, maxX, minZ, maxZ;
+};
 
 /// Cells per side of one triangle-index bucket.
 constexpr int32_t kBucketCells = 32;
@@ -121,8 +127,10 @@ class EmbreeRasterLevel final : public RasterLevel {
   /// threads take in turn, then the scene on one thread while another makes the index. On one
   /// thread everything runs in that order. No result depends on the threads.
   Status init(WorkerPool& pool, const std::function<void()>& sideJob) {
-    triangleInfo_.resize(mesh_.triangleCount());
-    triangleBoxes_.resize(mesh_.triangleCount());
+    // Every entry is written by the facts pass, so none is initialised first (1.3 MB on oa_dm5,
+    // which would be written twice, the first time on one thread).
+    triangleInfo_ = std::make_unique_for_overwrite<TriangleInfo[]>(mesh_.triangleCount());
+    triangleBoxes_ = std::make_unique_for_overwrite<XZBox[]>(mesh_.triangleCount());
     const TileGrid grid = tileGridFor(mesh_, config_);
     scanAll_ = int64_t{grid.tilesX} * grid.tilesZ <= kScanAllMaxTiles;
     const size_t chunks = (mesh_.triangleCount() + kFactsChunkTriangles - 1) / kFactsChunkTriangles;
@@ -130,6 +138,7 @@ class EmbreeRasterLevel final : public RasterLevel {
       computeTriangleInfo(chunk * kFactsChunkTriangles,
                           std::min(mesh_.triangleCount(), (chunk + 1) * kFactsChunkTriangles));
     });
+    if (const Status sound = meshSoundness(); !sound.ok()) return sound;
     Status built;
     pool.run(2, [&](size_t job) {
       if (job == 0) {
@@ -165,7 +174,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     const TileReach reach = tileReach(rect);
     std::vector<uint32_t> found;
     if (scanAll_) {  // ascending and unique by construction
-      for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {
+      for (uint32_t t = 0; t < mesh_.triangleCount(); ++t) {
         if (reaches(triangleBoxes_[t], reach)) found.push_back(t);
       }
       return found;
@@ -194,7 +203,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     const TileReach reach = tileReach(rect);
     size_t count = 0;
     if (scanAll_) {  // the exact count
-      for (const Aabb& box : triangleBoxes_) count += reaches(box, reach) ? 1 : 0;
+      for (const XZBox& box : boxes()) count += reaches(box, reach) ? 1 : 0;
       return count;
     }
     for (int32_t bz = reach.bucketZ0; bz <= reach.bucketZ1; ++bz) {
@@ -216,7 +225,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     input.scene = scene_;
     input.rayTriangles = rayTriangles_;
     input.mesh = &mesh_;
-    input.triangles = triangleInfo_;
+    input.triangles = {triangleInfo_.get(), mesh_.triangleCount()};
     input.tileTriangles = tileTriangles;
     input.rayOriginY = mesh_.bounds.max.y + 1.0f;
     input.mergeClimbCells = agent.climbCells;
@@ -262,11 +271,11 @@ class EmbreeRasterLevel final : public RasterLevel {
   };
 
   /// True when a triangle's box overlaps a tile's reach along x.
-  static bool reachesAlongX(const Aabb& box, const TileReach& reach) { return box.max.x >= reach.minX && box.min.x <= reach.maxX; }
+  static bool reachesAlongX(const XZBox& box, const TileReach& reach) { return box.maxX >= reach.minX && box.minX <= reach.maxX; }
   /// True when a triangle's box overlaps a tile's reach along z.
-  static bool reachesAlongZ(const Aabb& box, const TileReach& reach) { return box.max.z >= reach.minZ && box.min.z <= reach.maxZ; }
+  static bool reachesAlongZ(const XZBox& box, const TileReach& reach) { return box.maxZ >= reach.minZ && box.minZ <= reach.maxZ; }
   /// True when a triangle's box overlaps a tile's reach in XZ.
-  static bool reaches(const Aabb& box, const TileReach& reach) { return reachesAlongX(box, reach) && reachesAlongZ(box, reach); }
+  static bool reaches(const XZBox& box, const TileReach& reach) { return reachesAlongX(box, reach) && reachesAlongZ(box, reach); }
 
   TileReach tileReach(const TileCellRect& rect) const {
     const float cs = config_.cellSizeM;
@@ -291,8 +300,8 @@ class EmbreeRasterLevel final : public RasterLevel {
     for (int32_t tx = 0; tx < grid.tilesX; ++tx) columns.push_back(tileReach(tileRect(tx, 0)));
     for (int32_t tz = 0; tz < grid.tilesZ; ++tz) rows.push_back(tileReach(tileRect(0, tz)));
     std::vector<std::vector<uint32_t>> lists(static_cast<size_t>(grid.tilesX) * static_cast<size_t>(grid.tilesZ));
-    for (uint32_t t = 0; t < triangleBoxes_.size(); ++t) {  // ascending by construction
-      const Aabb& box = triangleBoxes_[t];
+    for (uint32_t t = 0; t < mesh_.triangleCount(); ++t) {  // ascending by construction
+      const XZBox& box = triangleBoxes_[t];
       for (int32_t tz = 0; tz < grid.tilesZ; ++tz) {
         if (!reachesAlongZ(box, rows[static_cast<size_t>(tz)])) continue;
         for (int32_t tx = 0; tx < grid.tilesX; ++tx) {
@@ -318,31 +327,74 @@ class EmbreeRasterLevel final : public RasterLevel {
     return field;
   }
 
-  /// Fills triangleInfo_ and triangleBoxes_ (already sized) for triangles [first, last).
+  /// What the facts pass found wrong with the mesh, as bits of meshFaults_.
+  enum MeshFault : uint32_t {
+    kIndexOutOfRange = 1u << 0,      ///< a triangle names a vertex that does not exist
+    kNonFiniteVertex = 1u << 1,      ///< a triangle's vertex has a NaN or infinite coordinate
+    kVertexOutsideBounds = 1u << 2,  ///< a triangle's vertex lies outside mesh.bounds
+  };
+
+  /// The faults of vertex `p` (0 when it is finite and inside the mesh bounds).
+  uint32_t vertexFaults(const Vec3& p) const {
+    const Aabb& b = mesh_.bounds;
+    // Inside finite bounds (create() checks they are) means finite: NaN fails every comparison.
+    if (p.x >= b.min.x && p.y >= b.min.y && p.z >= b.min.z && p.x <= b.max.x && p.y <= b.max.y && p.z <= b.max.z) {
+      return 0;
+    }
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? kVertexOutsideBounds : kNonFiniteVertex;
+  }
+
+  /// Fills triangleInfo_ and triangleBoxes_ (already sized) for triangles [first, last), and
+  /// checks their vertex indices and vertices on the way (meshSoundness() reports them). A
+  /// triangle with a bad index gets all-false facts.
   void computeTriangleInfo(size_t first, size_t last) {
     const float walkableNormalY = std::cos(config_.maxSlopeDeg * 3.14159265358979f / 180.0f);
+    const Vec3& origin = mesh_.bounds.min;
+    const size_t vertexCount = mesh_.verts.size();
+    uint32_t faults = 0;
     for (size_t t = first; t < last; ++t) {
-      const Vec3& a = mesh_.verts[mesh_.indices[3 * t]];
-      const Vec3& b = mesh_.verts[mesh_.indices[3 * t + 1]];
-      const Vec3& c = mesh_.verts[mesh_.indices[3 * t + 2]];
+      const uint32_t* corner = &mesh_.indices[3 * t];
+      TriangleInfo& info = triangleInfo_[t];
+      XZBox& box = triangleBoxes_[t];
+      if (corner[0] >= vertexCount || corner[1] >= vertexCount || corner[2] >= vertexCount) {
+        faults |= kIndexOutOfRange;
+        info = TriangleInfo{};
+        box = XZBox{};
+        continue;
+      }
+      const Vec3& a = mesh_.verts[corner[0]];
+      const Vec3& b = mesh_.verts[corner[1]];
+      const Vec3& c = mesh_.verts[corner[2]];
+      faults |= vertexFaults(a) | vertexFaults(b) | vertexFaults(c);
       const double ex = b.x - a.x, ey = b.y - a.y, ez = b.z - a.z;
       const double fx = c.x - a.x, fy = c.y - a.y, fz = c.z - a.z;
       const double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
       const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
-      TriangleInfo& info = triangleInfo_[t];
       info.normalY = length > 0 ? static_cast<float>(ny / length) : 0.0f;
       info.walkable = info.normalY > walkableNormalY && mesh_.triAreas[t] != kAreaNull;
       // Walls, steep slopes and steep overhangs: vertical rays may miss them. Ceilings flatter
       // than the slope limit face the rays squarely and are left to them.
       info.steep = !info.walkable && info.normalY > -walkableNormalY;
-      Aabb& box = triangleBoxes_[t];
-      box.min = {std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
-      box.max = {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
-      const Vec3& origin = mesh_.bounds.min;
-      info.rayReachable = !info.steep && boxHoldsRaySample(box.min.x - origin.x, box.max.x - origin.x,
-                                                           box.min.z - origin.z, box.max.z - origin.z,
+      box.minX = std::min({a.x, b.x, c.x});
+      box.maxX = std::max({a.x, b.x, c.x});
+      box.minZ = std::min({a.z, b.z, c.z});
+      box.maxZ = std::max({a.z, b.z, c.z});
+      info.rayReachable = !info.steep && boxHoldsRaySample(box.minX - origin.x, box.maxX - origin.x,
+                                                           box.minZ - origin.z, box.maxZ - origin.z,
                                                            config_.cellSizeM);
     }
+    if (faults != 0) meshFaults_.fetch_or(faults, std::memory_order_relaxed);
+  }
+
+  /// The first of the faults the facts pass found (by kind, whatever the threads' order).
+  Status meshSoundness() const {
+    const uint32_t faults = meshFaults_.load(std::memory_order_relaxed);
+    if ((faults & kIndexOutOfRange) != 0) return makeError(ErrorKind::InvalidInput, "mesh index out of range");
+    if ((faults & kNonFiniteVertex) != 0) return makeError(ErrorKind::InvalidInput, "mesh has a NaN or infinite vertex");
+    if ((faults & kVertexOutsideBounds) != 0) {
+      return makeError(ErrorKind::InvalidInput, "mesh bounds do not contain every vertex");
+    }
+    return {};
   }
 
   /// The bucket of a world coordinate along one axis, clamped into [0, bucketCount). Any
@@ -363,16 +415,16 @@ class EmbreeRasterLevel final : public RasterLevel {
     const size_t bucketCount = static_cast<size_t>(bucketsX_) * static_cast<size_t>(bucketsZ_);
     bucketStart_.assign(bucketCount + 1, 0);
     // Each triangle's bucket range (x0, x1, z0, z1), worked out once for both passes.
-    std::vector<std::array<int32_t, 4>> ranges(triangleBoxes_.size());
-    for (size_t t = 0; t < triangleBoxes_.size(); ++t) {
-      const Aabb& box = triangleBoxes_[t];
-      ranges[t] = {bucketOf(box.min.x, mesh_.bounds.min.x, bucketsX_), bucketOf(box.max.x, mesh_.bounds.min.x, bucketsX_),
-                   bucketOf(box.min.z, mesh_.bounds.min.z, bucketsZ_), bucketOf(box.max.z, mesh_.bounds.min.z, bucketsZ_)};
+    std::vector<std::array<int32_t, 4>> ranges(mesh_.triangleCount());
+    for (size_t t = 0; t < mesh_.triangleCount(); ++t) {
+      const XZBox& box = triangleBoxes_[t];
+      ranges[t] = {bucketOf(box.minX, mesh_.bounds.min.x, bucketsX_), bucketOf(box.maxX, mesh_.bounds.min.x, bucketsX_),
+                   bucketOf(box.minZ, mesh_.bounds.min.z, bucketsZ_), bucketOf(box.maxZ, mesh_.bounds.min.z, bucketsZ_)};
     }
     // Two passes (count, then fill) keep the index in two flat arrays.
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<uint32_t> cursor(bucketStart_.begin(), bucketStart_.end() - 1);
-      for (size_t t = 0; t < triangleBoxes_.size(); ++t) {
+      for (size_t t = 0; t < mesh_.triangleCount(); ++t) {
         const auto [bx0, bx1, bz0, bz1] = ranges[t];
         for (int32_t bz = bz0; bz <= bz1; ++bz) {
           for (int32_t bx = bx0; bx <= bx1; ++bx) {
@@ -412,7 +464,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     // Steep triangles are captured by the conservative raster; the rays only need the rest,
     // and of those only the ones a ray sample can reach (oa_dm5: half of them lie between the
     // sample points, too small to be hit).
-    for (uint32_t t = 0; t < triangleInfo_.size(); ++t) {
+    for (uint32_t t = 0; t < mesh_.triangleCount(); ++t) {
       if (triangleInfo_[t].rayReachable) rayTriangles_.push_back(t);
     }
     device_ = sharedDevice(rayTriangles_.size() >= kParallelSceneTriangles ? threads : 1);
@@ -455,9 +507,13 @@ class EmbreeRasterLevel final : public RasterLevel {
   BakeConfig config_;
   RTCDevice device_ = nullptr;  ///< sharedDevice()'s, not owned
   RTCScene scene_ = nullptr;
-  std::vector<TriangleInfo> triangleInfo_;
+  /// Every triangle's XZ box, by input index.
+  std::span<const XZBox> boxes() const { return {triangleBoxes_.get(), mesh_.triangleCount()}; }
+
+  std::unique_ptr<TriangleInfo[]> triangleInfo_;  ///< per input triangle
   std::vector<uint32_t> rayTriangles_;     ///< Embree primID -> input triangle
-  std::vector<Aabb> triangleBoxes_;
+  std::unique_ptr<XZBox[]> triangleBoxes_;  ///< per input triangle
+  std::atomic<uint32_t> meshFaults_{0};     ///< MeshFault bits found by the facts pass
   bool scanAll_ = false;                   ///< no bucket index: tiles test every triangle (kScanAllMaxTiles)
   int32_t bucketsX_ = 1, bucketsZ_ = 1;
   float inverseBucketM_ = 1.0f;           ///< 1 / bucket size, 1/m
@@ -497,17 +553,10 @@ Result<std::unique_ptr<RasterLevel>> RasterLevel::create(const InputMesh& mesh, 
     return makeError(ErrorKind::InvalidInput, "mesh has " + std::to_string(mesh.triAreas.size()) + " area ids for " +
                                                   std::to_string(mesh.triangleCount()) + " triangles");
   }
-  for (const uint32_t index : mesh.indices) {
-    if (index >= mesh.verts.size()) return makeError(ErrorKind::InvalidInput, "mesh index out of range");
-  }
-  for (const Vec3& p : mesh.verts) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return makeError(ErrorKind::InvalidInput, "mesh has a NaN or infinite vertex");
-    }
-    const Aabb& b = mesh.bounds;
-    if (p.x < b.min.x || p.y < b.min.y || p.z < b.min.z || p.x > b.max.x || p.y > b.max.y || p.z > b.max.z) {
-      return makeError(ErrorKind::InvalidInput, "mesh bounds do not contain every vertex");
-    }
+  // The indices and the vertices the triangles use are checked in the (parallel) facts pass.
+  const Aabb& b = mesh.bounds;
+  for (const float bound : {b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z}) {
+    if (!std::isfinite(bound)) return makeError(ErrorKind::InvalidInput, "mesh bounds are not finite");
   }
   const Status valid = validate(config);
   if (!valid.ok()) return valid.error();

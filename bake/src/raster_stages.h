@@ -57,15 +57,17 @@ struct SolidHeightfield {
   }
 };
 
-/// Per-triangle facts the voxelizer needs, precomputed once per level.
+/// Per-triangle facts the voxelizer needs, precomputed once per level. The members have no
+/// defaults, so that the level's table of them is not written twice: value-initialise
+/// (TriangleInfo{}, or a std::vector's new elements) for all zero and false.
 struct TriangleInfo {
-  float normalY = 0;        ///< y of the unit geometric normal (ccw = outward)
-  bool walkable = false;    ///< up-facing and no steeper than maxSlopeDeg
-  bool steep = false;       ///< not walkable and not a flat ceiling (walls, cliffs, steep overhangs): rasterized conservatively
+  float normalY;      ///< y of the unit geometric normal (ccw = outward)
+  bool walkable;      ///< up-facing and no steeper than maxSlopeDeg
+  bool steep;         ///< not walkable and not a flat ceiling (walls, cliffs, steep overhangs): rasterized conservatively
   /// Not steep, and its XZ box holds a ray sample point (boxHoldsRaySample): only these go
   /// into the Embree scene and mark the cells that cast rays. A triangle between the sample
   /// points cannot be hit by any ray.
-  bool rayReachable = false;
+  bool rayReachable;
 };
 
 /// True when a ray sample point of the cell lattice may lie in the XZ box [minX, maxX] x

@@ -6,6 +6,7 @@ nav_add_test(nav_tests_bake_raster
     ${CMAKE_CURRENT_LIST_DIR}/raster_solid.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_ray_samples.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_import.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/raster_level_input.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_courtyard.cpp
     ${CMAKE_CURRENT_LIST_DIR}/raster_shared_levels.cpp
   LIBS nav::bake)
