@@ -252,6 +252,7 @@ struct VoxelizeScratch {
   std::array<std::vector<ColumnHit>, kPacketSize> laneHits;
   std::vector<ColumnSpan> rasterPieces;  ///< rasterized steep pieces in generation order
   std::vector<uint8_t> rayCells;
+  std::vector<uint8_t> edgeSides;        ///< per cell: the sides to sub-sample (floorEdgeSides)
   ColumnLists raster;                    ///< the rasterized pieces by column
   ColumnLists centre;                    ///< spans of every cell's centre ray
   ColumnLists edge;                      ///< spans of the floor-edge sub-samples
@@ -287,29 +288,40 @@ bool spanBySpanWithinClimb(std::span<const SolidSpan> own, std::span<const Solid
   return true;
 }
 
-/// The sides of cell (cx, cz) to sub-sample, as bits of kEdgeSamples indices: the sides whose
-/// 4-neighbour's centre ray found a walkable floor that this cell's centre ray has no surface
-/// near (within climb). That floor's edge crosses the cell between the two centres, so the part
-/// of the cell it may cover lies towards that side; 0 means no floor edge crosses the cell.
-uint8_t floorEdgeSides(const ColumnLists& centre, const SolidHeightfield& field, int32_t cx, int32_t cz,
-                       int32_t climbCells) {
-  const auto column = static_cast<size_t>(cx + cz * field.width);
-  const std::span<const SolidSpan> own = centre.of(column);
-  const auto unmatchedFloor = [&](size_t neighbour) {
-    const std::span<const SolidSpan> theirs = centre.of(neighbour);
-    if (spanBySpanWithinClimb(own, theirs, climbCells)) return false;  // each of theirs has one of ours near
-    for (const SolidSpan& floor : theirs) {
-      if (floor.area != kAreaNull && noSurfaceNear(own, floor.maxY, climbCells)) return true;
-    }
-    return false;
-  };
+/// True when `theirs` holds a walkable floor that no span of `own` is near (within climb).
+bool hasUnmatchedFloor(std::span<const SolidSpan> own, std::span<const SolidSpan> theirs, int32_t climbCells) {
+  for (const SolidSpan& floor : theirs) {
+    if (floor.area != kAreaNull && noSurfaceNear(own, floor.maxY, climbCells)) return true;
+  }
+  return false;
+}
+
+/// Fills sides[c] for every ray cell c of `box` with the sides to sub-sample, as bits of
+/// kEdgeSamples indices: the sides whose 4-neighbour's centre ray found a walkable floor that
+/// this cell's centre ray has no surface near (within climb). That floor's edge crosses the cell
+/// between the two centres, so the part of the cell it may cover lies towards that side; 0 means
+/// no floor edge crosses the cell. Cells outside `box` hold no spans, so their sides are 0 and
+/// they give their neighbours none. Each pair of neighbours is looked at once, row by row: the
+/// common case, columns whose spans match one for one within climb (spanBySpanWithinClimb, which
+/// is symmetric), then rules out both directions at once.
+void floorEdgeSides(const ColumnLists& centre, const std::vector<uint8_t>& rayCells, const SolidHeightfield& field,
+                    const CellBox& box, int32_t climbCells, std::vector<uint8_t>& sides) {
+  sides.assign(rayCells.size(), 0);
   const auto width = static_cast<size_t>(field.width);
-  uint8_t sides = 0;
-  if (cx > 0 && unmatchedFloor(column - 1)) sides |= 1u << 0;
-  if (cz + 1 < field.depth && unmatchedFloor(column + width)) sides |= 1u << 1;
-  if (cx + 1 < field.width && unmatchedFloor(column + 1)) sides |= 1u << 2;
-  if (cz > 0 && unmatchedFloor(column - width)) sides |= 1u << 3;
-  return sides;
+  // Bits by direction, as kEdgeSamples: -x 0, +z 1, +x 2, -z 3.
+  const auto visitPair = [&](size_t cell, size_t neighbour, uint8_t towardsNeighbour, uint8_t towardsCell) {
+    const std::span<const SolidSpan> own = centre.of(cell), theirs = centre.of(neighbour);
+    if (spanBySpanWithinClimb(own, theirs, climbCells)) return;
+    if (rayCells[cell] != 0 && hasUnmatchedFloor(own, theirs, climbCells)) sides[cell] |= towardsNeighbour;
+    if (rayCells[neighbour] != 0 && hasUnmatchedFloor(theirs, own, climbCells)) sides[neighbour] |= towardsCell;
+  };
+  for (int32_t cz = box.minZ; cz <= box.maxZ; ++cz) {
+    for (int32_t cx = box.minX; cx <= box.maxX; ++cx) {
+      const size_t cell = static_cast<size_t>(cx) + static_cast<size_t>(cz) * width;
+      if (cx + 1 < field.width) visitPair(cell, cell + 1, 1u << 2, 1u << 0);
+      if (cz + 1 < field.depth) visitPair(cell, cell + width, 1u << 1, 1u << 3);
+    }
+  }
 }
 
 /// Side of the square blocks of cells the ray passes walk, cells (4 x 4 = kPacketSize).
@@ -475,9 +487,9 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
   // of each side a floor comes from, block by block, sixteen rays per packet (a cell's rays may
   // straddle two packets; they stay in side order).
   scratch.edge.start(cellCount);
+  floorEdgeSides(scratch.centre, scratch.rayCells, field, rayBox, input.mergeClimbCells, scratch.edgeSides);
   forEachCellByBlock(field, rayBox, [&](int32_t cx, int32_t cz, uint32_t column, bool) {
-    if (scratch.rayCells[column] == 0) return;
-    const uint8_t sides = floorEdgeSides(scratch.centre, field, cx, cz, input.mergeClimbCells);
+    const uint8_t sides = scratch.edgeSides[column];
     for (int k = 0; k < 4 && sides != 0; ++k) {
       if ((sides & (1u << k)) == 0) continue;
       addRay(column, worldX(cx, kEdgeSamples[k][0]), worldZ(cz, kEdgeSamples[k][1]));
