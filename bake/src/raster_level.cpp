@@ -34,11 +34,6 @@ AgentCells agentCells(const BakeConfig& config) {
 
 namespace {
 
-/// A triangle's box in the XZ plane, world metres; left uninitialised until written.
-struct XZBox {
-  float minX, maxX, minZ, maxZ;
-};
-
 /// Cells per side of one triangle-index bucket.
 constexpr int32_t kBucketCells = 32;
 
@@ -226,6 +221,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     input.rayTriangles = rayTriangles_;
     input.mesh = &mesh_;
     input.triangles = {triangleInfo_.get(), mesh_.triangleCount()};
+    input.triangleBoxes = boxes();
     input.tileTriangles = tileTriangles;
     input.rayOriginY = mesh_.bounds.max.y + 1.0f;
     input.mergeClimbCells = agent.climbCells;

@@ -70,6 +70,11 @@ struct TriangleInfo {
   bool rayReachable;
 };
 
+/// A triangle's box in the XZ plane, world metres. No member defaults, as TriangleInfo.
+struct XZBox {
+  float minX, maxX, minZ, maxZ;  ///< the lowest and highest x and z of its vertices
+};
+
 /// True when a ray sample point of the cell lattice may lie in the XZ box [minX, maxX] x
 /// [minZ, maxZ] (metres from the lattice origin, the level's bounds.min; cells of cellSizeM).
 /// A cell's samples are its centre and its four floor-edge sub-samples (voxelize.cpp); the box

@@ -202,16 +202,11 @@ CellBox markRayCells(const VoxelizeInput& input, const SolidHeightfield& field, 
   const float cs = field.cellSizeM;
   for (const uint32_t t : input.tileTriangles) {
     if (!input.triangles[t].rayReachable) continue;
-    float minX = 1e30f, maxX = -1e30f, minZ = 1e30f, maxZ = -1e30f;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = input.mesh->verts[input.mesh->indices[3 * t + k]];
-      minX = std::min(minX, p.x - field.origin.x);
-      maxX = std::max(maxX, p.x - field.origin.x);
-      minZ = std::min(minZ, p.z - field.origin.z);
-      maxZ = std::max(maxZ, p.z - field.origin.z);
-    }
-    const float x0 = minX / cs - kRaySlackCells, x1 = maxX / cs + kRaySlackCells;
-    const float z0 = minZ / cs - kRaySlackCells, z1 = maxZ / cs + kRaySlackCells;
+    // Relative to the field's corner. Rounding is monotonic, so this is the box of the
+    // vertices taken relative to the corner, too.
+    const XZBox& box = input.triangleBoxes[t];
+    const float x0 = (box.minX - field.origin.x) / cs - kRaySlackCells, x1 = (box.maxX - field.origin.x) / cs + kRaySlackCells;
+    const float z0 = (box.minZ - field.origin.z) / cs - kRaySlackCells, z1 = (box.maxZ - field.origin.z) / cs + kRaySlackCells;
     const auto anyXs = cellsWithSample(x0, x1, kEdgeSampleMin, kEdgeSampleMax, field.width);
     const auto anyZs = cellsWithSample(z0, z1, kEdgeSampleMin, kEdgeSampleMax, field.depth);
     if (x1 - x0 >= kExactMarkMaxCells || z1 - z0 >= kExactMarkMaxCells) {

@@ -21,6 +21,7 @@ struct VoxelizeInput {
   std::span<const uint32_t> rayTriangles;      ///< Embree primID -> input triangle (every ray-reachable one)
   const InputMesh* mesh = nullptr;             ///< the input triangles
   std::span<const TriangleInfo> triangles;     ///< per-triangle facts
+  std::span<const XZBox> triangleBoxes;        ///< per-triangle XZ boxes
   std::span<const uint32_t> tileTriangles;     ///< triangles overlapping the tile and its border
   float rayOriginY = 0;                        ///< world height the rays start from (above everything)
   int32_t mergeClimbCells = 0;                 ///< span merge threshold for areas (agent climb)
