@@ -20,11 +20,13 @@
 namespace nav::bake {
 
 /// A solid interval of one column, in cell heights above the heightfield's base y:
-/// solid from minY (inclusive, bottom) to maxY (the top surface).
+/// solid from minY (inclusive, bottom) to maxY (the top surface). Trivial (no member
+/// defaults), so that the span arrays a tile fills are not constructed element by element
+/// first; value-initialised (SolidSpan{}) it is {0, 0, kAreaNull}.
 struct SolidSpan {
-  int32_t minY = 0;         ///< bottom of the solid, cell heights
-  int32_t maxY = 0;         ///< top surface of the solid, cell heights (> minY)
-  uint8_t area = kAreaNull; ///< area id of the top surface (kAreaNull = not walkable)
+  int32_t minY;  ///< bottom of the solid, cell heights
+  int32_t maxY;  ///< top surface of the solid, cell heights (> minY)
+  uint8_t area;  ///< area id of the top surface (kAreaNull = 0 = not walkable)
 };
 
 /// Sorted, non-overlapping solid spans per cell of a tile (plus border), lowest first.
@@ -98,7 +100,8 @@ struct ColumnHit {
   uint32_t triangle = 0;  ///< input triangle index
 };
 
-/// Adds solid spans for the hits of one downward ray (sorted by distance) to `out` (unsorted).
+/// Adds solid spans for the hits of one downward ray (sorted by distance) to `out`, the
+/// lowest first (overlapping spans are left to the column merge).
 /// `originY` is the ray origin's height above the heightfield base, metres.
 void spansFromColumnHits(std::span<const ColumnHit> hits, float originY, const InputMesh& mesh,
                          std::span<const TriangleInfo> triangles, float cellHeightM,

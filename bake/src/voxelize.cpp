@@ -396,23 +396,22 @@ void mergeColumns(const VoxelizeScratch& scratch, size_t cellCount, int32_t merg
 void spansFromColumnHits(std::span<const ColumnHit> hits, float originY, const InputMesh& mesh,
                          std::span<const TriangleInfo> triangles, float cellHeightM,
                          std::vector<SolidSpan>& out) {
-  for (size_t i = 0; i < hits.size(); ++i) {
-    const TriangleInfo& info = triangles[hits[i].triangle];
-    const float surfaceY = originY - hits[i].distanceM;
-    float bottomY = surfaceY;
-    uint8_t area = kAreaNull;
-    if (info.normalY > 0) {
-      if (info.walkable) area = mesh.triAreas[hits[i].triangle];
-      // A closed volume: the solid reaches down to where the ray leaves it.
-      if (i + 1 < hits.size() && triangles[hits[i + 1].triangle].normalY < 0) {
-        ++i;
-        bottomY = originY - hits[i].distanceM;
-      }
-    }
+  // Bottom up, so that the spans come out lowest first. An up-facing hit directly above a
+  // down-facing one is the top of a closed volume whose solid reaches down to where the ray
+  // leaves it; each such pair is two neighbouring hits, and no hit belongs to two pairs (one
+  // faces up, the other down), so walking the hits from either end finds the same pairs.
+  for (size_t end = hits.size(); end > 0;) {
+    size_t top = end - 1;
+    const float lowestY = originY - hits[top].distanceM;
+    if (top > 0 && triangles[hits[top].triangle].normalY < 0 && triangles[hits[top - 1].triangle].normalY > 0) --top;
+    end = top;
+    const TriangleInfo& info = triangles[hits[top].triangle];
+    const float surfaceY = originY - hits[top].distanceM;
+    const float bottomY = info.normalY > 0 ? lowestY : surfaceY;
     SolidSpan span;
     span.minY = floorCells(bottomY, cellHeightM);
     span.maxY = std::max(ceilCells(surfaceY, cellHeightM), span.minY + 1);
-    span.area = area;
+    span.area = info.normalY > 0 && info.walkable ? mesh.triAreas[hits[top].triangle] : kAreaNull;
     out.push_back(span);
   }
 }
@@ -458,10 +457,9 @@ void voxelizeTile(const VoxelizeInput& input, SolidHeightfield& field) {
     castPacket(input.scene, packet, input.rayOriginY, context);
     for (int lane = 0; lane < packet.count; ++lane) {
       const auto before = static_cast<uint32_t>(lists.spans.size());
+      // Lowest first, which leaves the column merge's insertion sort less to do.
       spansFromColumnHits(scratch.laneHits[lane], originAboveBase, *input.mesh, input.triangles, field.cellHeightM,
                           lists.spans);
-      // The ray runs top down; lowest first leaves the column merge's insertion sort less to do.
-      std::reverse(lists.spans.begin() + before, lists.spans.end());
       const uint32_t column = packet.columns[lane];
       if (lists.count[column] == 0) lists.first[column] = before;
       lists.count[column] += static_cast<uint32_t>(lists.spans.size()) - before;
