@@ -31,6 +31,7 @@ set(NAV_BAKE_CONFIG_SOURCES
 add_library(nav_bake STATIC
   src/version.cpp
   src/worker_pool.cpp
+  src/process_memory.cpp
   ${NAV_BAKE_RASTER_SOURCES}
   ${NAV_BAKE_MESH_SOURCES}
   ${NAV_BAKE_CONFIG_SOURCES}

@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "cli_common.h"
 #include "nav/bake/bake.h"
 #include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
+#include "nav/bake/process_memory.h"
 #include "nav/format/container.h"
 #include "progress.h"
 
@@ -152,10 +154,14 @@ int runNavbake(const NavbakeOptions& options) {
   if (Status s = checkOutputPath(options.outputPath); !s.ok()) return fail(kTool, s.error());
   removeStaleTemporaries(options.outputPath);
 
+  // Embree's one-time start runs beside the import (which is one thread) instead of in the bake.
+  // On the error paths below, the jthread's destructor waits for it.
+  std::jthread warmUp([threads = options.threads] { bake::prepareBakeRuntime(threads); });
   const Stopwatch importClock;
   Result<bake::ImportedLevel> level = bake::importLevel(options.inputPath);
   if (!level.ok()) return fail(kTool, namingFile(level.error(), options.inputPath));
   const double importMs = importClock.elapsedMs();
+  warmUp.join();
 
   std::optional<NavFile> previous;
   if (options.incremental) previous = loadPrevious(options, config.value());

@@ -22,12 +22,16 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <thread>
+
+#include <sys/resource.h>
 
 #include "commands.h"
 #include "recast_solo.h"
 #include "nav/bake/bake.h"
 #include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
+#include "nav/bake/process_memory.h"
 
 namespace nav::cli {
 
@@ -45,6 +49,8 @@ struct BenchBakeOptions {
   int repeat = 3;
   bool json = false;
   bool recast = false;  // also run Recast/Detour's solo bake, interleaved with ours
+  bool recastFirst = false;   // in each repeat, Recast's bake before ours (its first run is then the cold one)
+  bool plainProcess = false;  // skip navbake's allocator policy and Embree warm-up (process_memory.h)
 };
 
 /// One bake's measurements.
@@ -53,7 +59,15 @@ struct BakeSample {
   double cpuMs = 0;  // process CPU time (all threads): the uncontended cost on a busy machine
   std::map<std::string, double> timingsMs;
   double slowestTileMs = 0;  // the longest single tile: the floor of a many-threaded bake
+  long pageFaults = 0;       // the process's minor page faults during the bake
 };
+
+/// The process's minor page faults so far (first touches of memory pages).
+long minorPageFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
@@ -124,6 +138,11 @@ nlohmann::json recastLocalJson(const std::vector<RecastSoloResult>& runs, const 
 }
 
 int runBenchBake(const BenchBakeOptions& options) {
+  // As navbake does: the allocator policy before any thread, Embree's start beside the import.
+  if (!options.plainProcess) bake::configureProcessAllocator();
+  std::jthread warmUp([&options] {
+    if (!options.plainProcess) bake::prepareBakeRuntime(options.threads);
+  });
   Result<BakeConfig> config = bake::presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
   if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
@@ -132,6 +151,7 @@ int runBenchBake(const BenchBakeOptions& options) {
   if (!level.ok()) return fail(kTool, level.error());
   const double importMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - importStart).count();
+  warmUp.join();
 
   bake::BakeOptions bakeOptions;
   bakeOptions.threads = options.threads;
@@ -141,24 +161,34 @@ int runBenchBake(const BenchBakeOptions& options) {
   std::vector<BakeSample> samples;
   std::vector<RecastSoloResult> recastRuns;
   std::optional<bake::BakeStats> lastStats;
+  const auto runRecast = [&]() -> Status {
+    Result<RecastSoloResult> recast = bakeRecastSolo(level.value().mesh, config.value());
+    if (!recast.ok()) return recast.error();
+    recastRuns.push_back(recast.value());
+    return {};
+  };
   for (int run = 0; run < options.repeat; ++run) {
+    if (options.recast && options.recastFirst) {
+      if (Status s = runRecast(); !s.ok()) return fail(kTool, s.error());
+    }
+    const long faultsBefore = minorPageFaults();
     const std::clock_t cpuStart = std::clock();
     const auto start = std::chrono::steady_clock::now();
     Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config.value(), bakeOptions);
     const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const double cpuMs = 1000.0 * static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+    const long faults = minorPageFaults() - faultsBefore;
     if (!baked.ok()) return fail(kTool, baked.error());
-    samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs, baked.value().stats.slowestTileMs});
+    samples.push_back({wallMs, cpuMs, baked.value().stats.timingsMs, baked.value().stats.slowestTileMs, faults});
     lastStats = baked.value().stats;
-    if (options.recast) {
-      Result<RecastSoloResult> recast = bakeRecastSolo(level.value().mesh, config.value());
-      if (!recast.ok()) return fail(kTool, recast.error());
-      recastRuns.push_back(recast.value());
+    if (options.recast && !options.recastFirst) {
+      if (Status s = runRecast(); !s.ok()) return fail(kTool, s.error());
     }
   }
 
-  std::vector<double> bakeMs, cpuMs, slowestTileMs;
+  std::vector<double> bakeMs, cpuMs, slowestTileMs, pageFaults;
   for (const BakeSample& sample : samples) {
+    pageFaults.push_back(static_cast<double>(sample.pageFaults));
     bakeMs.push_back(sample.bakeMs);
     cpuMs.push_back(sample.cpuMs);
     slowestTileMs.push_back(sample.slowestTileMs);
@@ -179,7 +209,16 @@ int runBenchBake(const BenchBakeOptions& options) {
                         {"timings_ms", medianTimings(samples)}};
   addReferenceFields(out, loadReference(options));
   out["bake_ms_min"] = *std::min_element(bakeMs.begin(), bakeMs.end());
-  if (!recastRuns.empty()) out["recast_local"] = recastLocalJson(recastRuns, bakeMs);
+  // The first bake is the one navbake runs: its memory is the least warm.
+  out["first_bake_ms"] = samples.front().bakeMs;
+  out["first_bake_page_faults"] = samples.front().pageFaults;
+  out["page_faults"] = median(pageFaults);
+  out["process_setup"] = options.plainProcess ? "plain" : "navbake";
+  if (!recastRuns.empty()) {
+    out["recast_local"] = recastLocalJson(recastRuns, bakeMs);
+    out["recast_local"]["first_solo_bake_ms"] = recastRuns.front().bakeMs;
+    out["recast_local"]["ran_first"] = options.recastFirst;
+  }
   if (options.json) {
     std::cout << out.dump(2) << '\n';
   } else {
@@ -215,6 +254,10 @@ Subcommand addBenchBake(CLI::App& app) {
   sub->add_flag("--json", options->json, "print the result as JSON on stdout");
   sub->add_flag("--recast", options->recast,
                 "also run Recast/Detour's solo bake (librecast-dev) on the same triangles, each run after one of ours");
+  sub->add_flag("--recast-first", options->recastFirst,
+                "with --recast: each Recast run before ours instead of after (its first run is then the process's first bake)");
+  sub->add_flag("--plain-process", options->plainProcess,
+                "skip navbake's allocator policy and Embree warm-up (nav/bake/process_memory.h), to measure what they save");
   return Subcommand{sub, [options] { return runBenchBake(*options); }};
 }
 

@@ -51,6 +51,21 @@ TEST_CASE("navbench bake: JSON fields, consistent with navbake's stats", "[cli][
   CHECK(bench["tiles"] == stats["tiles_total"]);
 }
 
+TEST_CASE("navbench bake: the first bake and the page faults are reported, and --plain-process says so",
+          "[cli][navbake][bench]") {
+  const fs::path dir = nav::test::scratchDir("navbench_bake_first");
+  const std::string level = nav::test::samplePath("courtyard.glb").string();
+  const json bench = benchJson({"bake", level, "--threads", "1", "--repeat", "3", "--json"}, dir);
+  CHECK(bench["first_bake_ms"].get<double>() >= bench["bake_ms_min"].get<double>());
+  CHECK(bench["first_bake_page_faults"].get<long>() >= 0);
+  CHECK(bench["page_faults"].get<double>() >= 0);
+  CHECK(bench["process_setup"] == "navbake");
+  const json plain = benchJson({"bake", level, "--threads", "1", "--repeat", "1", "--plain-process", "--json"}, dir);
+  CHECK(plain["process_setup"] == "plain");
+  CHECK(plain["first_bake_ms"].get<double>() == plain["bake_ms"].get<double>());  // one bake: the first
+  CHECK(plain["polygons"] == bench["polygons"]);  // the setup never changes the output
+}
+
 TEST_CASE("navbench bake: the Recast reference fields come from --reference", "[cli][navbake][bench]") {
   const fs::path dir = nav::test::scratchDir("navbench_bake_reference");
   nav::test::writeText(dir / "ref.json",
@@ -95,6 +110,14 @@ TEST_CASE("navbench bake --recast: Recast's solo bake of the same triangles, bes
   CHECK(recast["timings_ms"]["voxelize"].get<double>() > 0);
   CHECK(recast["ratio"].get<double>() == Approx(bench["bake_ms"].get<double>() / recast["solo_bake_ms"].get<double>()));
   CHECK(bench["bake_ms_min"].get<double>() <= bench["bake_ms"].get<double>());
+
+  CHECK(recast["ran_first"] == false);
+  CHECK(recast["first_solo_bake_ms"].get<double>() >= recast["solo_bake_ms_min"].get<double>());
+  const json first = benchJson({"bake", nav::test::samplePath("courtyard.glb").string(), "--preset", "recast-demo",
+                                "--threads", "1", "--repeat", "2", "--recast", "--recast-first", "--json"},
+                               dir);
+  CHECK(first["recast_local"]["ran_first"] == true);
+  CHECK(first["recast_local"]["polygons"] == recast["polygons"]);
 
   // Without --json: a second line with Recast's time and the ratio.
   const nav::test::ToolRun text = nav::test::runTool(
