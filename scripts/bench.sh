@@ -23,8 +23,8 @@ echo
 # Recast's solo bake side by side (navbench bake --recast) when navbench was built with librecast-dev.
 recast_flag=()
 if "$bin/navbench" bake "$shared/levels/dungeon.glb" --repeat 1 --recast --json > /dev/null 2>&1; then recast_flag=(--recast); fi
-echo "| level | bake ms 1 thread | bake ms 2 threads | Recast solo ms (reference) | 1t / reference | 2t / reference | Recast solo ms here | 1t / here | 2t / here |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| level | bake ms 1 thread | bake ms 2 threads | Recast solo ms (reference) | 1t / reference | 2t / reference | Recast solo ms here | 1t / here | 2t / here | first bake ms 1t / 2t |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for level in "${levels[@]}"; do
   for threads in 1 2; do
     "$bin/navbench" bake "$shared/levels/$level.glb" --preset recast-demo --threads "$threads" --repeat 7 --json \
@@ -35,9 +35,13 @@ for level in "${levels[@]}"; do
   recast=$(field "$out/bake_${level}_t1.json" recast_solo_bake_ms)
   here1=$(field "$out/bake_${level}_t1.json" solo_bake_ms)
   here2=$(field "$out/bake_${level}_t2.json" solo_bake_ms)
-  awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" -v h1="${here1:-0}" -v h2="${here2:-0}" 'BEGIN {
+  first1=$(field "$out/bake_${level}_t1.json" first_bake_ms)
+  first2=$(field "$out/bake_${level}_t2.json" first_bake_ms)
+  awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" -v h1="${here1:-0}" -v h2="${here2:-0}" \
+      -v f1="$first1" -v f2="$first2" 'BEGIN {
     printf "| %s | %.1f | %.1f | %.1f | %.2fx | %.2fx |", l, a, b, r, a / r, b / r
-    if (h1 > 0) printf " %.1f | %.2fx | %.2fx |\n", h1, a / h1, b / h2; else printf " - | - | - |\n" }'
+    if (h1 > 0) printf " %.1f | %.2fx | %.2fx |", h1, a / h1, b / h2; else printf " - | - | - |"
+    printf " %.1f / %.1f |\n", f1, f2 }'
 done
 
 echo

@@ -161,7 +161,7 @@ class EmbreeRasterLevel final : public RasterLevel {
     rect.depthCells = config_.tileSizeCells;
     rect.minCellX = tileX * config_.tileSizeCells;
     rect.minCellZ = tileZ * config_.tileSizeCells;
-    rect.borderCells = static_cast<int32_t>(std::ceil(config_.agentRadiusM / config_.cellSizeM)) + 3;
+    rect.borderCells = tileBorderCells(config_);
     return rect;
   }
 
@@ -521,6 +521,10 @@ class EmbreeRasterLevel final : public RasterLevel {
 };
 
 }  // namespace
+
+int32_t tileBorderCells(const BakeConfig& config) {
+  return static_cast<int32_t>(std::ceil(config.agentRadiusM / config.cellSizeM)) + 3;
+}
 
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
   TileGrid grid;

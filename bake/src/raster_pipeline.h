@@ -47,6 +47,10 @@ struct RasterTimings {
 /// The tile grid bakeLevel() lays over `mesh` (origin = bounds min x/z, ceil(extent / tile size)).
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 
+/// The border every tile is voxelized with beyond its own cells on each side: the agent radius
+/// in cells (rounded up) plus 3, so that erosion and the filters see the neighbours' cells.
+int32_t tileBorderCells(const BakeConfig& config);
+
 /// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
 /// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of
 /// triangles. Created once per bake.

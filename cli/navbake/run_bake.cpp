@@ -156,7 +156,7 @@ int runNavbake(const NavbakeOptions& options) {
 
   // Embree's one-time start runs beside the import (which is one thread) instead of in the bake.
   // On the error paths below, the jthread's destructor waits for it.
-  std::jthread warmUp([threads = options.threads] { bake::prepareBakeRuntime(threads); });
+  std::jthread warmUp([&options, &config] { bake::prepareBakeRuntime(options.threads, config.value()); });
   const Stopwatch importClock;
   Result<bake::ImportedLevel> level = bake::importLevel(options.inputPath);
   if (!level.ok()) return fail(kTool, namingFile(level.error(), options.inputPath));

@@ -138,14 +138,14 @@ nlohmann::json recastLocalJson(const std::vector<RecastSoloResult>& runs, const 
 }
 
 int runBenchBake(const BenchBakeOptions& options) {
-  // As navbake does: the allocator policy before any thread, Embree's start beside the import.
-  if (!options.plainProcess) bake::configureProcessAllocator();
-  std::jthread warmUp([&options] {
-    if (!options.plainProcess) bake::prepareBakeRuntime(options.threads);
-  });
   Result<BakeConfig> config = bake::presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
   if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
+  // As navbake does: the allocator policy before any thread, the warm-up beside the import.
+  if (!options.plainProcess) bake::configureProcessAllocator();
+  std::jthread warmUp([&options, &config] {
+    if (!options.plainProcess) bake::prepareBakeRuntime(options.threads, config.value());
+  });
   const auto importStart = std::chrono::steady_clock::now();
   Result<bake::ImportedLevel> level = bake::importLevel(options.levelPath);
   if (!level.ok()) return fail(kTool, level.error());

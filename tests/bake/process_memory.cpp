@@ -1,7 +1,7 @@
 /// @file process_memory.cpp
-/// configureProcessAllocator() keeps freed memory for the next allocation (counted in page
-/// faults, not timed); prepareBakeRuntime() never changes a bake's output, also while a bake
-/// runs beside it.
+/// configureProcessAllocator() keeps freed memory for the next allocation, and
+/// prepareBakeRuntime() leaves a warm heap for the next thread (both counted in page faults, not
+/// timed); prepareBakeRuntime() never changes a bake's output, also while a bake runs beside it.
 
 #include <catch2/catch.hpp>
 
@@ -18,9 +18,10 @@
 
 namespace {
 
+/// This thread's minor page faults so far (Linux: RUSAGE_THREAD).
 long minorPageFaults() {
   rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
+  getrusage(RUSAGE_THREAD, &usage);
   return usage.ru_minflt;
 }
 
@@ -49,6 +50,31 @@ TEST_CASE("configureProcessAllocator: a freed 24 MB block is reused without faul
   // round would fault all 6,144 pages in again.
   CHECK(second < 64);
 }
+
+/// Page faults a new thread takes to touch `bytes` of fresh allocation.
+long faultsInNewThread(size_t bytes) {
+  long faults = 0;
+  std::jthread([&faults, bytes] { faults = faultsToTouchFreshBlock(bytes); }).join();
+  return faults;
+}
+
+/// 3 MiB: less than prepareBakeRuntime() touches for one recast-demo tile (138 x 138 columns).
+constexpr size_t kWorkerBytes = size_t{3} << 20;
+
+TEST_CASE("a new thread's heap is fresh: its first 3 MB fault in", "[bake][process]") {
+  REQUIRE(nav::bake::configureProcessAllocator());
+  const long faults = faultsInNewThread(kWorkerBytes);
+  INFO("faults " << faults);
+  CHECK(faults > 500);  // 768 pages
+}
+
+TEST_CASE("prepareBakeRuntime on a thread that ends leaves the next thread a warm heap", "[bake][process]") {
+  REQUIRE(nav::bake::configureProcessAllocator());
+  std::jthread([] { nav::bake::prepareBakeRuntime(2, nav::recastDemoPreset()); }).join();
+  const long faults = faultsInNewThread(kWorkerBytes);
+  INFO("faults " << faults);
+  CHECK(faults < 64);
+}
 #endif
 
 TEST_CASE("prepareBakeRuntime: the bakes after it and beside it give the same bytes", "[bake][process][concurrency]") {
@@ -59,10 +85,10 @@ TEST_CASE("prepareBakeRuntime: the bakes after it and beside it give the same by
   const std::vector<uint8_t> before = nav::test::bakeToNavBytes(mesh, config, options);
   std::vector<uint8_t> beside;
   {
-    std::jthread warmUp([] { nav::bake::prepareBakeRuntime(2); });
+    std::jthread warmUp([&config] { nav::bake::prepareBakeRuntime(2, config); });
     beside = nav::test::bakeToNavBytes(mesh, config, options);
   }
-  nav::bake::prepareBakeRuntime(1);  // again: idempotent
+  nav::bake::prepareBakeRuntime(3, config);  // again, with two more helper threads
   CHECK(beside == before);
   CHECK(nav::test::bakeToNavBytes(mesh, config, options) == before);
 }

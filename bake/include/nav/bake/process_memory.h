@@ -13,6 +13,8 @@
 /// Threading: call configureProcessAllocator() once, at program start, before any other thread
 /// exists. prepareBakeRuntime() may be called from any thread at any time, also beside a bake.
 
+#include "nav/format/bake_config.h"
+
 namespace nav::bake {
 
 /// What configureProcessAllocator() asks of the C library's malloc.
@@ -35,11 +37,17 @@ struct AllocatorPolicy {
 /// false where it offers no such control (the bake works the same, its first run slower).
 bool configureProcessAllocator(const AllocatorPolicy& policy = {});
 
-/// Creates the process's Embree device for `threads` build threads and runs one tiny build on
-/// it, so that the first bake does not pay the library's one-time start (its task scheduler,
-/// the libraries it loads, its code's first page faults: ~2-3 ms on our VMs). Idempotent and
-/// cheap after the first call; bakeLevel() works without it. navbake calls it on a second thread
-/// while the level imports.
-void prepareBakeRuntime(int threads);
+/// Gets a process ready for its first bake of `config` on `threads` threads (0 = every core), so
+/// that the bake does not pay one-time costs:
+/// - Embree's start (its task scheduler, the libraries it loads, its code's first page faults:
+///   2-3 ms on our VMs), by baking a built-in 6 m floor with a wall on this thread;
+/// - the fresh heaps of the bake's worker threads: glibc gives each thread a heap of its own and
+///   hands the heap of a thread that ended to the next one it starts. This touches about one
+///   tile's worth of memory (kTileBytesPerColumn a column) in this thread's heap and, for more
+///   than two threads, in the heaps of threads - 2 more short-lived threads, so that the bake's
+///   workers start on warm pages (oa_dm5's first bake on two threads: 13.9 -> 8.2 ms).
+/// Run it on a thread of its own that ends before the bake starts: navbake runs it beside the
+/// import, which takes one thread. bakeLevel() works without it; it never changes the output.
+void prepareBakeRuntime(int threads, const BakeConfig& config);
 
 }  // namespace nav::bake
