@@ -62,7 +62,6 @@ bool configureProcessAllocator(const AllocatorPolicy& policy) {
   // mallopt returns 1 on success. A fixed M_MMAP_THRESHOLD also turns off glibc's dynamic one.
   bool ok = mallopt(M_MMAP_THRESHOLD, int(policy.mmapThresholdBytes)) == 1;
   ok = mallopt(M_TRIM_THRESHOLD, int(policy.trimThresholdBytes)) == 1 && ok;
-  if (policy.oneHeap) ok = mallopt(M_ARENA_MAX, 1) == 1 && ok;
   return ok;
 #else
   (void)policy;

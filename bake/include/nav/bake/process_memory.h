@@ -25,12 +25,6 @@ struct AllocatorPolicy {
   /// Free memory up to this size stays in the heap for the next allocation instead of going
   /// back to the system, bytes.
   long trimThresholdBytes = 512L << 20;
-  /// Every thread allocates from the one main heap (the one the import's freed memory is in)
-  /// instead of a heap of its own. The bake's worker threads then start on warm pages (oa_dm5's
-  /// first bake on two threads: 13.7 -> 8.2 ms), but they take turns at the heap's lock, and a
-  /// waiting thread sleeps: repeated bakes on two threads ran up to 40 % slower (dungeon). Off
-  /// by default; for a program that bakes once, on many threads, after a large import.
-  bool oneHeap = false;
 };
 
 /// Applies `policy` to this process's malloc. True when the C library took it (glibc: mallopt),
@@ -43,7 +37,7 @@ bool configureProcessAllocator(const AllocatorPolicy& policy = {});
 ///   2-3 ms on our VMs), by baking a built-in 6 m floor with a wall on this thread;
 /// - the fresh heaps of the bake's worker threads: glibc gives each thread a heap of its own and
 ///   hands the heap of a thread that ended to the next one it starts. This touches about one
-///   tile's worth of memory (kTileBytesPerColumn a column) in this thread's heap and, for more
+///   tile's worth of memory (224 bytes a column) in this thread's heap and, for more
 ///   than two threads, in the heaps of threads - 2 more short-lived threads, so that the bake's
 ///   workers start on warm pages (oa_dm5's first bake on two threads: 13.9 -> 8.2 ms).
 /// Run it on a thread of its own that ends before the bake starts: navbake runs it beside the
