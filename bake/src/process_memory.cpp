@@ -79,7 +79,10 @@ void prepareBakeRuntime(int threads, const BakeConfig& config) {
   // One touched heap per worker thread the bake will start (all threads but the caller's). Each
   // thread alive at once has a heap of its own; when they end, glibc keeps their heaps for the
   // next threads it starts: the bake's workers.
-  const int total = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // No more than the cores: glibc makes at most 8 heaps a core, and a bake asked for more threads
+  // than cores (--threads takes up to 1024) would otherwise have gigabytes touched for it.
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int total = threads > 0 ? std::min(threads, cores) : cores;
   const int workers = total - 1;
   if (workers < 1) return;
   const size_t bytes = tileHeapBytes(config);

@@ -37,9 +37,10 @@ bool configureProcessAllocator(const AllocatorPolicy& policy = {});
 ///   2-3 ms on our VMs), by baking a built-in 6 m floor with a wall on this thread;
 /// - the fresh heaps of the bake's worker threads: glibc gives each thread a heap of its own and
 ///   hands the heap of a thread that ended to the next one it starts. This touches about one
-///   tile's worth of memory (224 bytes a column) in this thread's heap and, for more
-///   than two threads, in the heaps of threads - 2 more short-lived threads, so that the bake's
-///   workers start on warm pages (oa_dm5's first bake on two threads: 13.9 -> 8.2 ms).
+///   tile's worth of memory (224 bytes a column) in this thread's heap and, for more than two
+///   threads, in the heaps of threads - 2 more short-lived threads (counting up to the cores),
+///   so that the bake's workers start on warm pages (oa_dm5's first bake on two threads:
+///   14.8 -> 8.7 ms).
 /// Run it on a thread of its own that ends before the bake starts: navbake runs it beside the
 /// import, which takes one thread. bakeLevel() works without it; it never changes the output.
 void prepareBakeRuntime(int threads, const BakeConfig& config);
