@@ -15,6 +15,7 @@
 #include "e2e_support.h"
 #include "nav/bake/process_memory.h"
 #include "nav/format/bake_config.h"
+#include "sanitized_build.h"
 
 namespace {
 
@@ -35,12 +36,21 @@ long faultsToTouchFreshBlock(size_t bytes) {
   return minorPageFaults() - before;
 }
 
+/// Applies the allocator policy: true when it took. A sanitizer's malloc takes no mallopt (the
+/// function then says false); anywhere else on glibc it must take.
+bool allocatorPolicyApplies() {
+  const bool applied = nav::bake::configureProcessAllocator();
+  if (!nav::test::kSanitizedBuild) REQUIRE(applied);
+  if (!applied) WARN("skipped: this build's malloc (a sanitizer's) takes no mallopt");
+  return applied;
+}
+
 }  // namespace
 
 #if defined(__GLIBC__)
 TEST_CASE("configureProcessAllocator: a freed 24 MB block is reused without faulting its pages in again",
           "[bake][process]") {
-  REQUIRE(nav::bake::configureProcessAllocator());
+  if (!allocatorPolicyApplies()) return;
   constexpr size_t kBytes = size_t{24} << 20;  // 6,144 pages
   const long first = faultsToTouchFreshBlock(kBytes);
   const long second = faultsToTouchFreshBlock(kBytes);
@@ -62,14 +72,14 @@ long faultsInNewThread(size_t bytes) {
 constexpr size_t kWorkerBytes = size_t{3} << 20;
 
 TEST_CASE("a new thread's heap is fresh: its first 3 MB fault in", "[bake][process]") {
-  REQUIRE(nav::bake::configureProcessAllocator());
+  if (!allocatorPolicyApplies()) return;
   const long faults = faultsInNewThread(kWorkerBytes);
   INFO("faults " << faults);
   CHECK(faults > 500);  // 768 pages
 }
 
 TEST_CASE("prepareBakeRuntime on a thread that ends leaves the next thread a warm heap", "[bake][process]") {
-  REQUIRE(nav::bake::configureProcessAllocator());
+  if (!allocatorPolicyApplies()) return;
   std::jthread([] { nav::bake::prepareBakeRuntime(2, nav::recastDemoPreset()); }).join();
   const long faults = faultsInNewThread(kWorkerBytes);
   INFO("faults " << faults);

@@ -14,22 +14,11 @@
 #include <thread>
 
 #include "navbake_run.h"
+#include "sanitized_build.h"
 #include "test_paths.h"
 
 namespace nav::test {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
 
 /// In the forked child: redirects, limits and execs; never returns.
 [[noreturn]] void execChild(const std::filesystem::path& program, const std::vector<std::string>& args,
@@ -80,7 +69,7 @@ WatchedRun runNavbakeWatched(const std::vector<std::string>& args, const std::fi
                              std::chrono::seconds limit, size_t addressSpaceBytes) {
   const std::filesystem::path outPath = scratch / "watched.stdout.txt";
   const std::filesystem::path errPath = scratch / "watched.stderr.txt";
-  const std::optional<size_t> cap = kSanitized ? std::nullopt : std::optional<size_t>(addressSpaceBytes);
+  const std::optional<size_t> cap = kSanitizedBuild ? std::nullopt : std::optional<size_t>(addressSpaceBytes);
   const pid_t pid = startProcess(navbakePath(), args, outPath, errPath, cap);
   WatchedRun run;
   const auto deadline = std::chrono::steady_clock::now() + limit;
