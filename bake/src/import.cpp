@@ -16,6 +16,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -24,7 +25,6 @@
 #include <optional>
 #include <set>
 #include <system_error>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "nav/format/tile.h"
@@ -146,7 +146,7 @@ class ScopedAssimpLog {
 /// One kept triangle before area ids are numbered.
 struct PendingTriangle {
   Vec3 corners[3];
-  std::string areaName;  ///< empty = ground
+  uint32_t areaTag = 0;  ///< 0 = ground, k = the walker's areaTags()[k - 1]
 };
 
 /// Walks the scene graph, gathering world-space triangles and counting what it drops.
@@ -155,8 +155,16 @@ class SceneWalker {
   SceneWalker(const aiScene& scene, ImportStats& stats) : scene_(scene), stats_(stats) {}
 
   /// Walks from the root; false when the tree is deeper than kMaxNodeDepth or has a cycle.
-  bool walk() { return visit(*scene_.mRootNode, aiMatrix4x4(), Tag{}, 0); }
-  std::vector<PendingTriangle>& triangles() { return triangles_; }
+  bool walk() {
+    size_t faces = 0;  // each mesh once: a good guess, as most meshes have one instance
+    for (unsigned m = 0; m < scene_.mNumMeshes; ++m) faces += scene_.mMeshes[m]->mNumFaces;
+    triangles_.reserve(faces);
+    return visit(*scene_.mRootNode, aiMatrix4x4(), Tag{}, 0);
+  }
+  /// The kept triangles, in the order of the walk.
+  const std::vector<PendingTriangle>& triangles() const { return triangles_; }
+  /// The area names the triangles' areaTag values point at (tag k is areaTags()[k - 1]).
+  const std::vector<std::string>& areaTags() const { return areaTags_; }
 
  private:
   bool visit(const aiNode& node, const aiMatrix4x4& parentTransform, const Tag& inherited, int depth) {
@@ -192,8 +200,17 @@ class SceneWalker {
     return tag;
   }
 
+  /// The areaTag value of `areaName` (0 for none), numbering new names as they come.
+  uint32_t internArea(const std::string& areaName) {
+    if (areaName.empty()) return 0;
+    const auto [it, inserted] = areaTagIds_.try_emplace(areaName, static_cast<uint32_t>(areaTags_.size() + 1));
+    if (inserted) areaTags_.push_back(areaName);
+    return it->second;
+  }
+
   void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform, const Tag& nodeTag) {
     const Tag tag = meshTag(mesh, nodeTag);
+    const uint32_t areaTag = internArea(tag.areaName);
     // A mirroring transform flips the winding; swap two corners to keep ccw = outward.
     const bool mirrored = transform.Determinant() < 0;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -223,8 +240,8 @@ class SceneWalker {
         ++stats_.droppedDegenerate;
         continue;
       }
-      tri.areaName = tag.areaName;
-      triangles_.push_back(std::move(tri));
+      tri.areaTag = areaTag;
+      triangles_.push_back(tri);
     }
   }
 
@@ -247,6 +264,8 @@ class SceneWalker {
   const aiScene& scene_;
   ImportStats& stats_;
   std::vector<PendingTriangle> triangles_;
+  std::vector<std::string> areaTags_;
+  std::map<std::string, uint32_t> areaTagIds_;
   std::unordered_set<const aiNode*> onPath_;
 };
 
@@ -254,14 +273,6 @@ class SceneWalker {
 struct VertexKey {
   uint32_t bits[3];
   friend bool operator==(const VertexKey&, const VertexKey&) = default;
-};
-
-struct VertexKeyHash {
-  size_t operator()(const VertexKey& key) const {
-    uint64_t h = 1469598103934665603ull;  // FNV-1a over the three words
-    for (const uint32_t word : key.bits) h = (h ^ word) * 1099511628211ull;
-    return static_cast<size_t>(h);
-  }
 };
 
 VertexKey keyOf(const Vec3& p) {
@@ -272,11 +283,72 @@ VertexKey keyOf(const Vec3& p) {
   return key;
 }
 
+/// Vertex ids by exact position: an open-addressing table (linear probing, at most half full)
+/// in one allocation, instead of a node a vertex.
+class VertexWelder {
+ public:
+  /// Room for about `expectedVertices` before the first growth.
+  explicit VertexWelder(size_t expectedVertices) { slots_.resize(std::bit_ceil(std::max<size_t>(16, 2 * expectedVertices))); }
+
+  /// The id of `key`'s vertex; `nextId` (and inserted = true) when it is new.
+  uint32_t idOf(const VertexKey& key, uint32_t nextId, bool& inserted) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    Slot& slot = find(slots_, key);
+    inserted = slot.id == kEmpty;
+    if (inserted) {
+      slot = Slot{key, nextId};
+      ++used_;
+    }
+    return slot.id;
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = UINT32_MAX;
+  struct Slot {
+    VertexKey key{};
+    uint32_t id = kEmpty;
+  };
+
+  /// MurmurHash3's 64-bit finalizer: every input bit reaches the low bits the table uses
+  /// (coordinates often end in runs of zero bits).
+  static uint64_t mix(uint64_t h) {
+    h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
+    h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+    return h ^ (h >> 33);
+  }
+  static uint64_t hashOf(const VertexKey& key) {
+    return mix((uint64_t{key.bits[0]} << 32 | key.bits[1]) ^ mix(uint64_t{key.bits[2]} + 0x9e3779b97f4a7c15ull));
+  }
+
+  /// The slot holding `key`, or the empty slot where it goes.
+  static Slot& find(std::vector<Slot>& slots, const VertexKey& key) {
+    const size_t mask = slots.size() - 1;
+    for (size_t i = hashOf(key) & mask;; i = (i + 1) & mask) {
+      if (slots[i].id == kEmpty || slots[i].key == key) return slots[i];
+    }
+  }
+
+  void grow() {
+    std::vector<Slot> bigger(2 * slots_.size());
+    for (const Slot& slot : slots_) {
+      if (slot.id != kEmpty) find(bigger, slot.key) = slot;
+    }
+    slots_ = std::move(bigger);
+  }
+
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
+};
+
 /// Numbers area names 2.. sorted by name and builds the indexed mesh (shared vertices welded).
-Result<InputMesh> buildMesh(const std::string& file, std::vector<PendingTriangle>& triangles) {
+Result<InputMesh> buildMesh(const std::string& file, const std::vector<PendingTriangle>& triangles,
+                            const std::vector<std::string>& areaTags) {
+  // Only names that kept triangles carry get an id.
+  std::vector<bool> tagUsed(areaTags.size() + 1, false);
+  for (const PendingTriangle& tri : triangles) tagUsed[tri.areaTag] = true;
   std::set<std::string> names;
-  for (const PendingTriangle& tri : triangles) {
-    if (!tri.areaName.empty()) names.insert(tri.areaName);
+  for (size_t tag = 1; tag < tagUsed.size(); ++tag) {
+    if (tagUsed[tag]) names.insert(areaTags[tag - 1]);
   }
   if (names.size() > static_cast<size_t>(kAreaCount - 2)) {
     return makeError(ErrorKind::Limit, file + ": " + std::to_string(names.size()) +
@@ -289,21 +361,27 @@ Result<InputMesh> buildMesh(const std::string& file, std::vector<PendingTriangle
     areaIds[name] = id;
     mesh.areaNames.push_back(AreaName{id, name.substr(0, 31)});
   }
-  // Vertex ids follow first appearance, so the hash never affects the output.
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertexIds;
-  vertexIds.reserve(triangles.size() * 2);
+  std::vector<uint8_t> areaOfTag(areaTags.size() + 1, kAreaGround);
+  for (size_t tag = 1; tag < tagUsed.size(); ++tag) {
+    if (tagUsed[tag]) areaOfTag[tag] = areaIds[areaTags[tag - 1]];
+  }
+  // Vertex ids follow first appearance, so the table's hash never affects the output. A closed
+  // mesh has about half as many vertices as triangles.
+  VertexWelder welder(triangles.size() / 2);
+  mesh.verts.reserve(triangles.size());
   mesh.indices.reserve(triangles.size() * 3);
   mesh.triAreas.reserve(triangles.size());
   for (const PendingTriangle& tri : triangles) {
     for (const Vec3& p : tri.corners) {
-      auto [it, inserted] = vertexIds.try_emplace(keyOf(p), static_cast<uint32_t>(mesh.verts.size()));
+      bool inserted = false;
+      const uint32_t id = welder.idOf(keyOf(p), static_cast<uint32_t>(mesh.verts.size()), inserted);
       if (inserted) {
         mesh.verts.push_back(p);
         mesh.bounds.expand(p);
       }
-      mesh.indices.push_back(it->second);
+      mesh.indices.push_back(id);
     }
-    mesh.triAreas.push_back(tri.areaName.empty() ? kAreaGround : areaIds[tri.areaName]);
+    mesh.triAreas.push_back(areaOfTag[tri.areaTag]);
   }
   return mesh;
 }
@@ -342,7 +420,7 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
     return makeError(ErrorKind::InvalidInput, file + ": no usable triangles (" + std::to_string(level.stats.trianglesRead) +
                                                   " read, " + std::to_string(dropped) + " dropped)");
   }
-  Result<InputMesh> mesh = buildMesh(file, walker.triangles());
+  Result<InputMesh> mesh = buildMesh(file, walker.triangles(), walker.areaTags());
   if (!mesh.ok()) return mesh.error();
   level.mesh = std::move(mesh).value();
   return level;

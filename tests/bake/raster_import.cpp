@@ -210,6 +210,49 @@ TEST_CASE("import: NaN/Inf and zero-area triangles are dropped and counted", "[b
   CHECK(std::isfinite(level.value().mesh.bounds.max.x));
 }
 
+TEST_CASE("import: an area whose triangles were all dropped gets no id", "[bake][raster][import]") {
+  const auto dir = nav::test::scratchDir("raster_import_dropped_area");
+  std::vector<TestNode> nodes(3);
+  nodes[0] = {"Floor", unitSquare()};
+  nodes[1] = {"water", {TestTriangle{{0, 0, 0, 1, 0, 1, 2, 0, 2}}}, {0, 0, 20}};  // collinear: dropped
+  nodes[2] = {"nav_area_lava", unitSquare(), {0, 0, 40}};
+  writeGltf(dir / "dropped_area.gltf", nodes);
+  auto level = nav::bake::importLevel(dir / "dropped_area.gltf");
+  REQUIRE(level.ok());
+  const auto& mesh = level.value().mesh;
+  CHECK(level.value().stats.droppedDegenerate == 1);
+  REQUIRE(mesh.areaNames.size() == 1);  // no id for "water", which lost its only triangle
+  CHECK(mesh.areaNames[0].name == std::string("lava"));
+  CHECK(mesh.areaNames[0].id == 2);
+  CHECK(areaNear(mesh, 0.5f, 40.5f) == 2);
+}
+
+TEST_CASE("import: exact duplicates are welded, vertex ids follow first appearance", "[bake][raster][import]") {
+  // 3,000 separate triangles (9,000 corners, far more than the welder first makes room for),
+  // then each again in a second node: the copies share the first ones' vertices.
+  const auto dir = nav::test::scratchDir("raster_import_weld");
+  std::vector<TestTriangle> separate;
+  for (int k = 0; k < 3000; ++k) {
+    const float x = static_cast<float>(k % 60) * 2.0f, z = static_cast<float>(k / 60) * 2.0f;
+    separate.push_back(TestTriangle{{x, 0, z, x, 0, z + 1, x + 1, 0, z + 1}});
+  }
+  std::vector<TestNode> nodes(2);
+  nodes[0] = {"first", separate};
+  nodes[1] = {"again", separate};
+  writeGltf(dir / "weld.gltf", nodes);
+  auto level = nav::bake::importLevel(dir / "weld.gltf");
+  REQUIRE(level.ok());
+  const auto& mesh = level.value().mesh;
+  REQUIRE(mesh.triangleCount() == 6000);
+  CHECK(mesh.verts.size() == 9000);
+  bool inOrder = true, shared = true;
+  for (uint32_t i = 0; i < 9000; ++i) inOrder = inOrder && mesh.indices[i] == i;
+  for (size_t i = 0; i < 9000; ++i) shared = shared && mesh.indices[9000 + i] == mesh.indices[i];
+  CHECK(inOrder);
+  CHECK(shared);
+  CHECK(mesh.verts[3].x == 2.0f);  // the second triangle's first corner, (2, 0, 0)
+}
+
 TEST_CASE("import: unreadable input gives one line naming the file", "[bake][raster][import][errors]") {
   const auto dir = nav::test::scratchDir("raster_import_errors");
   auto expectError = [](const std::filesystem::path& path, const std::string& fragment) {
