@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "nav/bake/bake.h"
-#include "nav/format/bake_config.h"
 #include "nav/format/tile.h"
 #include "raster_pipeline.h"
 

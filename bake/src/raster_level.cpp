@@ -522,9 +522,7 @@ class EmbreeRasterLevel final : public RasterLevel {
 
 }  // namespace
 
-int32_t tileBorderCells(const BakeConfig& config) {
-  return static_cast<int32_t>(std::ceil(config.agentRadiusM / config.cellSizeM)) + 3;
-}
+int32_t tileBorderCells(const BakeConfig& config) { return agentCells(config).radiusCells + 3; }
 
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
   TileGrid grid;

@@ -228,7 +228,7 @@ TEST_CASE("import: an area whose triangles were all dropped gets no id", "[bake]
 }
 
 TEST_CASE("import: exact duplicates are welded, vertex ids follow first appearance", "[bake][raster][import]") {
-  // 3,000 separate triangles (9,000 corners, far more than the welder first makes room for),
+  // 3,000 separate triangles (9,000 corners: the welder, sized for 3,000 vertices, grows twice),
   // then each again in a second node: the copies share the first ones' vertices.
   const auto dir = nav::test::scratchDir("raster_import_weld");
   std::vector<TestTriangle> separate;

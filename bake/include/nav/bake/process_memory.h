@@ -2,8 +2,8 @@
 /// @file process_memory.h
 /// The process-wide allocator and Embree setup that make a program's first bake as fast as its
 /// later ones. Both are the application's choice, never made by bakeLevel() itself: navbake and
-/// navbench call them at start; a tool that links nav::bake may too (docs/baking.md, "Memory
-/// and the first bake").
+/// navbench call them at start; a tool that links nav::bake may too (docs/baking.md, "The first
+/// bake: page faults and Embree's start").
 ///
 /// Why: a process that imports a level and bakes it once (navbake) would otherwise take most of
 /// its bake's large buffers as fresh pages from the system, each first touch a page fault. On
