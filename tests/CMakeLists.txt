@@ -1,4 +1,5 @@
-# Catch2 2.13 tests, one executable per module area, every TEST_CASE registered with ctest.
+# Catch2 2.13 tests, every TEST_CASE registered with ctest: one executable per module, and a second
+# one where tests cannot share it (tests/<module>/CMakeLists.txt lists the sources and says why).
 include(Catch)
 
 # Where tests find data: this repository's samples, and ../shared beside the clone (optional:

@@ -1,7 +1,61 @@
-# Tests of nav::bake, tagged [bake]. Each area of work keeps its own fragment here (*.cmake), so that
-# parallel work never edits one list: a fragment calls nav_add_test(...).
-file(GLOB nav_test_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-list(SORT nav_test_fragments)
-foreach(fragment IN LISTS nav_test_fragments)
-  include(${fragment})
-endforeach()
+# Tests of nav::bake (tag [bake]), in one executable but for process_memory (below):
+#   raster_*    the raster half (import .. watershed regions), [bake][raster]
+#   mesh_*      the mesh half (contours .. tile blobs, tile pipeline, tiled parallel bake),
+#               [bake][mesh]; heightfields are built directly by the tests (mesh_support)
+#   schedule_*  level-wide bake work and tile scheduling: the triangle-count bound that orders the
+#               tiles, the scene built on several threads, the critical-path figures of
+#               bakeLevel() and the WorkerPool the bake's steps share, [bake][schedule]
+#   e2e_*       end to end: the analytic must-holds on samples/levels/courtyard.glb, determinism,
+#               incremental bakes, quality against Recast on ../shared (skipped when absent) and a
+#               hidden [.memory] measurement, [bake][e2e]; judged by an independent navmesh
+#               reader (e2e_navmesh_probe)
+#   levelgen_*  the sample levels (when the samples are built), [bake][samples]: the committed
+#               .glb files are what navbake_levelgen writes, assimp reads them as navbake will,
+#               and every point of samples/levelgen/courtyard_layout.h lies on the geometry it names
+nav_add_test(nav_tests_bake
+  SOURCES
+    raster_scenes_test.cpp
+    raster_filters_test.cpp
+    raster_solid_test.cpp
+    raster_ray_samples_test.cpp
+    raster_import_test.cpp
+    raster_level_input_test.cpp
+    raster_courtyard_test.cpp
+    raster_shared_levels_test.cpp
+    mesh_support.cpp
+    mesh_contours_test.cpp
+    mesh_polygons_test.cpp
+    mesh_detail_test.cpp
+    mesh_tiled_bake_test.cpp
+    mesh_shared_levels_test.cpp
+    mesh_accuracy_test.cpp
+    schedule_test.cpp
+    schedule_worker_pool_test.cpp
+    e2e_navmesh_probe.cpp
+    e2e_support.cpp
+    e2e_probe_test.cpp
+    e2e_courtyard_test.cpp
+    e2e_determinism_test.cpp
+    e2e_incremental_test.cpp
+    e2e_recast_quality_test.cpp
+    e2e_memory_test.cpp
+  LIBS nav::bake nav::format nlohmann_json::nlohmann_json)
+target_include_directories(nav_tests_bake PRIVATE
+  ${PROJECT_SOURCE_DIR}/bake/src ${PROJECT_SOURCE_DIR}/samples/levelgen ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET nav_levelgen)
+  target_sources(nav_tests_bake PRIVATE
+    levelgen_support.cpp
+    levelgen_files_test.cpp
+    levelgen_assimp_test.cpp
+    levelgen_layout_test.cpp)
+  target_link_libraries(nav_tests_bake PRIVATE nav_levelgen assimp::assimp)
+  target_compile_definitions(nav_tests_bake PRIVATE NAV_LEVELGEN_EXE="$<TARGET_FILE:navbake_levelgen>")
+  add_dependencies(nav_tests_bake navbake_levelgen)
+endif()
+
+# The process setup of nav/bake/process_memory.h (tag [bake][process]): the allocator policy and
+# the warm-up bake, counted in page faults. Its own executable: the policy changes the process's
+# malloc, and other tests' allocations would blur the page-fault counts.
+nav_add_test(nav_tests_bake_process_memory
+  SOURCES process_memory_test.cpp e2e_support.cpp
+  LIBS nav::bake nav::format)

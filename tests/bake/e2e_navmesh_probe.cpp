@@ -97,10 +97,10 @@ bool portalsMeet(const Segment& p, const Segment& q, bool xSide, float maxStepM)
     const float v = xSide ? s.b.z : s.b.x;
     return std::pair(std::min(u, v), std::max(u, v));
   };
-  const auto [p0, p1] = interval(p);
-  const auto [q0, q1] = interval(q);
-  const float lo = std::max(p0, q0);
-  const float hi = std::min(p1, q1);
+  const auto [pLo, pHi] = interval(p);
+  const auto [qLo, qHi] = interval(q);
+  const float lo = std::max(pLo, qLo);
+  const float hi = std::min(pHi, qHi);
   if (hi - lo <= kMinOverlapM) return false;
   const float mid = 0.5f * (lo + hi);
   return std::fabs(heightAlong(p, xSide, mid) - heightAlong(q, xSide, mid)) <= maxStepM;

@@ -1,7 +1,7 @@
-# libFuzzer targets for the two decoders of untrusted bytes (issue 6), built when
-# NAV_BUILD_FUZZERS=ON with clang (Debian: clang, libclang-rt-14-dev). scripts/sanitize.sh builds
-# them under AddressSanitizer + UndefinedBehaviorSanitizer in build-fuzz/ and runs each for a
-# bounded time; scripts/fuzz.sh runs them longer. docs/robustness.md says how.
+# libFuzzer targets for the two decoders of untrusted bytes, built when NAV_BUILD_FUZZERS=ON with
+# clang (Debian: clang, libclang-rt-14-dev). scripts/sanitize.sh builds them under
+# AddressSanitizer + UndefinedBehaviorSanitizer in build-fuzz/ and runs each for a bounded time;
+# scripts/fuzz.sh runs them longer. docs/robustness.md (Fuzzing) says how.
 #   fuzz_nav_file   parseNavFile + loadTile of every tile (container, checksums, zstd, tiles)
 #   fuzz_tile       decodeTile on raw blob bytes (no checksum in the way)
 #   nav_fuzz_corpus writes the seed corpus (hand-made tiles, seed_files.h)

@@ -166,7 +166,7 @@ std::vector<SeedFile> seedCorpus() {
   };
   std::vector<SeedFile> corpus;
   for (const SeedShape& shape : shapes) {
-    const std::string suffix = std::to_string(shape.tilesX) + "x" + std::to_string(shape.tilesZ) + "-q" +
+    const std::string suffix = std::to_string(shape.tilesX) + "x" + std::to_string(shape.tilesZ) + "-quads" +
                                std::to_string(shape.quadsPerSide) + (shape.withDetail ? "-detail" : "") +
                                (shape.withBvTree ? "-bv" : "");
     Result<std::vector<uint8_t>> nav = makeSeedNavFile(shape);

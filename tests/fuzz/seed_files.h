@@ -44,7 +44,7 @@ enum class SeedKind {
 /// One file of the fuzzers' seed corpus.
 struct SeedFile {
   SeedKind kind = SeedKind::NavFile;  ///< the decoder it feeds
-  std::string name;                   ///< file name, e.g. "nav-2x2-q4.nav"
+  std::string name;                   ///< file name, e.g. "nav-2x2-quads4-detail-bv.nav"
   std::vector<uint8_t> bytes;         ///< contents (empty if the encoder refused the shape)
 };
 
