@@ -8,6 +8,7 @@ packages=(
   zlib1g-dev                      # assimp's CMake package links libz.so but Debian's libassimp-dev does not pull it in
   libassimp-dev libembree-dev libeigen3-dev libzstd-dev libcli11-dev catch2 nlohmann-json3-dev
   clang libclang-rt-14-dev llvm   # sanitizers and libFuzzer (scripts/sanitize.sh)
+  clang-format                    # scripts/check-format.sh (clang-format-14)
   assimp-testmodels               # broken glTF files for the robustness tests
   time                            # /usr/bin/time -v for memory measurements
   librecast-dev                   # Recast/Detour for navbench bake --recast (side by side on this machine)
