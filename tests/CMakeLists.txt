@@ -24,6 +24,34 @@ function(nav_add_test name)
                        PROPERTIES TIMEOUT 600)
 endfunction()
 
+# nav_check_test_sources([SKIPPED regex]): at the end of a module's CMakeLists.txt, stops the
+# configure when a *_test.cpp of the folder is in no target (its tests would never run) or a
+# *.cmake file lies there (nothing includes it: list its sources in CMakeLists.txt instead).
+# SKIPPED: the files a configuration leaves out on purpose (e.g. when the samples are not built).
+function(nav_check_test_sources)
+  cmake_parse_arguments(ARG "" "SKIPPED" "" ${ARGN})
+  file(GLOB tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  file(GLOB fragments CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+  if(fragments)
+    message(FATAL_ERROR "${CMAKE_CURRENT_SOURCE_DIR}: ${fragments} is included by nothing: "
+                        "list its sources in this folder's CMakeLists.txt")
+  endif()
+  set(listed "")
+  get_directory_property(targets BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(sources ${target} SOURCES)
+    if(sources)
+      list(APPEND listed ${sources})
+    endif()
+  endforeach()
+  foreach(test IN LISTS tests)
+    if(NOT test IN_LIST listed AND NOT (ARG_SKIPPED AND test MATCHES "${ARG_SKIPPED}"))
+      message(FATAL_ERROR "${CMAKE_CURRENT_SOURCE_DIR}/${test} is in no test executable: add it to one "
+                          "in this folder's CMakeLists.txt")
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(format)
 add_subdirectory(bake)
 add_subdirectory(runtime)

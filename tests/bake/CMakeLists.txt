@@ -59,3 +59,6 @@ endif()
 nav_add_test(nav_tests_bake_process_memory
   SOURCES process_memory_test.cpp e2e_support.cpp
   LIBS nav::bake nav::format)
+
+# Without the samples (NAV_BUILD_SAMPLES=OFF) the levelgen tests are left out.
+nav_check_test_sources(SKIPPED "^levelgen_")

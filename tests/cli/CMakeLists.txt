@@ -61,3 +61,5 @@ foreach(tool navbake navinspect navbench)
     add_dependencies(nav_tests_cli_inspect ${tool})
   endif()
 endforeach()
+
+nav_check_test_sources()

@@ -38,3 +38,5 @@ nav_add_test(nav_tests_format
 add_executable(nav_make_golden_v1 make_golden.cpp)
 target_link_libraries(nav_make_golden_v1 PRIVATE nav_test_tiles)
 nav_target_warnings(nav_make_golden_v1)
+
+nav_check_test_sources()

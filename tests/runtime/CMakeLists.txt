@@ -72,3 +72,5 @@ if(TARGET navbake_runtime_example)
   add_test(NAME runtime.link_check.dependencies
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/link_check.sh $<TARGET_FILE:navbake_runtime_example> ${nav_link_check_libs})
 endif()
+
+nav_check_test_sources()
