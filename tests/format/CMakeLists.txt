@@ -12,7 +12,8 @@ nav_target_warnings(nav_test_tiles)
 
 # The fuzzers' seed files, decode path and re-sealing (tests/fuzz), shared with the CLI tests.
 set(nav_fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
-add_library(nav_test_seeds STATIC ${nav_fuzz_dir}/seed_files.cpp ${nav_fuzz_dir}/decode_all.cpp ${nav_fuzz_dir}/reseal.cpp)
+add_library(nav_test_seeds STATIC
+  ${nav_fuzz_dir}/seed_files.cpp ${nav_fuzz_dir}/decode_all.cpp ${nav_fuzz_dir}/reseal.cpp)
 target_include_directories(nav_test_seeds PUBLIC ${nav_fuzz_dir})
 target_link_libraries(nav_test_seeds PUBLIC nav::format)
 nav_target_warnings(nav_test_seeds)
