@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# scripts/sanitize.sh: the sanitizer part of CI (issue 6). Self-contained and idempotent: it
+# scripts/sanitize.sh [--repeat N]: the sanitizer part of CI. Self-contained and idempotent: it
 # configures and builds its own trees beside the source and installs nothing.
 #   build-asan/  every target with -DNAV_SANITIZE=address,undefined; the whole ctest suite runs
 #   build-tsan/  -DNAV_SANITIZE=thread; the test cases tagged [concurrency] run
 #   build-fuzz/  the libFuzzer targets (tests/fuzz) under ASan + UBSan, each for a bounded time
+# --repeat N builds once, then runs the asan and tsan steps' tests N times in a row (the fuzz step
+# once: it is bounded by time, not by runs) and prints how many of the N runs failed: a way to
+# see a flaky test or a report that comes only sometimes. Default 1.
 # Exits non-zero when a build fails, a test fails, any sanitizer reports (also from child
 # processes such as navbake started by the CLI tests: reports go to log files that are checked),
 # or a fuzzer finds a crash. Prints every command it runs and a timing summary.
@@ -23,6 +26,10 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 STEPS="${NAV_SANITIZE_STEPS:-asan tsan fuzz}"
+REPEAT=1
+# ThreadSanitizer cannot see the synchronization inside Debian's uninstrumented libembree3 and
+# libtbb: the file says what it suppresses and why (docs/robustness.md, "Embree and ThreadSanitizer").
+TSAN_SUPPRESSIONS="$ROOT/tests/sanitizers/tsan_suppressions.txt"
 FUZZ_SECONDS="${NAV_FUZZ_SECONDS:-60}"
 JOBS="${NAV_JOBS:-2}"
 CC_BIN="${NAV_CC:-gcc}"
@@ -61,6 +68,21 @@ timed() {
   return 0
 }
 
+# repeat_note STEP I: says which of the REPEAT runs starts (only when there is more than one).
+repeat_note() {
+  if [ "$REPEAT" -gt 1 ]; then note "$1: run $2 of $REPEAT"; fi
+}
+
+# count_run STEP STATUS: tallies a run of STEP's tests; returns STATUS.
+declare -A RUNS_FAILED=()
+count_run() {
+  if [ "$2" -ne 0 ]; then
+    RUNS_FAILED[$1]=$(( ${RUNS_FAILED[$1]:-0} + 1 ))
+    note "$1: this run FAILED"
+  fi
+  return "$2"
+}
+
 require_tool() {
   if ! command -v "$1" > /dev/null 2>&1; then
     note "$1 not found: install the Debian packages: $2"
@@ -97,7 +119,7 @@ sanitizer_env() {
   mkdir -p "$logs"
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0:log_path=$logs/asan"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:log_path=$logs/tsan"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:suppressions=$TSAN_SUPPRESSIONS:log_path=$logs/tsan"
 }
 
 check_reports() {
@@ -119,10 +141,15 @@ step_asan() {
   local dir="$ROOT/build-asan"
   configure "$dir" "address,undefined" "$CC_BIN" "$CXX_BIN" || return 1
   run cmake --build "$dir" -j "$JOBS" || return 1
-  sanitizer_env "$dir/sanitizer-logs"
-  local status=0
-  run ctest --test-dir "$dir" -j "$JOBS" --output-on-failure --timeout 900 || status=1
-  check_reports "$dir/sanitizer-logs" || status=1
+  local status=0 i
+  for i in $(seq 1 "$REPEAT"); do
+    sanitizer_env "$dir/sanitizer-logs"
+    repeat_note asan "$i"
+    local runStatus=0
+    run ctest --test-dir "$dir" -j "$JOBS" --output-on-failure --timeout 900 || runStatus=1
+    check_reports "$dir/sanitizer-logs" || runStatus=1
+    count_run asan "$runStatus" || status=1
+  done
   return $status
 }
 
@@ -153,12 +180,18 @@ step_tsan() {
   configure "$dir" "thread" "$CC_BIN" "$CXX_BIN" || return 1
   # shellcheck disable=SC2086
   run cmake --build "$dir" -j "$JOBS" --target $targets || return 1
-  sanitizer_env "$dir/sanitizer-logs"
-  for target in $targets; do
-    exe=$(find "$dir/tests" -type f -name "$target" | head -n 1)
-    (cd "$ROOT" && run "$exe" "[concurrency]") || status=1
+  local i
+  for i in $(seq 1 "$REPEAT"); do
+    sanitizer_env "$dir/sanitizer-logs"
+    repeat_note tsan "$i"
+    local runStatus=0
+    for target in $targets; do
+      exe=$(find "$dir/tests" -type f -name "$target" | head -n 1)
+      (cd "$ROOT" && run "$exe" "[concurrency]") || runStatus=1
+    done
+    check_reports "$dir/sanitizer-logs" || runStatus=1
+    count_run tsan "$runStatus" || status=1
   done
-  check_reports "$dir/sanitizer-logs" || status=1
   return $status
 }
 
@@ -204,6 +237,15 @@ step_fuzz() {
 
 # The body is a function so that bash has parsed the whole script before anything runs.
 main() {
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --repeat)
+        if [ $# -lt 2 ] || ! [[ "$2" =~ ^[1-9][0-9]*$ ]]; then note "--repeat takes a run count >= 1"; exit 2; fi
+        REPEAT="$2"; shift 2 ;;
+      -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+      *) note "unknown argument '$1' (usage: sanitize.sh [--repeat N])"; exit 2 ;;
+    esac
+  done
   require_tool cmake "cmake"
   require_tool ninja "ninja-build"
   local step start
@@ -218,6 +260,11 @@ main() {
   done
   echo "sanitize.sh summary:"
   printf '  %s\n' "${SUMMARY[@]}"
+  if [ "$REPEAT" -gt 1 ]; then
+    for step in $STEPS; do
+      case "$step" in asan|tsan) echo "  $step: ${RUNS_FAILED[$step]:-0} of $REPEAT runs failed" ;; esac
+    done
+  fi
   echo "  total $(( $(date +%s) - start ))s"
   if [ "$FAILED" -ne 0 ]; then
     echo "sanitize.sh: FAILED"

@@ -8,6 +8,7 @@ nav_add_test(nav_tests_bake_e2e
     ${CMAKE_CURRENT_LIST_DIR}/e2e_probe.cpp
     ${CMAKE_CURRENT_LIST_DIR}/e2e_courtyard.cpp
     ${CMAKE_CURRENT_LIST_DIR}/e2e_determinism.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/e2e_concurrent_bakes.cpp
     ${CMAKE_CURRENT_LIST_DIR}/e2e_incremental.cpp
     ${CMAKE_CURRENT_LIST_DIR}/e2e_recast_quality.cpp
     ${CMAKE_CURRENT_LIST_DIR}/e2e_memory.cpp

@@ -38,13 +38,15 @@ TEST_CASE("WorkerPool::run returns only after every job has returned", "[bake][s
 
 TEST_CASE("WorkerPool shares a loop among its threads", "[bake][schedule][pool]") {
   WorkerPool pool(2);
-  // Two jobs that each wait for the other to start can only finish on two threads.
+  // Two jobs that each wait for the other to start can only finish on two threads. A working
+  // pool passes as soon as its second thread wakes, however late; the wait's bound only turns a
+  // pool that never shares into a failure (before ctest's 600 s time-out) instead of a hang.
   std::atomic<int> started{0};
   std::set<std::thread::id> ids;
   std::mutex idsMutex;
   pool.run(2, [&](size_t) {
     started.fetch_add(1);
-    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(300);
     while (started.load() < 2 && std::chrono::steady_clock::now() < giveUp) std::this_thread::yield();
     const std::lock_guard<std::mutex> lock(idsMutex);
     ids.insert(std::this_thread::get_id());

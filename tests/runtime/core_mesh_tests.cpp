@@ -35,15 +35,29 @@ std::optional<PathResult> pathAcrossRow(NavQuery& query, std::vector<PolyRef>& c
   return query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
 }
 
-/// Swaps the row's middle tile between open and holed up to `swaps` times, stopping early once
-/// `enough()` holds.
-void swapMiddleTile(NavMesh& mesh, int swaps, const std::function<bool()>& enough) {
+/// Runs `reader` on two threads while this thread swaps the row's middle tile between open and
+/// holed, until both readers have returned and at least `minSwaps` swaps are done. The readers
+/// end by their own counts, never by a clock or a flag, so how much the two overlap changes the
+/// run's length but not its result.
+void swapWhileReading(NavMesh& mesh, int minSwaps, const std::function<void()>& reader) {
   GridSpec holed = tileSpec(1, 0);
   holed.walkable = [](int i, int j) { return i != 4 || j > 5; };
-  for (int swap = 0; swap < swaps && !enough(); ++swap) {
+  std::atomic<int> readersDone{0};
+  auto counted = [&] {
+    reader();
+    ++readersDone;
+  };
+  // jthreads: a failed REQUIRE below still waits for the readers, which end by their counts.
+  std::jthread r1(counted), r2(counted);
+  for (int swap = 0; swap < minSwaps || readersDone.load() < 2; ++swap) {
     REQUIRE(mesh.replaceTile(nav::test::makeGridTile(swap % 2 ? holed : tileSpec(1, 0))).ok());
   }
 }
+
+/// Paths each reader of the swap tests must complete, and the attempts it may take for them (a
+/// path whose tile was swapped between its nearest-polygon and path calls is retried).
+constexpr int kReaderPaths = 1000;
+constexpr int kReaderAttempts = 1000000;
 
 /// A NavFile in memory holding `tiles` (through the real codec).
 NavFile navFileOf(const std::vector<TileData>& tiles, const NavMeshParams& params) {
@@ -264,12 +278,12 @@ TEST_CASE("tile by tile loading from a file", "[runtime][core][update]") {
 TEST_CASE("queries on other threads stay valid while tiles are swapped", "[runtime][core][concurrency]") {
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
   addTileRow(mesh);
-  std::atomic<bool> stop{false};
-  std::atomic<int> invalid{0}, complete{0};
+  std::atomic<int> invalid{0}, readersShort{0};
   auto reader = [&] {
     NavQuery query(mesh);
     std::vector<PolyRef> corridor;
-    for (int k = 0; k < 4000 && !stop.load(); ++k) {
+    int complete = 0;
+    for (int attempt = 0; attempt < kReaderAttempts && complete < kReaderPaths; ++attempt) {
       const std::optional<PathResult> path = pathAcrossRow(query, corridor);
       if (!path) {
         ++invalid;
@@ -281,14 +295,11 @@ TEST_CASE("queries on other threads stay valid while tiles are swapped", "[runti
       if (path->status != QueryStatus::Ok || !refsValid) ++invalid;
       if (path->status == QueryStatus::Ok) ++complete;
     }
+    if (complete < kReaderPaths) ++readersShort;
   };
-  std::thread r1(reader), r2(reader);
-  swapMiddleTile(mesh, 400, [] { return false; });
-  stop = true;
-  r1.join();
-  r2.join();
+  swapWhileReading(mesh, 400, reader);
   CHECK(invalid.load() == 0);
-  CHECK(complete.load() > 0);
+  CHECK(readersShort.load() == 0);  // every reader completed its paths
 }
 
 TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin safely", "[runtime][core][concurrency]") {
@@ -298,11 +309,11 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
   // a retired snapshot alive after everyone is gone.
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
   addTileRow(mesh);
-  std::atomic<bool> stop{false};
-  std::atomic<int> invalid{0}, paths{0};
+  std::atomic<int> invalid{0}, readersShort{0};
   auto reader = [&] {
     std::vector<PolyRef> corridor;
-    for (int k = 0; k < 3000 && !stop.load(); ++k) {
+    int paths = 0;
+    for (int k = 0; k < kReaderAttempts && paths < kReaderPaths; ++k) {
       NavQuery query(mesh);
       if (k % 3 == 0) query.hold();  // some contexts stay on one snapshot for all their calls
       const std::optional<PathResult> path = pathAcrossRow(query, corridor);
@@ -319,14 +330,11 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
       if (path->status != QueryStatus::Ok) ++invalid;
       ++paths;
     }
+    if (paths < kReaderPaths) ++readersShort;
   };
-  std::thread r1(reader), r2(reader);
-  swapMiddleTile(mesh, 600, [&] { return paths.load() >= 4000; });
-  stop = true;
-  r1.join();
-  r2.join();
+  swapWhileReading(mesh, 600, reader);
   CHECK(invalid.load() == 0);
-  CHECK(paths.load() > 0);
+  CHECK(readersShort.load() == 0);
   CHECK(mesh.reclaim() == 0);  // every context is gone: no slot pins a retired snapshot
 }
 

@@ -1,7 +1,8 @@
 /// @file service_swap_stress.cpp
 /// Swapping tiles while querying: reader threads (direct NavQuery users and a QueryService) run
-/// path requests while a writer replaces, removes and re-adds tiles for a bounded time. No result
-/// may be invalid. Run it under ThreadSanitizer too (-DNAV_SANITIZE=thread, see docs/runtime.md).
+/// path requests while a writer replaces, removes and re-adds tiles, until each has done a set
+/// amount of work (counted, not timed, so a slow or loaded machine only makes it take longer).
+/// No result may be invalid. Run it under ThreadSanitizer too (-DNAV_SANITIZE=thread, see docs/runtime.md).
 
 #include <catch2/catch.hpp>
 
@@ -19,7 +20,11 @@ using nav::test::GridLevel;
 
 namespace {
 
-constexpr auto kStressTime = std::chrono::milliseconds(1500);
+/// The work each side does before the stress stops: queries of the direct readers together, of
+/// the service's client, and the writer's swap rounds.
+constexpr uint64_t kDirectQueries = 10000;
+constexpr uint64_t kServiceQueries = 1200;
+constexpr uint64_t kSwapRounds = 750;
 
 GridLevel openLevel() {
   GridLevel level;
@@ -64,14 +69,14 @@ TEST_CASE("tiles swapped while threads query: zero invalid results", "[runtime][
   const TileData corner = test::buildGridTile(level, 2, 2);
 
   std::atomic<bool> stop{false};
-  std::atomic<uint64_t> queries{0}, invalid{0}, swaps{0};
+  std::atomic<uint64_t> directQueries{0}, serviceQueries{0}, invalid{0}, swaps{0};
   auto reader = [&](uint64_t seed) {
     NavQuery query(*mesh);
     uint64_t state = seed;
     while (!stop.load()) {
       const PathResponse response = runPathRequest(query, randomRequest(state));
       if (!validResult(response, *query.snapshot())) ++invalid;
-      ++queries;
+      ++directQueries;
     }
   };
   QueryServiceConfig config;
@@ -89,7 +94,7 @@ TEST_CASE("tiles swapped while threads query: zero invalid results", "[runtime][
             response.status != QueryStatus::NotFound) {
           ++invalid;
         }
-        ++queries;
+        ++serviceQueries;
       }
     }
   };
@@ -107,13 +112,15 @@ TEST_CASE("tiles swapped while threads query: zero invalid results", "[runtime][
   threads.emplace_back(reader, 2);
   threads.emplace_back(serviceClient);
   threads.emplace_back(writer);
-  std::this_thread::sleep_for(kStressTime);
+  while (directQueries.load() < kDirectQueries || serviceQueries.load() < kServiceQueries ||
+         swaps.load() < kSwapRounds) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   stop = true;
   for (std::thread& t : threads) t.join();
   service.flushWork();
-  INFO(queries.load() << " queries, " << swaps.load() << " swaps");
-  CHECK(queries.load() > 0);
-  CHECK(swaps.load() > 0);
+  INFO(directQueries.load() << " direct queries, " << serviceQueries.load() << " service queries, " << swaps.load()
+                            << " swap rounds");
   CHECK(invalid.load() == 0);
 }
 
