@@ -1,4 +1,5 @@
-# Tests of nav::bake (tag [bake]), in one executable but for process_memory (below):
+# Tests of nav::bake (tag [bake]), in one executable but for process_memory and concurrent bakes
+# (below):
 #   raster_*    the raster half (import .. watershed regions), [bake][raster]
 #   mesh_*      the mesh half (contours .. tile blobs, tile pipeline, tiled parallel bake),
 #               [bake][mesh]; heightfields are built directly by the tests (mesh_support)
@@ -52,6 +53,14 @@ if(TARGET nav_levelgen)
   target_compile_definitions(nav_tests_bake PRIVATE NAV_LEVELGEN_EXE="$<TARGET_FILE:navbake_levelgen>")
   add_dependencies(nav_tests_bake navbake_levelgen)
 endif()
+
+# Overlapping bakes in one process give the bytes of a lone bake (tag [bake][e2e][concurrency];
+# docs/robustness.md, Embree and ThreadSanitizer). Its own executable so that the TSan step of
+# scripts/sanitize.sh, which builds every executable holding [concurrency] tests, builds this
+# one file rather than all the bake tests.
+nav_add_test(nav_tests_bake_concurrency
+  SOURCES e2e_concurrent_bakes_test.cpp e2e_support.cpp
+  LIBS nav::bake nav::format)
 
 # The process setup of nav/bake/process_memory.h (tag [bake][process]): the allocator policy and
 # the warm-up bake, counted in page faults. Its own executable: the policy changes the process's
