@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# scripts/check-format.sh: fails when a C++ file changed between a base commit and HEAD is not
-# formatted as .clang-format says (clang-format --dry-run --Werror). Files nobody touched since
-# the base are not checked, so the code written before .clang-format existed is left as it is
-# until someone changes it.
+# scripts/check-format.sh: fails when the C++ files changed between a base commit and HEAD are
+# not formatted as .clang-format says (clang-format --dry-run --Werror). Only the lines a change
+# adds or modifies are checked (--lines), so the code written before .clang-format existed is
+# not reformatted as a side effect of a small edit or of a rename; NAV_FORMAT_WHOLE_FILES=1 checks
+# the whole of each changed file instead.
 #
 # Environment (optional):
 #   NAV_FORMAT_BASE  the commit to compare HEAD with (a branch, tag or hash; in CI the target
@@ -10,6 +11,7 @@
 #                    Files are those changed since the merge base of NAV_FORMAT_BASE and HEAD.
 #   NAV_CLANG_FORMAT the clang-format binary, default clang-format-14, else clang-format
 #                    (Debian 12: clang-format-14 or clang-format, scripts/bootstrap.sh installs it)
+#   NAV_FORMAT_WHOLE_FILES=1  check every line of each changed file, not only the changed ones
 # Without the base (a shallow clone, or a base that is not in the history) it checks nothing and
 # says so. Exits 0 when every checked file is formatted (or there is nothing to check), 1 when
 # one is not or clang-format is missing.
@@ -64,17 +66,41 @@ while IFS= read -r -d '' file; do
   case "$file" in
     *.cpp | *.cc | *.cxx | *.h | *.hpp) [ -f "$file" ] && files+=("$file") ;;
   esac
-done < <(git diff -z --name-only --diff-filter=ACMR "$merge_base" HEAD --)
+done < <(git diff -z -M --name-only --diff-filter=ACMR "$merge_base" HEAD --)
 
 base_name=$(git rev-parse --short "$base")
 if [ ${#files[@]} -eq 0 ]; then
   echo "check-format.sh: no C++ file changed since $base_name: nothing to check"
   exit 0
 fi
-echo "check-format.sh: $("$clang_format" --version | head -n 1) over ${#files[@]} C++ file(s) changed since $base_name"
-if "$clang_format" --style=file --dry-run --Werror "${files[@]}"; then
+
+# The lines the change adds or modifies, "FILE<TAB>FIRST:LAST" a run (renames detected, so a
+# moved file counts only the lines that differ).
+declare -A ranges_of=()
+while IFS=$'\t' read -r file range; do
+  ranges_of["$file"]+=" --lines=$range"
+done < <(git diff -M -U0 --diff-filter=ACMR "$merge_base" HEAD -- |
+  awk '/^\+\+\+ b\// { file = substr($0, 7) }
+       /^@@ / { split($3, a, ","); first = substr(a[1], 2); count = (2 in a) ? a[2] : 1
+                if (count > 0) printf "%s\t%d:%d\n", file, first, first + count - 1 }')
+
+what="the lines they change"
+[ "${NAV_FORMAT_WHOLE_FILES:-0}" = 1 ] && what="whole files"
+echo "check-format.sh: $("$clang_format" --version | head -n 1) over ${#files[@]} C++ file(s) changed since" \
+  "$base_name ($what)"
+status=0
+for file in "${files[@]}"; do
+  ranges=()
+  if [ "${NAV_FORMAT_WHOLE_FILES:-0}" != 1 ]; then
+    [ -n "${ranges_of[$file]:-}" ] || continue  # only deletions
+    read -r -a ranges <<< "${ranges_of[$file]}"
+  fi
+  "$clang_format" --style=file --dry-run --Werror "${ranges[@]}" "$file" || status=1
+done
+if [ "$status" -eq 0 ]; then
   echo "check-format.sh: all formatted"
   exit 0
 fi
-note "not formatted as .clang-format says: run $clang_format -i on the files named above"
+note "not formatted as .clang-format says: 'git clang-format-14 $(git rev-parse --short "$merge_base")' formats" \
+  "the changed lines (clang-format-14 -i FILE the whole file)"
 exit 1
