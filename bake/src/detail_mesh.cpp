@@ -167,9 +167,9 @@ bool insideCircumcircle(const LocalPoint& a, const LocalPoint& b, const LocalPoi
   if (std::abs(d) < 1e-12) return false;
   const double ux = (cz * (bx * bx + bz * bz) - bz * (cx * cx + cz * cz)) / d;
   const double uz = (bx * (cx * cx + cz * cz) - cx * (bx * bx + bz * bz)) / d;
-  const double r2 = ux * ux + uz * uz;
+  const double radiusSquared = ux * ux + uz * uz;
   const double px = p.x - a.x - ux, pz = p.z - a.z - uz;
-  return px * px + pz * pz < r2 * (1 - 1e-9);
+  return px * px + pz * pz < radiusSquared * (1 - 1e-9);
 }
 
 /// Lawson flips from the edges opposite the new point `p` until the mesh is locally Delaunay.

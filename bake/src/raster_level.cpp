@@ -44,19 +44,13 @@ constexpr int32_t kBucketCells = 32;
 constexpr int64_t kScanAllMaxTiles = 16;
 
 /// Ray triangles per cell of their own projected XZ area from which the Embree scene is built
-/// with its fast (Morton) builder instead of the SAH one. The Morton build costs about a fifth
-/// of the SAH build per triangle (oa_dm5: 28.8 M -> 6.3 M instructions) and its tree about 12 %
-/// more per ray, so it pays off where there are many triangles for the rays to trace: the ray
-/// cells go with the projected area of the ray triangles (floors and ceilings), the build cost
-/// with their count. Ray triangles per projected cell at the recast-demo preset, and the
-/// one-thread bake (median ms of 9 interleaved runs each, idle machine) with SAH -> Morton:
-/// oa_dm5 0.214 (Morton since the fifth round, -8.6 % instructions); dungeon 0.076, 16.48 ->
-/// 16.11 (scene 1.47 -> 0.80 ms, voxelize 9.51 -> 9.67); undulating 0.045, 31.56 -> 32.60
-/// (voxelize +1.7 ms); ctf_inyard 0.021, 70.61 -> 70.40; nav_test 0.008, 22.27 -> 22.74. The
-/// threshold lies between undulating and dungeon. At the default 0.1 m cells there are nine
-/// times the cells, so only far denser levels take the Morton builder. The hits a ray collects,
-/// and so the output, do not depend on the tree: all five levels bake to the same bytes with
-/// either builder.
+/// with its fast (Morton) builder instead of the SAH one. The Morton build costs a fraction of
+/// the SAH build per triangle and its tree a little more per ray, so it pays off where there are
+/// many triangles for the rays to trace: the ray cells go with the projected area of the ray
+/// triangles (floors and ceilings), the build cost with their count. The threshold lies between
+/// the densities of the reference levels that gain from Morton and those that lose
+/// (docs/benchmarks.md, "Measurements behind the bake's constants"). The hits a ray collects,
+/// and so the output, do not depend on the tree: the same bytes come out with either builder.
 constexpr double kMortonTrianglesPerCell = 0.06;
 
 /// Triangles per chunk of the facts pass, which the pool's threads take in turn.
@@ -64,13 +58,11 @@ constexpr size_t kFactsChunkTriangles = 4096;
 
 /// Ray triangles from which the Embree scene is built on all of the bake's threads. Below, one
 /// thread builds it while another makes the triangle index: a small scene builds no faster on
-/// two (oa_dm5, 6,600 ray triangles: 0.62 ms on two Embree threads, 0.58 ms on one; the five
-/// reference levels have 1,000 to 6,600). A 500 m generated terrain (76,000) takes 24 ms to
-/// prepare on one thread, 15 ms with the build on two.
+/// two threads, a large one does (docs/benchmarks.md, "Measurements behind the bake's constants").
 constexpr size_t kParallelSceneTriangles = 20000;
 
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists
-/// hold thousands of ids, where it takes a tenth of std::sort's instructions.
+/// hold thousands of ids, where it costs far less than std::sort.
 void sortTriangleIds(std::vector<uint32_t>& ids) {
   constexpr int kDigitBits = 11;
   constexpr uint32_t kDigitCount = 1u << kDigitBits;
@@ -92,7 +84,7 @@ void sortTriangleIds(std::vector<uint32_t>& ids) {
 
 /// The process's Embree device for `threads` build threads, created on first use and kept:
 /// Embree recommends one device per application, and creating one (with its thread pool) costs
-/// 0.2-0.3 ms, 1-2 % of a small level's bake. Devices are thread-safe; they are never released
+/// a noticeable part of a small level's bake. Devices are thread-safe; they are never released
 /// (the process's exit reclaims them). The map is never destroyed either, so that the devices
 /// stay reachable for leak checkers to the end.
 RTCDevice sharedDevice(int threads) {
@@ -122,8 +114,8 @@ class EmbreeRasterLevel final : public RasterLevel {
   /// threads take in turn, then the scene on one thread while another makes the index. On one
   /// thread everything runs in that order. No result depends on the threads.
   Status init(WorkerPool& pool, const std::function<void()>& sideJob) {
-    // Every entry is written by the facts pass, so none is initialised first (1.3 MB on oa_dm5,
-    // which would be written twice, the first time on one thread).
+    // Every entry is written by the facts pass, so none is initialised first (a large level's
+    // tables would be written twice, the first time on one thread).
     triangleInfo_ = std::make_unique_for_overwrite<TriangleInfo[]>(mesh_.triangleCount());
     triangleBoxes_ = std::make_unique_for_overwrite<XZBox[]>(mesh_.triangleCount());
     const TileGrid grid = tileGridFor(mesh_, config_);
@@ -458,8 +450,8 @@ class EmbreeRasterLevel final : public RasterLevel {
   /// kParallelSceneTriangles or more, else on one.
   Status buildScene(int threads) {
     // Steep triangles are captured by the conservative raster; the rays only need the rest,
-    // and of those only the ones a ray sample can reach (oa_dm5: half of them lie between the
-    // sample points, too small to be hit).
+    // and of those only the ones a ray sample can reach (the others lie between the sample
+    // points, too small to be hit).
     for (uint32_t t = 0; t < mesh_.triangleCount(); ++t) {
       if (triangleInfo_[t].rayReachable) rayTriangles_.push_back(t);
     }

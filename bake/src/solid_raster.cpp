@@ -80,7 +80,7 @@ struct PieceSink {
 /// Appends the solid span of `piece` (the part of a triangle over one column), unless the
 /// column's previous piece makes it redundant; replaces that piece when the new one makes it
 /// redundant (pieceIsRedundant). Neighbouring wall triangles often give a column the same or a
-/// nested y-range: on oa_dm5 this keeps 40 % of the pieces.
+/// nested y-range, so many pieces go.
 void emitPiece(const ClipPolygon& piece, uint32_t column, float cellHeightM, PieceSink& sink) {
   float minY = piece.verts[0].y, maxY = minY;
   for (int i = 1; i < piece.count; ++i) {

@@ -68,7 +68,8 @@ using Clock = std::chrono::steady_clock;
 constexpr uint32_t kInputHashVersion = 3;
 
 /// zstd level of the tile blobs. Level 3 compresses about 3x faster than 9 on our tiles for
-/// files a few percent larger (docs/benchmarks.md, "Speed work").
+/// files a few percent larger (docs/benchmarks.md,
+/// "Measurements behind the bake's constants").
 constexpr int kZstdLevel = 3;
 
 double millisecondsSince(Clock::time_point start) {

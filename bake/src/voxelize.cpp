@@ -258,9 +258,8 @@ struct VoxelizeScratch {
 /// on a cell edge does not leak into the cell. One sample a side, not one near each of its two
 /// corners: a floor that covers only a corner of the cell, short of the side's middle (a
 /// diagonal edge), is missed, which moves that outline by less than half a cell (an agent
-/// radius of a cell or more erodes such cells away anyway). On the five reference levels the
-/// walkable area moved by at most 0.13 % (dungeon) and the polygon count by at most 4 of 623
-/// (ctf_inyard), while a bake casts a third fewer edge rays (2-5 % of its time).
+/// radius of a cell or more erodes such cells away anyway), while a bake casts a third fewer edge
+/// rays (docs/benchmarks.md, "Measurements behind the bake's constants").
 constexpr float kEdgeSamples[4][2] = {
     {kEdgeSampleMin, 0.5f}, {0.5f, kEdgeSampleMax}, {kEdgeSampleMax, 0.5f}, {0.5f, kEdgeSampleMin}};
 

@@ -13,8 +13,9 @@
 /// publish. A query is timed in the phase it started and ended in. Every response is checked: a
 /// status other than ok/partial, or a polygon ref that is not valid in the snapshot the query
 /// ran on, counts as failed.
-/// JSON (a contract, issue 5): {"queries", "failed", "swaps", "median_us", "p99_us",
-/// "p99_us_while_swapping", "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
+/// JSON (a contract: keys may be added, never renamed or dropped; docs/benchmarks.md, "Hot
+/// swap"): {"queries", "failed", "swaps", "median_us", "p99_us", "p99_us_while_swapping",
+/// "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
 /// time of one tile swap; plus "changed_tiles", "threads", "seconds", "swaps_per_s", and
 /// "failed_by" (reason -> count: a status name, "invalid_ref", or "random_point_<status>").
 

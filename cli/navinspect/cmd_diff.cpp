@@ -1,7 +1,8 @@
 /// @file cmd_diff.cpp
 /// `navinspect diff A.nav B.nav [--json] [--svg FILE]`: which tiles were added, removed, changed
 /// or left unchanged between two bakes (matched by x, z, layer; compared by content hash), with
-/// polygon counts and walkable areas before and after. The JSON keys are a contract (issue 5).
+/// polygon counts and walkable areas before and after. The JSON keys are a contract
+/// (docs/format.md, "Looking inside: navinspect").
 
 #include <cstdio>
 #include <iostream>

@@ -1,7 +1,7 @@
 /// @file cmd_info.cpp
 /// `navinspect info FILE.nav [--json] [--tiles]`: what a .nav holds. Every tile is decoded (to
 /// count vertices and to prove the file is sound), so a corrupt file is an error, exit 2.
-/// The JSON keys are a contract (issue 2): see docs/format.md and README "navinspect".
+/// The JSON keys are a contract: docs/format.md, "Looking inside: navinspect".
 
 #include <cstdio>
 #include <iostream>

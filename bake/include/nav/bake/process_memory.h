@@ -6,9 +6,9 @@
 /// bake: page faults and Embree's start").
 ///
 /// Why: a process that imports a level and bakes it once (navbake) would otherwise take most of
-/// its bake's large buffers as fresh pages from the system, each first touch a page fault. On
-/// the VMs we measure on a fault costs ~8 us, and a first bake of oa_dm5 faulted ~870 pages
-/// (7 ms of 24). With these settings the bake reuses the memory the import freed.
+/// its bake's large buffers as fresh pages from the system, each first touch a page fault, which
+/// is dear on a virtual machine (docs/benchmarks.md, "First bake"). With these settings the bake
+/// reuses the memory the import freed.
 ///
 /// Threading: call configureProcessAllocator() once, at program start, before any other thread
 /// exists. prepareBakeRuntime() may be called from any thread at any time, also beside a bake.
@@ -33,14 +33,13 @@ bool configureProcessAllocator(const AllocatorPolicy& policy = {});
 
 /// Gets a process ready for its first bake of `config` on `threads` threads (0 = every core), so
 /// that the bake does not pay one-time costs:
-/// - Embree's start (its task scheduler, the libraries it loads, its code's first page faults:
-///   2-3 ms on our VMs), by baking a built-in 6 m floor with a wall on this thread;
+/// - Embree's start (its task scheduler, the libraries it loads, its code's first page faults),
+///   by baking a built-in 6 m floor with a wall on this thread;
 /// - the fresh heaps of the bake's worker threads: glibc gives each thread a heap of its own and
 ///   hands the heap of a thread that ended to the next one it starts. This touches about one
 ///   tile's worth of memory (224 bytes a column) in this thread's heap and, for more than two
 ///   threads, in the heaps of threads - 2 more short-lived threads (counting up to the cores),
-///   so that the bake's workers start on warm pages (oa_dm5's first bake on two threads:
-///   14.8 -> 8.7 ms).
+///   so that the bake's workers start on warm pages.
 /// Run it on a thread of its own that ends before the bake starts: navbake runs it beside the
 /// import, which takes one thread. bakeLevel() works without it; it never changes the output.
 void prepareBakeRuntime(int threads, const BakeConfig& config);
