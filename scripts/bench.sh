@@ -4,13 +4,21 @@
 # the writer at normal and at background priority)
 # and prints one table line per measurement beside Recast/Detour's reference figures.
 # Usage: bash scripts/bench.sh [OUT_DIR]   (default build/bench; JSON of every run is kept there)
+# The same figures go to OUT_DIR/<cpu>/bake.csv, query.csv and hotswap.csv (<cpu>: lscpu's model
+# name, lower case, dashes for spaces). NAV_SHARED_DIR names shared/ when it is not ../shared.
 # Run it on an idle machine: wall times on a shared one say more about the load than the code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-shared=../shared
+shared=${NAV_SHARED_DIR:-../shared}
 [[ -d $shared/levels ]] || { echo "bench.sh: $shared/levels not found (the benchmarks need ../shared)" >&2; exit 2; }
 out=${1:-build/bench}
 mkdir -p "$out"
+cpu=$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1 | tr 'A-Z' 'a-z' | tr -cs 'a-z0-9' '-' | sed 's/^-*//; s/-*$//')
+csv="$out/${cpu:-unknown-cpu}"
+mkdir -p "$csv"
+echo "level,bake_ms_1t,bake_ms_2t,recast_reference_ms,recast_here_ms_1t,recast_here_ms_2t,first_bake_ms_1t,first_bake_ms_2t" > "$csv/bake.csv"
+echo "level,median_us_1t,detour_reference_median_us,queries_per_s_1t,queries_per_s_2t" > "$csv/query.csv"
+echo "level,writer_nice,changed_tiles,queries,failed,swaps_per_s,p99_us,p99_us_while_swapping,swap_p99_us" > "$csv/hotswap.csv"
 bash scripts/build.sh navbake navbench > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
 bin=build/cli
 levels=(dungeon nav_test undulating ctf_inyard oa_dm5)
@@ -38,10 +46,11 @@ for level in "${levels[@]}"; do
   first1=$(field "$out/bake_${level}_t1.json" first_bake_ms)
   first2=$(field "$out/bake_${level}_t2.json" first_bake_ms)
   awk -v l="$level" -v a="$one" -v b="$two" -v r="$recast" -v h1="${here1:-0}" -v h2="${here2:-0}" \
-      -v f1="$first1" -v f2="$first2" 'BEGIN {
+      -v f1="$first1" -v f2="$first2" -v csv="$csv/bake.csv" 'BEGIN {
     printf "| %s | %.1f | %.1f | %.1f | %.2fx | %.2fx |", l, a, b, r, a / r, b / r
     if (h1 > 0) printf " %.1f | %.2fx | %.2fx |", h1, a / h1, b / h2; else printf " - | - | - |"
-    printf " %.1f / %.1f |\n", f1, f2 }'
+    printf " %.1f / %.1f |\n", f1, f2
+    printf "%s,%s,%s,%s,%s,%s,%s,%s\n", l, a, b, r, h1, h2, f1, f2 >> csv }'
 done
 
 echo
@@ -59,7 +68,8 @@ for level in "${levels[@]}"; do
   qps1=$(field "$out/query_${level}_t1.json" queries_per_s)
   qps2=$(field "$out/query_${level}_t2.json" queries_per_s)
   awk -v l="$level" -v m="$median" -v d="$detour" -v a="$qps1" -v b="$qps2" \
-    'BEGIN { printf "| %s | %.2f | %.2f | %.2fx | %.0f | %.0f | %.2fx |\n", l, m, d, m / d, a, b, b / a }'
+    -v csv="$csv/query.csv" 'BEGIN { printf "| %s | %.2f | %.2f | %.2fx | %.0f | %.0f | %.2fx |\n", l, m, d, m / d, a, b, b / a
+    printf "%s,%s,%s,%s,%s\n", l, m, d, a, b >> csv }'
 done
 
 echo
@@ -75,6 +85,8 @@ for level in "${levels[@]}"; do
     awk -v l="$level" -v n="nice $nice" -v c="$(field "$json" changed_tiles)" -v q="$(field "$json" queries)" \
       -v f="$(field "$json" failed)" -v s="$(field "$json" swaps_per_s)" -v r="$(field "$json" p99_us)" \
       -v w="$(field "$json" p99_us_while_swapping)" -v p="$(field "$json" swap_p99_us)" \
-      'BEGIN { printf "| %s | %s | %d | %d | %d | %.0f | %.1f | %.1f | %.2fx | %.1f |\n", l, n, c, q, f, s, r, w, w / r, p }'
+      -v csv="$csv/hotswap.csv" -v k="$nice" \
+      'BEGIN { printf "| %s | %s | %d | %d | %d | %.0f | %.1f | %.1f | %.2fx | %.1f |\n", l, n, c, q, f, s, r, w, w / r, p
+        printf "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", l, k, c, q, f, s, r, w, p >> csv }'
   done
 done
