@@ -49,8 +49,10 @@ constexpr int64_t kScanAllMaxTiles = 16;
 /// many triangles for the rays to trace: the ray cells go with the projected area of the ray
 /// triangles (floors and ceilings), the build cost with their count. The threshold lies between
 /// the densities of the reference levels that gain from Morton and those that lose
-/// (docs/benchmarks.md, "Measurements behind the bake's constants"). The hits a ray collects,
-/// and so the output, do not depend on the tree: the same bytes come out with either builder.
+/// (docs/benchmarks.md, "Measurements behind the bake's constants"). At the default 0.1 m cells
+/// there are nine times the cells, so only far denser levels take the Morton builder. The hits
+/// a ray collects, and so the output, do not depend on the tree: the same bytes come out with
+/// either builder.
 constexpr double kMortonTrianglesPerCell = 0.06;
 
 /// Triangles per chunk of the facts pass, which the pool's threads take in turn.
@@ -58,7 +60,8 @@ constexpr size_t kFactsChunkTriangles = 4096;
 
 /// Ray triangles from which the Embree scene is built on all of the bake's threads. Below, one
 /// thread builds it while another makes the triangle index: a small scene builds no faster on
-/// two threads, a large one does (docs/benchmarks.md, "Measurements behind the bake's constants").
+/// two threads, a large one does (docs/benchmarks.md, "Measurements behind the bake's
+/// constants").
 constexpr size_t kParallelSceneTriangles = 20000;
 
 /// Sorts triangle ids ascending: an LSD radix sort, three 11-bit digits. The gathered lists

@@ -3,8 +3,9 @@
 /// Internal to nav::bake: the threads of one bake, started once and reused by every parallel
 /// step (the prepare's halves, the tiles), instead of a std::thread per step: on a virtual
 /// machine a new thread, or one woken from sleep, can take long to start running, several times
-/// per bake (docs/benchmarks.md, "Measurements behind the bake's constants"). Between steps the workers spin for a short while (kSpinMicroseconds) before they
-/// sleep, so that a step following within that time starts on all threads at once.
+/// per bake (docs/benchmarks.md, "Measurements behind the bake's constants"). Between steps the
+/// workers spin for a short while (kSpinMicroseconds) before they sleep, so that a step following
+/// within that time starts on all threads at once.
 ///
 /// Threading: one thread, the owner, creates the pool and calls run(); run() is not reentrant
 /// and must not be called from a job. The workers only run the jobs run() hands them.

@@ -15,8 +15,8 @@
 /// ran on, counts as failed.
 /// JSON (a contract: keys may be added, never renamed or dropped; docs/benchmarks.md, "Hot
 /// swap"): {"queries", "failed", "swaps", "median_us", "p99_us", "p99_us_while_swapping",
-/// "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the
-/// time of one tile swap; plus "changed_tiles", "threads", "seconds", "swaps_per_s", and
+/// "swap_p99_us"}; median_us and p99_us are at rest, swap_p99_us is the time of one tile swap;
+/// plus "changed_tiles", "threads", "seconds", "swaps_per_s", and
 /// "failed_by" (reason -> count: a status name, "invalid_ref", or "random_point_<status>").
 
 #include <nlohmann/json.hpp>

@@ -4,8 +4,9 @@
 /// every pair of PAIRS, R times, on N threads sharing one NavMesh (each with its own NavQuery
 /// and reused buffers). Loading and a warm-up pass on every thread come before the clock starts;
 /// the timed part does no I/O. JSON (a contract: keys may be added, never renamed or dropped;
-/// docs/benchmarks.md, "Query"): {"queries", "threads", "median_us", "p99_us", "queries_per_s"}, plus "pairs", "repeat" and "complete" (pairs whose path reached
-/// the end polygon, from the warm-up pass).
+/// docs/benchmarks.md, "Query"): {"queries", "threads", "median_us", "p99_us", "queries_per_s"},
+/// plus "pairs", "repeat" and "complete" (pairs whose path reached the end polygon, from the
+/// warm-up pass).
 
 #include <nlohmann/json.hpp>
 

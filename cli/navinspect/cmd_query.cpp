@@ -2,8 +2,9 @@
 /// `navinspect query FILE.nav --pairs PAIRS [--extents X,Y,Z] [--smooth none|low|medium|high]
 /// [--json]`: runs one path request per line of PAIRS (`sx sy sz ex ey ez`) through the runtime
 /// (nearest polygons, A*, funnel, optional Bezier smoothing) and prints each path. The JSON is
-/// a contract (docs/format.md, "Looking inside: navinspect"): an array, one object per line in order, with "found", "complete",
-/// "length_m", "corridor_polygons", "nodes" and "points" ([[x, y, z], ...]).
+/// a contract (docs/format.md, "Looking inside: navinspect"): an array, one object per line in
+/// order, with "found", "complete", "length_m", "corridor_polygons", "nodes" and "points"
+/// ([[x, y, z], ...]).
 
 #include <nlohmann/json.hpp>
 
