@@ -141,6 +141,8 @@ step_asan() {
   local dir="$ROOT/build-asan"
   configure "$dir" "address,undefined" "$CC_BIN" "$CXX_BIN" || return 1
   run cmake --build "$dir" -j "$JOBS" || return 1
+  # Executables of targets that no longer exist would be taken for [concurrency] tests below.
+  run ninja -C "$dir" -t cleandead > /dev/null || return 1
   local status=0 i
   for i in $(seq 1 "$REPEAT"); do
     sanitizer_env "$dir/sanitizer-logs"
