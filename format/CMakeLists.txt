@@ -1,5 +1,6 @@
 # nav::format: the .nav container and tile blob codec. Depends on zstd only.
 add_library(nav_format STATIC
+  src/assert.cpp
   src/bake_config.cpp
   src/config_fields.cpp
   src/container_codec.cpp
