@@ -141,16 +141,15 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
   out.restUs.reserve(1u << 20);
   out.swappingUs.reserve(1u << 20);
   for (int current = phase.load(); current != kStop; current = phase.load()) {
-    // The end points are drawn from the snapshot the path then runs on (runPathRequest keeps
-    // the hold and ends it): a point drawn before a swap can lie on an island the new tile no
-    // longer has, and "no polygon near the start" would be the right answer, not a failure.
-    query.hold();
+    // The end points are drawn from the snapshot the path then runs on (the hold lasts the
+    // iteration): a point drawn before a swap can lie on an island the new tile no longer has,
+    // and "no polygon near the start" would be the right answer, not a failure.
+    const runtime::SnapshotHold hold(query);
     const runtime::RandomPoint from = query.findRandomPoint(request.filter, rng);
     const runtime::RandomPoint to = query.findRandomPoint(request.filter, rng);
     if (from.status != runtime::QueryStatus::Ok || to.status != runtime::QueryStatus::Ok) {
       ++out.failed;  // the mesh always holds A's unchanged tiles: a random point must exist
       ++out.failedBy[std::string("random_point_") + runtime::toString(from.status != runtime::QueryStatus::Ok ? from.status : to.status)];
-      query.unhold();
       continue;
     }
     request.start = from.point;

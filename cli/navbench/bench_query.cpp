@@ -49,7 +49,7 @@ struct QueryKernel {
     const runtime::PathResult path = query.findPath(from.ref, to.ref, from.point, to.point, filter, corridor);
     if (!runtime::hasResult(path.status) || corridor.empty()) return false;
     query.findStraightPath(from.point, to.point, corridor, corners);  // clamps the end onto the last polygon
-    return path.complete;
+    return path.complete();
   }
 
   runtime::NavQuery query;

@@ -45,8 +45,8 @@ runtime::SmoothQuality smoothQualityOf(const std::string& name) {
 nlohmann::json responseToJson(const runtime::PathResponse& response) {
   nlohmann::json points = nlohmann::json::array();
   for (const Vec3& p : response.points) points.push_back({p.x, p.y, p.z});
-  return {{"found", response.found},
-          {"complete", response.complete},
+  return {{"found", response.found()},
+          {"complete", response.complete()},
           {"length_m", response.lengthM},
           {"corridor_polygons", response.corridor.size()},
           {"nodes", response.nodesTouched},
@@ -55,7 +55,7 @@ nlohmann::json responseToJson(const runtime::PathResponse& response) {
 
 void printHuman(size_t line, const runtime::PathResponse& response) {
   std::printf("%zu: %s, %s, %.3f m, %zu polygons, %u nodes, %zu points\n", line,
-              response.found ? "found" : "not found", response.complete ? "complete" : "incomplete",
+              response.found() ? "found" : "not found", response.complete() ? "complete" : "incomplete",
               response.lengthM, response.corridor.size(), response.nodesTouched, response.points.size());
 }
 

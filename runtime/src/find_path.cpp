@@ -22,6 +22,7 @@
 
 #include "islands.h"
 #include "mesh_access.h"
+#include "nav/format/assert.h"
 #include "nav/runtime/nav_query.h"
 #include "query_scratch.h"
 
@@ -42,10 +43,9 @@ float distM(const Vec3& a, const Vec3& b) {
 #endif
 }
 
-/// Entry points stay this fraction of the portal's length away from its ends. On the five
-/// ../shared levels 0.2 was no worse than midpoints on any level's median or p95; 0, 0.05 and 0.1
-/// were worse on oa_dm5's p95 (0 also on ctf_inyard's): a point hugging a portal end overstates
-/// the next leg when the path must swing out again (docs/benchmarks.md, "Path quality").
+/// Entry points stay this fraction of the portal's length away from its ends: a point hugging a
+/// portal end overstates the next leg when the path must swing out again (docs/benchmarks.md,
+/// "Path quality").
 constexpr float kEntryMargin = 0.2f;
 
 /// std::clamp(s, kEntryMargin, 1 - kEntryMargin) as two SSE instructions where there are: GCC
@@ -97,7 +97,7 @@ class PathSearch {
   /// the pool cannot grow.
   SearchOutcome run(PolyRef startRef, const Vec3& startPos) {
     pool_.beginSearch(snapshot_.polygonCount());
-    const uint32_t start = pool_.addNode(snapshot_.denseIndexOf(startRef), startRef);
+    const uint32_t start = pool_.addNode(detail::dataOf(snapshot_).denseIndexOf(startRef), startRef);
     pool_.nodes[start].pos = startPos;
     pool_.push(start, distM(startPos, endPos_) * heuristicScale_);
     SearchOutcome outcome;
@@ -131,7 +131,7 @@ class PathSearch {
 
   void expand(uint32_t current) {
     const SearchNode& node = pool_.nodes[current];
-    const detail::SlotEntry& entry = snapshot_.slots()[slotOf(node.ref)];
+    const detail::SlotEntry& entry = detail::dataOf(snapshot_).slots()[slotOf(node.ref)];
     From from;
     from.pos = node.pos;
     from.goal = endPos_;
@@ -199,13 +199,22 @@ class PathSearch {
   bool budgetHit_ = false;
 };
 
+/// Why a search's corridor ends short of the end polygon (None: it reaches it). The budget stops
+/// the search before the end is reached, so a search that hit it never reached the end.
+PartialReason partialReasonOf(const SearchOutcome& outcome, bool endReachable) {
+  NAV_ASSERT(!(outcome.budgetHit && outcome.reached));
+  if (outcome.budgetHit) return PartialReason::NodeBudget;
+  return outcome.reached && endReachable ? PartialReason::None : PartialReason::Unreachable;
+}
+
 /// Walks parents back from `last` and writes the corridor from the start (a prefix when the
 /// span is too small).
 void writeCorridor(const std::vector<SearchNode>& nodes, std::vector<uint32_t>& chain, uint32_t last,
                    std::span<PolyRef> corridor, PathResult& result) {
   chain.clear();
-  for (uint32_t node = last; node != UINT32_MAX && chain.size() <= nodes.size(); node = nodes[node].parent) {
-    chain.push_back(node);  // (the size guard is defensive: parents never form a cycle)
+  for (uint32_t node = last; node != UINT32_MAX; node = nodes[node].parent) {
+    NAV_ASSERT(chain.size() < nodes.size());  // parents never form a cycle
+    chain.push_back(node);
   }
   result.polysNeeded = chain.size();
   result.polyCount = std::min(chain.size(), corridor.size());
@@ -343,7 +352,7 @@ struct PartialTarget {
 std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef,
                                                    const Vec3& endPos, const QueryFilter& filter,
                                                    std::vector<uint32_t>& firstIndex) {
-  const detail::IslandTable* islands = snapshot.islands();
+  const detail::IslandTable* islands = detail::dataOf(snapshot).islands();
   if (islands == nullptr) return std::nullopt;
   const uint32_t island = islands->islandOf(snapshot, startRef);
   if (island == islands->islandOf(snapshot, endRef)) return std::nullopt;
@@ -444,14 +453,12 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
-  const bool complete = outcome.reached && endReachable;
-  result.complete = complete;
-  result.budgetHit = outcome.budgetHit;
+  result.partialReason = partialReasonOf(outcome, endReachable);
   result.nodesTouched = nodesTouched;
   if (result.polyCount < result.polysNeeded) {
     result.status = QueryStatus::BufferTooSmall;
   } else {
-    result.status = complete ? QueryStatus::Ok : QueryStatus::Partial;
+    result.status = result.partialReason == PartialReason::None ? QueryStatus::Ok : QueryStatus::Partial;
   }
   return result;
 }

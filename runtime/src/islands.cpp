@@ -41,7 +41,7 @@ class DisjointSets {
 /// Joins, for the tile in `slot`, the part of each portal polygon with the part of every polygon
 /// its cross-tile links lead to (snapshot-wide part indices, table.firstPartBySlot).
 void joinAcrossTiles(const Snapshot& snapshot, const IslandTable& table, uint32_t slot, DisjointSets& sets) {
-  const SlotEntry& entry = snapshot.slots()[slot];
+  const SlotEntry& entry = detail::dataOf(snapshot).slots()[slot];
   const MeshTile& tile = *entry.tile;
   for (const auto& side : tile.portalEdges) {
     for (const auto& [poly, edge] : side) {
@@ -49,7 +49,7 @@ void joinAcrossTiles(const Snapshot& snapshot, const IslandTable& table, uint32_
       for (const CrossLink& link : crossLinksOfChecked(snapshot, encodePolyRef(entry.salt, slot, poly))) {
         if (link.edge != edge) continue;
         const uint32_t targetSlot = slotOf(link.target);
-        const MeshTile& target = *snapshot.slots()[targetSlot].tile;
+        const MeshTile& target = *detail::dataOf(snapshot).slots()[targetSlot].tile;
         sets.join(from, table.firstPartBySlot[targetSlot] + target.parts.partOf[polyIndexOf(link.target)]);
       }
     }
@@ -93,7 +93,7 @@ TileParts buildTileParts(const MeshTile& tile) {
 
 std::shared_ptr<const IslandTable> buildIslands(const Snapshot& snapshot) {
   auto table = std::make_shared<IslandTable>();
-  const std::span<const SlotEntry> slots = snapshot.slots();
+  const std::span<const SlotEntry> slots = detail::dataOf(snapshot).slots();
   uint32_t partCount = 0;
   table->firstPartBySlot.resize(slots.size());
   for (uint32_t slot = 0; slot < slots.size(); ++slot) {

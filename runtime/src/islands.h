@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nav/runtime/nav_mesh.h"
+#include "snapshot_data.h"
 
 namespace nav::runtime::detail {
 
@@ -43,7 +44,7 @@ struct IslandTable {
   /// The island of polygon `ref` (valid in the snapshot the table belongs to).
   uint32_t islandOf(const Snapshot& snapshot, PolyRef ref) const noexcept {
     const uint32_t slot = slotOf(ref);
-    return islandOfPart[firstPartBySlot[slot] + snapshot.slots()[slot].tile->parts.partOf[polyIndexOf(ref)]];
+    return islandOfPart[firstPartBySlot[slot] + detail::dataOf(snapshot).slots()[slot].tile->parts.partOf[polyIndexOf(ref)]];
   }
   /// The parts of island `island`.
   std::span<const PartAt> partsOf(uint32_t island) const noexcept {
@@ -66,7 +67,7 @@ struct IslandTable {
 /// Calls fn(ref, surfaceBox) for every polygon of part `at` of `snapshot`.
 template <class Fn>
 void forEachPartPoly(const Snapshot& snapshot, PartAt at, Fn&& fn) {
-  const SlotEntry& entry = snapshot.slots()[at.slot];
+  const SlotEntry& entry = detail::dataOf(snapshot).slots()[at.slot];
   const TileParts& parts = entry.tile->parts;
   for (uint32_t k = parts.firstByPart[at.part]; k < parts.firstByPart[at.part + 1]; ++k) {
     fn(encodePolyRef(entry.salt, at.slot, parts.polys[k]), parts.boxes[k]);
@@ -75,7 +76,7 @@ void forEachPartPoly(const Snapshot& snapshot, PartAt at, Fn&& fn) {
 
 /// Number of polygons of part `at` of `snapshot`.
 inline uint32_t partSize(const Snapshot& snapshot, PartAt at) {
-  const TileParts& parts = snapshot.slots()[at.slot].tile->parts;
+  const TileParts& parts = detail::dataOf(snapshot).slots()[at.slot].tile->parts;
   return parts.firstByPart[at.part + 1] - parts.firstByPart[at.part];
 }
 

@@ -6,6 +6,7 @@
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/nav_query.h"
 #include "poly_geometry.h"
+#include "snapshot_data.h"
 
 namespace nav::runtime {
 
@@ -22,13 +23,13 @@ struct PolyView {
 
 /// +1 when the polygon runs counter-clockwise in the (x, z) frame, else -1 (precomputed).
 inline float windingOf(const Snapshot& snapshot, PolyRef ref) {
-  return snapshot.slots()[slotOf(ref)].tile->winding[polyIndexOf(ref)];
+  return detail::dataOf(snapshot).slots()[slotOf(ref)].tile->winding[polyIndexOf(ref)];
 }
 
 /// Resolves a valid ref.
 inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
   const uint32_t slot = slotOf(ref);
-  const detail::SlotEntry& entry = snapshot.slots()[slot];
+  const detail::SlotEntry& entry = detail::dataOf(snapshot).slots()[slot];
   const uint32_t index = polyIndexOf(ref);
   return PolyView{&entry.tile->data, &entry.tile->data.polys[index], slot, entry.salt, index,
                   static_cast<float>(entry.tile->winding[index]), &entry.tile->detailLookup};
@@ -36,7 +37,7 @@ inline PolyView view(const Snapshot& snapshot, PolyRef ref) {
 
 /// Snapshot::crossLinksOf without its validity check (the ref was checked already).
 inline std::span<const detail::CrossLink> crossLinksOfChecked(const Snapshot& snapshot, PolyRef ref) {
-  const detail::TileLinks& links = *snapshot.slots()[slotOf(ref)].links;
+  const detail::TileLinks& links = *detail::dataOf(snapshot).slots()[slotOf(ref)].links;
   const uint32_t poly = polyIndexOf(ref);
   if (poly + 1 >= links.firstByPoly.size()) return {};
   return std::span<const detail::CrossLink>(links.links)
@@ -65,7 +66,7 @@ void forEachNeighbourPoly(const Snapshot& snapshot, const detail::SlotEntry& ent
   const Poly& poly = tile.polys[polyIndexOf(ref)];
   const int count = poly.vertCount;
   for (const detail::CrossLink& link : crossLinksOfChecked(snapshot, ref)) {
-    const detail::SlotEntry& target = snapshot.slots()[slotOf(link.target)];
+    const detail::SlotEntry& target = detail::dataOf(snapshot).slots()[slotOf(link.target)];
     const uint32_t index = polyIndexOf(link.target);
     const int e = static_cast<int>(link.edge);
     const Vec3& a = tile.verts[poly.verts[e]];
@@ -79,7 +80,7 @@ void forEachNeighbourPoly(const Snapshot& snapshot, const detail::SlotEntry& ent
 /// view of `ref`); a-b as in forEachNeighbourPoly.
 template <class Fn>
 void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, Fn&& fn) {
-  forEachNeighbourPoly(snapshot, snapshot.slots()[p.slot], ref,
+  forEachNeighbourPoly(snapshot, detail::dataOf(snapshot).slots()[p.slot], ref,
                        [&](PolyRef next, const Poly&, uint32_t, int edge, const Vec3& a, const Vec3& b) {
                          fn(next, edge, a, b);
                        });
@@ -93,7 +94,7 @@ Vec3 closestPointOn(const PolyView& p, const Vec3& pos, bool& overPoly);
 /// triangles, else the polygon's fan - and closestPointOn's points lie inside it). Worked out
 /// once when the tile is added (detail::MeshTile::surfaceBoxes).
 inline const Aabb& surfaceBoxOf(const Snapshot& snapshot, PolyRef ref) {
-  return snapshot.slots()[slotOf(ref)].tile->surfaceBoxes[polyIndexOf(ref)];
+  return detail::dataOf(snapshot).slots()[slotOf(ref)].tile->surfaceBoxes[polyIndexOf(ref)];
 }
 
 /// A lower bound of the squared 3D distance from pos to closestPointOn(p, pos), given the

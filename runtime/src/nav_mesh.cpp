@@ -24,6 +24,7 @@
 #include <string>
 
 #include "snapshot_builder.h"
+#include "snapshot_data.h"
 #include "tile_links.h"
 
 namespace nav::runtime {
@@ -41,12 +42,18 @@ Error tileError(const TileData& tile, const std::string& what) {
 }  // namespace
 
 NavMesh::NavMesh(const NavMeshParams& params) : params_(params) {
-  auto empty = std::make_shared<Snapshot>();
+  auto empty = std::make_shared<detail::SnapshotData>();
   empty->params_ = params;
   empty->version_ = 1;
   current_ = std::move(empty);
   currentRaw_.store(current_.get());
 }
+
+NavMesh::~NavMesh() = default;
+
+const TileData& PreparedTile::data() const noexcept { return tile_->data; }
+
+uint64_t PreparedTile::contentHash() const noexcept { return tile_->contentHash; }
 
 NavMeshParams NavMesh::paramsFor(const NavHeader& header) noexcept {
   NavMeshParams params;

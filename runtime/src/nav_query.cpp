@@ -12,6 +12,7 @@
 
 #include "islands.h"
 #include "mesh_access.h"
+#include "nav/format/assert.h"
 #include "query_scratch.h"
 
 namespace nav::runtime {
@@ -98,14 +99,14 @@ struct NearestSearch {
     const double distSq = overPoly ? aboveM * aboveM : dx * dx + dy * dy + dz * dz;
     if (distSq >= bestDistSq) return;
     bestDistSq = distSq;
-    const detail::SlotEntry& entry = snapshot.slots()[slot];
+    const detail::SlotEntry& entry = detail::dataOf(snapshot).slots()[slot];
     best = NearestPoly{QueryStatus::Ok, encodePolyRef(entry.salt, slot, polyIndex), point, overPoly};
   }
 
   /// Measures a polygon the point lies beside: its closest boundary point, and that point's
   /// surface height when the XZ distance alone does not rule it out.
   void measureBeside(uint32_t slot, uint32_t polyIndex, double boxYSq) {
-    const detail::MeshTile& meshTile = *snapshot.slots()[slot].tile;
+    const detail::MeshTile& meshTile = *detail::dataOf(snapshot).slots()[slot].tile;
     const TileData& tile = meshTile.data;
     Vec3 verts[geo::kMaxVerts];
     const int count = geo::polyVerts(tile, tile.polys[polyIndex], verts);
@@ -121,7 +122,7 @@ struct NearestSearch {
   void consider(uint32_t slot, uint32_t polyIndex, const Aabb& box) {
     const BoxGap gap = gapTo(box);
     if (lowerBoundSq(gap) >= bestDistSq) return;  // cannot win: skip its geometry
-    const detail::SlotEntry& entry = snapshot.slots()[slot];
+    const detail::SlotEntry& entry = detail::dataOf(snapshot).slots()[slot];
     const TileData& tile = entry.tile->data;
     const Poly& poly = tile.polys[polyIndex];
     if (!filter.passes(poly)) return;
@@ -158,7 +159,7 @@ struct NearestSearch {
   /// Considers every polygon of the tile in `slot` whose box overlaps the search box, in BV-tree
   /// order; stops at an exact hit.
   void searchTile(uint32_t slot) {
-    const TileData& tile = snapshot.slots()[slot].tile->data;
+    const TileData& tile = detail::dataOf(snapshot).slots()[slot].tile->data;
     if (!overlaps(tile.bounds, min, max)) return;
     if (tile.bvTree.empty()) {
       for (uint32_t p = 0; p < tile.polys.size() && !exactHit(); ++p) {
@@ -208,7 +209,7 @@ void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, s
       for (auto z = static_cast<int32_t>(z0); z <= static_cast<int32_t>(z1); ++z) {
         for (auto x = static_cast<int32_t>(x0); x <= static_cast<int32_t>(x1); ++x) {
           slots.clear();
-          snapshot.slotsAt(x, z, slots);
+          detail::dataOf(snapshot).slotsAt(x, z, slots);
           for (const uint32_t slot : slots) {
             if (!fn(slot)) return;
           }
@@ -217,7 +218,7 @@ void forEachTileIn(const Snapshot& snapshot, const Vec3& min, const Vec3& max, s
       return;
     }
   }
-  for (const detail::TileIndexEntry& entry : snapshot.index()) {
+  for (const detail::TileIndexEntry& entry : detail::dataOf(snapshot).index()) {
     if (!fn(entry.slot)) return;
   }
 }
@@ -230,7 +231,7 @@ NavQuery::NavQuery(const NavMesh& mesh) noexcept
 NavQuery::~NavQuery() { mesh_->unregisterReader(slot_); }
 
 const Snapshot& NavQuery::acquire() noexcept {
-  if (snapshot_ != nullptr && (held_ || snapshot_->version() == mesh_->version())) return *snapshot_;
+  if (snapshot_ != nullptr && (holds_ > 0 || snapshot_->version() == mesh_->version())) return *snapshot_;
   if (slot_ != nullptr) {
     snapshot_ = mesh_->pinCurrent(*slot_);  // lock-free: a hazard slot the writers respect
   } else {
@@ -244,12 +245,30 @@ void NavQuery::release() noexcept {
   if (slot_ != nullptr) slot_->reading.store(nullptr);
   fallback_.reset();
   snapshot_ = nullptr;
-  held_ = false;
 }
 
-void NavQuery::hold() noexcept {
-  acquire();
-  held_ = true;
+SnapshotHold::SnapshotHold(NavQuery& query) noexcept : query_(&query) {
+  query.acquire();
+  ++query.holds_;
+}
+
+SnapshotHold::~SnapshotHold() { end(); }
+
+SnapshotHold::SnapshotHold(SnapshotHold&& other) noexcept : query_(std::exchange(other.query_, nullptr)) {}
+
+SnapshotHold& SnapshotHold::operator=(SnapshotHold&& other) noexcept {
+  if (this != &other) {
+    end();
+    query_ = std::exchange(other.query_, nullptr);
+  }
+  return *this;
+}
+
+void SnapshotHold::end() noexcept {
+  if (query_ == nullptr) return;
+  NAV_ASSERT(query_->holds_ > 0);
+  --query_->holds_;
+  query_ = nullptr;
 }
 
 bool NavQuery::isValid(PolyRef ref) noexcept { return acquire().isValid(ref); }
@@ -300,7 +319,7 @@ Connection NavQuery::areConnected(PolyRef a, PolyRef b) noexcept {
   for (const PolyRef ref : {a, b}) {
     if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) return Connection{s, false};
   }
-  const detail::IslandTable* islands = snapshot.islands();  // set in every snapshot that holds a tile
+  const detail::IslandTable* islands = detail::dataOf(snapshot).islands();  // set in every snapshot that holds a tile
   const bool connected = islands != nullptr && islands->islandOf(snapshot, a) == islands->islandOf(snapshot, b);
   return Connection{QueryStatus::Ok, connected};
 }

@@ -12,6 +12,7 @@
 
 #include "nav/runtime/bezier.h"
 #include "poly_geometry.h"
+#include "snapshot_data.h"
 
 namespace nav::runtime {
 namespace {
@@ -51,7 +52,7 @@ std::optional<std::pair<Vec3, Vec3>> sharedEdge(const Snapshot& snapshot, PolyRe
       if (poly->neighbours[i] == edgeToPoly(polyIndexOf(to))) return std::pair{vertex(i), vertex(i + 1)};
     }
   }
-  for (const detail::CrossLink& link : snapshot.crossLinksOf(from)) {
+  for (const detail::CrossLink& link : detail::dataOf(snapshot).crossLinksOf(from)) {
     if (link.target != to) continue;
     const Vec3 a = vertex(link.edge), b = vertex(link.edge + 1);
     return std::pair{geo::lerp(a, b, link.tMin), geo::lerp(a, b, link.tMax)};

@@ -16,10 +16,13 @@ PathResponse failed(QueryStatus status, PathResponse response = {}) {
   return response;
 }
 
+/// True when the corridor of a search that gave one reaches the end polygon.
+bool reachesGoal(const PathResponse& response) { return response.partialReason == PartialReason::None; }
+
 /// Where the path ends: the end polygon when reached, else the point of the corridor's last
 /// polygon closest to the goal.
 PathPoint pathEnd(NavQuery& query, const NearestPoly& goal, const PathResponse& response) {
-  if (response.complete) return {goal.point, goal.ref};
+  if (reachesGoal(response)) return {goal.point, goal.ref};
   const PolyRef last = response.corridor.back();
   const PolyPoint closest = query.closestPointOnPoly(last, goal.point);
   return {closest.status == QueryStatus::Ok ? closest.point : goal.point, last};
@@ -53,7 +56,7 @@ QueryStatus postProcess(NavQuery& query, const PathRequest& request, const Neare
   const PathPoint start = snapEndpoint(query, request.modifiers.startSnap, request.start,
                                        {from.point, from.ref}, second);
   const PathPoint end = snapEndpoint(query, request.modifiers.endSnap,
-                                     response.complete ? request.end : endOnMesh.pos, endOnMesh, beforeLast);
+                                     reachesGoal(response) ? request.end : endOnMesh.pos, endOnMesh, beforeLast);
   std::vector<PathPoint> path;
   if (request.modifiers.funnel) {
     const QueryStatus status = funnelPath(query, start, end, response, path);
@@ -83,36 +86,34 @@ PathResponse runOnce(NavQuery& query, const PathRequest& request) {
   const NearestPoly goal = query.findNearestPoly(request.end, request.halfExtents, request.filter);
   response.meshVersion = query.snapshot()->version();
   if (from.status != QueryStatus::Ok) return failed(from.status, std::move(response));
+  response.startPoly = from.ref;
   if (goal.status != QueryStatus::Ok) return failed(goal.status, std::move(response));
-  response.found = true;
+  response.endPoly = goal.ref;
 
   PathOptions options;
   options.maxNodes = request.maxNodes;
   const PathResult search = query.findPath(from.ref, goal.ref, from.point, goal.point, request.filter,
                                            response.corridor, options);
   response.nodesTouched = search.nodesTouched;
-  response.complete = search.complete;
+  response.partialReason = search.partialReason;
   if (!hasResult(search.status) || response.corridor.empty()) {
     return failed(hasResult(search.status) ? QueryStatus::NoPath : search.status, std::move(response));
   }
   const QueryStatus post = postProcess(query, request, from, goal, response);
   if (post != QueryStatus::Ok) return failed(post, std::move(response));
-  response.status = response.complete ? QueryStatus::Ok : QueryStatus::Partial;
+  response.status = reachesGoal(response) ? QueryStatus::Ok : QueryStatus::Partial;
   return response;
 }
 
 }  // namespace
 
 PathResponse runPathRequest(NavQuery& query, const PathRequest& request) noexcept {
-  query.hold();  // every step sees the same snapshot, even while tiles are swapped
-  PathResponse response;
+  const SnapshotHold hold(query);  // every step sees the same snapshot, even while tiles are swapped
   try {
-    response = runOnce(query, request);
+    return runOnce(query, request);
   } catch (...) {  // std::bad_alloc from a result vector
-    response = failed(QueryStatus::OutOfMemory);
+    return failed(QueryStatus::OutOfMemory);
   }
-  query.unhold();
-  return response;
 }
 
 }  // namespace nav::runtime

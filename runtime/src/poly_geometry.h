@@ -10,6 +10,7 @@
 
 #include "nav/format/geometry.h"
 #include "nav/format/tile.h"
+#include "mesh_tile.h"
 #include "nav/runtime/nav_mesh.h"
 
 namespace nav::runtime::geo {
@@ -85,7 +86,7 @@ Vec3 closestOnSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p, float& t);
 float distSqToSegmentXZ(const Vec3& a, const Vec3& b, const Vec3& p);
 /// Closest point to p on the polygon boundary in XZ (y interpolated along the edge).
 Vec3 closestOnPolyBoundaryXZ(const Vec3* verts, int count, const Vec3& p);
-/// See detail::DetailTriRange (nav_mesh.h: every resident tile keeps one per detail triangle).
+/// See detail::DetailTriRange (mesh_tile.h: every resident tile keeps one per detail triangle).
 using DetailTriRange = detail::DetailTriRange;
 /// The DetailTriRange of triangle abc.
 DetailTriRange detailTriRange(const Vec3& a, const Vec3& b, const Vec3& c);

@@ -35,8 +35,7 @@ size_t freeMemoryBytes() noexcept {
 
 PathResponse cancelledResponse() {
   PathResponse response;
-  response.status = QueryStatus::NoPath;
-  response.cancelled = true;
+  response.status = QueryStatus::Cancelled;
   return response;
 }
 

@@ -63,8 +63,8 @@ Vec3 pointInPoly(const PolyView& p, uint64_t& state) {
 RandomPoint NavQuery::findRandomPoint(const QueryFilter& filter, uint64_t& rngState) noexcept {
   const Snapshot& snapshot = acquire();
   double totalM2 = 0;
-  for (const detail::TileIndexEntry& entry : snapshot.index()) {
-    const detail::SlotEntry& slot = snapshot.slots()[entry.slot];
+  for (const detail::TileIndexEntry& entry : detail::dataOf(snapshot).index()) {
+    const detail::SlotEntry& slot = detail::dataOf(snapshot).slots()[entry.slot];
     for (uint32_t i = 0; i < slot.tile->data.polys.size(); ++i) {
       const Poly& poly = slot.tile->data.polys[i];
       if (filter.passes(poly)) totalM2 += polyArea(PolyView{&slot.tile->data, &poly, entry.slot, slot.salt, i});
@@ -73,8 +73,8 @@ RandomPoint NavQuery::findRandomPoint(const QueryFilter& filter, uint64_t& rngSt
   if (!(totalM2 > 0)) return RandomPoint{QueryStatus::NotFound, {}, {}};
   double pick = unitRandom(rngState) * totalM2;
   PolyView chosen;
-  for (const detail::TileIndexEntry& entry : snapshot.index()) {
-    const detail::SlotEntry& slot = snapshot.slots()[entry.slot];
+  for (const detail::TileIndexEntry& entry : detail::dataOf(snapshot).index()) {
+    const detail::SlotEntry& slot = detail::dataOf(snapshot).slots()[entry.slot];
     for (uint32_t i = 0; i < slot.tile->data.polys.size(); ++i) {
       const Poly& poly = slot.tile->data.polys[i];
       if (!filter.passes(poly)) continue;
@@ -101,11 +101,11 @@ RandomPoint NavQuery::findRandomPointAround(PolyRef startRef, const Vec3& center
   // visited polygons and keeps them in visit order.
   try {
     scratch.beginSearch(snapshot.polygonCount());
-    scratch.addNode(snapshot.denseIndexOf(startRef), startRef);
+    scratch.addNode(detail::dataOf(snapshot).denseIndexOf(startRef), startRef);
     for (size_t next = 0; next < scratch.nodes.size(); ++next) {
       const PolyRef ref = scratch.nodes[next].ref;
       forEachNeighbour(snapshot, ref, view(snapshot, ref), [&](PolyRef neighbour, int, const Vec3& a, const Vec3& b) {
-        const uint32_t dense = snapshot.denseIndexOf(neighbour);
+        const uint32_t dense = detail::dataOf(snapshot).denseIndexOf(neighbour);
         if (scratch.nodeOf(dense) != UINT32_MAX) return;
         if (geo::distSqToSegmentXZ(a, b, center) > radiusSq) return;
         if (!filter.passes(*view(snapshot, neighbour).poly)) return;

@@ -22,7 +22,7 @@ constexpr uint32_t kMaxSalt = (1u << kPolyRefSaltBits) - 1;
 }  // namespace
 
 SnapshotBuilder::SnapshotBuilder(const Snapshot& previous, uint64_t version)
-    : next_(std::make_shared<Snapshot>(previous)) {
+    : next_(std::make_shared<detail::SnapshotData>(detail::dataOf(previous))) {
   next_->version_ = version;
 }
 
@@ -38,7 +38,7 @@ void SnapshotBuilder::bumpSalt(uint32_t slot) {
 }
 
 uint32_t SnapshotBuilder::takeSlot() {
-  Snapshot& s = *next_;
+  detail::SnapshotData& s = *next_;
   if (!s.freeSlots_.empty()) {
     const uint32_t slot = s.freeSlots_.back();
     s.freeSlots_.pop_back();
@@ -52,7 +52,7 @@ uint32_t SnapshotBuilder::takeSlot() {
 }
 
 bool SnapshotBuilder::put(std::shared_ptr<const detail::MeshTile> tile) {
-  Snapshot& s = *next_;
+  detail::SnapshotData& s = *next_;
   const TileKey key{tile->data.x, tile->data.z, tile->data.layer};
   auto it = lowerBound(s.index_, key);
   uint32_t slot = 0;
@@ -71,7 +71,7 @@ bool SnapshotBuilder::put(std::shared_ptr<const detail::MeshTile> tile) {
 }
 
 bool SnapshotBuilder::remove(const TileKey& key) {
-  Snapshot& s = *next_;
+  detail::SnapshotData& s = *next_;
   auto it = lowerBound(s.index_, key);
   if (it == s.index_.end() || it->key != key) return false;
   const uint32_t slot = it->slot;
@@ -85,7 +85,7 @@ bool SnapshotBuilder::remove(const TileKey& key) {
 }
 
 void SnapshotBuilder::refreshSlots(bool links) {
-  Snapshot& s = *next_;
+  detail::SnapshotData& s = *next_;
   uint32_t polyBase = 0;
   for (size_t slot = 0; slot < s.slots_.size(); ++slot) {
     detail::SlotEntry& entry = s.slots_[slot];

@@ -7,7 +7,9 @@
 #include <memory>
 #include <vector>
 
+#include "mesh_tile.h"
 #include "nav/runtime/nav_mesh.h"
+#include "snapshot_data.h"
 
 namespace nav::runtime {
 
@@ -34,7 +36,7 @@ class SnapshotBuilder {
   void relink();
   void refreshSlots(bool links);
 
-  std::shared_ptr<Snapshot> next_;
+  std::shared_ptr<detail::SnapshotData> next_;
   std::vector<TileKey> changed_;
 };
 

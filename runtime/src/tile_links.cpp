@@ -109,7 +109,7 @@ void linkEdge(const Snapshot& snapshot, const TileData& tile, uint32_t polyIndex
   const Poly& poly = tile.polys[polyIndex];
   const SurfaceEdge source{&tile, polyIndex, toLine(edgeStart(tile, poly, edge), edgeEnd(tile, poly, edge), side), side};
   for (const uint32_t neighbourSlot : neighbourSlots) {
-    const detail::SlotEntry& entry = snapshot.slots()[neighbourSlot];
+    const detail::SlotEntry& entry = detail::dataOf(snapshot).slots()[neighbourSlot];
     const TileData& other = entry.tile->data;
     for (const auto& [otherPoly, otherEdge] : entry.tile->portalEdges[opposite(side)]) {
       const Poly& candidate = other.polys[otherPoly];
@@ -163,7 +163,7 @@ std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t con
 }
 
 std::shared_ptr<const detail::TileLinks> buildTileLinks(const Snapshot& snapshot, uint32_t slot) {
-  const detail::MeshTile& meshTile = *snapshot.slots()[slot].tile;
+  const detail::MeshTile& meshTile = *detail::dataOf(snapshot).slots()[slot].tile;
   const TileData& tile = meshTile.data;
   auto links = std::make_shared<detail::TileLinks>();
   links->firstByPoly.assign(tile.polys.size() + 1, 0);
@@ -172,7 +172,7 @@ std::shared_ptr<const detail::TileLinks> buildTileLinks(const Snapshot& snapshot
     if (meshTile.portalEdges[side].empty()) continue;
     int32_t dx = 0, dz = 0;
     neighbourOffset(side, dx, dz);
-    snapshot.slotsAt(tile.x + dx, tile.z + dz, neighbourSlots[side]);
+    detail::dataOf(snapshot).slotsAt(tile.x + dx, tile.z + dz, neighbourSlots[side]);
   }
   for (size_t p = 0; p < tile.polys.size(); ++p) {
     links->firstByPoly[p] = static_cast<uint32_t>(links->links.size());

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "nav/runtime/nav_mesh.h"
+#include "snapshot_data.h"
 
 namespace nav::runtime {
 

@@ -9,4 +9,4 @@ nav_add_test(nav_tests_runtime_core
     ${CMAKE_CURRENT_LIST_DIR}/core_mesh_tests.cpp
     ${CMAKE_CURRENT_LIST_DIR}/core_query_tests.cpp
   LIBS nav::runtime nav::bake nlohmann_json::nlohmann_json)
-target_include_directories(nav_tests_runtime_core PRIVATE ${PROJECT_SOURCE_DIR}/samples/levelgen)
+target_include_directories(nav_tests_runtime_core PRIVATE ${PROJECT_SOURCE_DIR}/samples/levelgen ${PROJECT_SOURCE_DIR}/runtime/src)

@@ -1,10 +1,17 @@
 /// @file core_bad_input_tests.cpp
 /// Bad queries return a status and never write past the caller's buffers: NaN/Inf, far points,
 /// empty meshes, null refs, broken corridors, too-small buffers (checked with guard elements).
+/// Broken internal invariants are NAV_ASSERTs instead: their handler is tested here with the
+/// checks compiled in (NAV_ENABLE_ASSERTS), whatever the build type.
+
+#define NAV_ENABLE_ASSERTS
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <limits>
+
+#include "nav/format/assert.h"
 
 #include "core_fixtures.h"
 
@@ -16,6 +23,19 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
+
+/// What the recording assert handler saw.
+struct FailedAssert {
+  int calls = 0;
+  const char* expression = nullptr;
+  const char* file = nullptr;
+  int line = 0;
+};
+FailedAssert gFailedAssert;
+
+void recordAssert(const char* expression, const char* file, int line) {
+  gFailedAssert = {gFailedAssert.calls + 1, expression, file, line};
+}
 
 /// A 10 x 10 open tile and refs at two far corners.
 struct OpenTile {
@@ -99,7 +119,7 @@ TEST_CASE("too-small buffers report BufferTooSmall and keep the prefix, no overf
   const PathResult small = t.query.findPath(t.a.ref, t.b.ref, t.a.point, t.b.point, {},
                                             std::span<PolyRef>(corridor.data(), 3));
   CHECK(small.status == QueryStatus::BufferTooSmall);
-  CHECK(small.complete);
+  CHECK(small.complete());
   CHECK(small.polyCount == 3);
   CHECK(small.polysNeeded == full.size());
   CHECK(corridor[0] == full[0]);
@@ -143,6 +163,28 @@ TEST_CASE("status names", "[runtime][core]") {
   CHECK(std::string(toString(QueryStatus::Ok)) == "ok");
   CHECK(std::string(toString(QueryStatus::StaleRef)) == "stale_ref");
   CHECK(std::string(toString(QueryStatus::BufferTooSmall)) == "buffer_too_small");
+  CHECK(std::string(toString(QueryStatus::Cancelled)) == "cancelled");
+  CHECK(std::string(toString(PartialReason::NodeBudget)) == "node_budget");
+  CHECK(std::string(toString(PartialReason::Unreachable)) == "unreachable");
   CHECK(hasResult(QueryStatus::Partial));
   CHECK_FALSE(hasResult(QueryStatus::NoPath));
+  CHECK_FALSE(hasResult(QueryStatus::Cancelled));
+}
+
+TEST_CASE("a failed NAV_ASSERT calls the handler with the expression, file and line", "[runtime][core][assert]") {
+  gFailedAssert = {};
+  const AssertHandler previous = setAssertHandler(&recordAssert);
+  int evaluations = 0;
+  NAV_ASSERT(++evaluations == 1);  // holds: no call
+  CHECK(gFailedAssert.calls == 0);
+  const int failingLine = __LINE__ + 1;
+  NAV_ASSERT(++evaluations == 5);
+  CHECK(evaluations == 2);  // each condition evaluated once
+  setAssertHandler(previous);
+  REQUIRE(gFailedAssert.calls == 1);
+  CHECK(std::strcmp(gFailedAssert.expression, "++evaluations == 5") == 0);
+  CHECK(std::strstr(gFailedAssert.file, "core_bad_input_tests.cpp") != nullptr);
+  CHECK(gFailedAssert.line == failingLine);
+  CHECK(setAssertHandler(nullptr) == previous);  // null restores the default, which stays in place
+  CHECK(setAssertHandler(nullptr) == previous);
 }

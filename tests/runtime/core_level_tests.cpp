@@ -222,7 +222,7 @@ TEST_CASE("Detour comparison on the shared levels (recast-demo preset)", "[runti
       const bool theirComplete = q[6].get<bool>();
       const double theirLength = q[7].get<double>();
       const auto ours = nav::test::queryPath(query, a, b);
-      const bool ourComplete = ours.path.status == QueryStatus::Ok && ours.path.complete;
+      const bool ourComplete = ours.path.status == QueryStatus::Ok && ours.path.complete();
       if (theirComplete) {
         ++detourComplete;
         if (ourComplete) {

@@ -12,6 +12,7 @@
 
 #include "core_fixtures.h"
 #include "nav/format/container.h"
+#include "snapshot_data.h"
 
 using namespace nav;
 using namespace nav::runtime;
@@ -70,22 +71,22 @@ TEST_CASE("portal links appear when the neighbour tile is added and go when it i
   const Vec3 a{1.5f, 0, 3.5f}, b{14.5f, 0, 3.5f};
   CHECK(query.findNearestPoly(b, {}).status == QueryStatus::NotFound);
   const PolyRef edgePoly = query.findNearestPoly({7.5f, 0, 3.5f}, {}).ref;
-  CHECK(mesh.snapshot()->crossLinksOf(edgePoly).empty());
+  CHECK(detail::dataOf(*mesh.snapshot()).crossLinksOf(edgePoly).empty());
 
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(1, 0))).ok());
-  CHECK(mesh.snapshot()->crossLinksOf(edgePoly).size() == 1);  // re-linked although unchanged
+  CHECK(detail::dataOf(*mesh.snapshot()).crossLinksOf(edgePoly).size() == 1);  // re-linked although unchanged
   const auto joined = nav::test::queryPath(query, a, b);
   REQUIRE(joined.path.status == QueryStatus::Ok);
   CHECK(joined.lengthM == Approx(13.0f).epsilon(1e-4));
 
   // A neighbour with a wall along the shared boundary except at row 7: the path goes round.
   REQUIRE(mesh.removeTile(1, 0, 0).ok());
-  CHECK(mesh.snapshot()->crossLinksOf(edgePoly).empty());
+  CHECK(detail::dataOf(*mesh.snapshot()).crossLinksOf(edgePoly).empty());
   CHECK(query.findNearestPoly(b, {}).status == QueryStatus::NotFound);
   GridSpec walled = tileSpec(1, 0);
   walled.walkable = [](int i, int j) { return i != 0 || j == 7; };
   REQUIRE(mesh.addTile(nav::test::makeGridTile(walled)).ok());
-  CHECK(mesh.snapshot()->crossLinksOf(edgePoly).empty());  // its neighbour cell is a wall now
+  CHECK(detail::dataOf(*mesh.snapshot()).crossLinksOf(edgePoly).empty());  // its neighbour cell is a wall now
   const auto around = nav::test::queryPath(query, a, b);
   REQUIRE(around.path.status == QueryStatus::Ok);
   CHECK(around.lengthM > 13.5f);
@@ -137,7 +138,7 @@ TEST_CASE("refs into a replaced or removed tile are stale; held snapshots stay v
 
   REQUIRE(mesh.removeTile(1, 0, 0).ok());
   CHECK(mesh.snapshot()->check(b2.ref) == QueryStatus::StaleRef);
-  CHECK(mesh.snapshot()->crossLinksOf(b2.ref).empty());
+  CHECK(detail::dataOf(*mesh.snapshot()).crossLinksOf(b2.ref).empty());
   CHECK(mesh.snapshot()->polyOf(b2.ref).second == nullptr);
   CHECK(mesh.snapshot()->check(PolyRef{~0ull}) == QueryStatus::InvalidInput);
   CHECK_FALSE(mesh.removeTile(1, 0, 0).ok());
@@ -173,7 +174,7 @@ TEST_CASE("a swapped-out tile is freed once no snapshot holder is left, by the w
   // A destroyed query pins nothing; a held query keeps its snapshot across swaps.
   {
     NavQuery other(mesh);
-    other.hold();
+    const SnapshotHold hold(other);
     std::weak_ptr<const Snapshot> heldWeak = mesh.snapshot();
     REQUIRE(heldWeak.lock().get() == other.snapshot());
     REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
@@ -304,7 +305,8 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
     std::vector<PolyRef> corridor;
     for (int k = 0; k < 3000 && !stop.load(); ++k) {
       NavQuery query(mesh);
-      if (k % 3 == 0) query.hold();  // some contexts stay on one snapshot for all their calls
+      std::optional<SnapshotHold> hold;
+      if (k % 3 == 0) hold.emplace(query);  // some contexts stay on one snapshot for all their calls
       const std::optional<PathResult> path = pathAcrossRow(query, corridor);
       if (!path) {
         ++invalid;
@@ -330,15 +332,25 @@ TEST_CASE("query contexts made and dropped while tiles are swapped pin and unpin
   CHECK(mesh.reclaim() == 0);  // every context is gone: no slot pins a retired snapshot
 }
 
-TEST_CASE("hold() keeps one snapshot across calls until unhold()", "[runtime][core][stale]") {
+TEST_CASE("a SnapshotHold keeps one snapshot across calls until the last hold ends", "[runtime][core][stale]") {
   NavMesh mesh(nav::test::gridParams(tileSpec(0, 0)));
   REQUIRE(mesh.addTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
   NavQuery query(mesh);
-  query.hold();
+  std::optional<SnapshotHold> outer(std::in_place, query);
   const PolyRef ref = query.findNearestPoly({1.5f, 0, 1.5f}, {}).ref;
   REQUIRE(mesh.replaceTile(nav::test::makeGridTile(tileSpec(0, 0))).ok());
   CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::Ok);  // still the held mesh
-  query.unhold();
+  {
+    SnapshotHold inner(query);
+    SnapshotHold movedTo(std::move(inner));  // the hold moves; the moved-from one ends nothing
+  }
+  CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::Ok);  // the outer hold lives on
+  SnapshotHold last = std::move(*outer);
+  outer.reset();
+  CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::Ok);
+  last = SnapshotHold(query);  // ends the old hold, takes the new one (nested on it): still held
+  CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::Ok);
+  { SnapshotHold ending = std::move(last); }
   CHECK(query.closestPointOnPoly(ref, {1.5f, 0, 1.5f}).status == QueryStatus::StaleRef);
 }
 
@@ -364,13 +376,13 @@ TEST_CASE("portal heights come from the detail surfaces, not the edge chords", "
   REQUIRE(chordsOnly.addTile(flat).ok());
   REQUIRE(chordsOnly.addTile(plateau).ok());
   const PolyRef flatPoly = chordsOnly.snapshot()->polyRef({0, 0, 0}, 0);
-  CHECK(chordsOnly.snapshot()->crossLinksOf(flatPoly).empty());
+  CHECK(detail::dataOf(*chordsOnly.snapshot()).crossLinksOf(flatPoly).empty());
 
   NavMesh withDetail(params);
   REQUIRE(withDetail.addTile(rising).ok());
   REQUIRE(withDetail.addTile(plateau).ok());
   const PolyRef risingPoly = withDetail.snapshot()->polyRef({0, 0, 0}, 0);
-  REQUIRE(withDetail.snapshot()->crossLinksOf(risingPoly).size() == 1);
+  REQUIRE(detail::dataOf(*withDetail.snapshot()).crossLinksOf(risingPoly).size() == 1);
   NavQuery query(withDetail);
   CHECK(query.getPolyHeight(risingPoly, {8.0f, 0, 4.0f}).heightM == Approx(3.0f));
   CHECK(nav::test::queryPath(query, {2.0f, 0, 4.0f}, {12.0f, 3.0f, 4.0f}).path.status == QueryStatus::Ok);

@@ -104,7 +104,7 @@ TEST_CASE("A* across 2x2 tiles finds the straight-line path", "[runtime][core][p
   NavQuery query(*mesh);
   const auto result = nav::test::queryPath(query, {0.5f, 0, 0.5f}, {15.5f, 0, 15.5f});
   REQUIRE(result.path.status == QueryStatus::Ok);
-  CHECK(result.path.complete);
+  CHECK(result.path.complete());
   CHECK(result.path.nodesTouched == 0);  // the straight segment stays on the mesh: no search needed
   REQUIRE(result.straight.status == QueryStatus::Ok);
   REQUIRE(result.corners.size() == 2);
@@ -180,7 +180,8 @@ TEST_CASE("unreachable goal gives a partial path to the closest reachable polygo
   NavQuery query(*mesh);
   const auto result = nav::test::queryPath(query, {1.5f, 0, 1.5f}, {8.5f, 0, 7.5f});
   REQUIRE(result.path.status == QueryStatus::Partial);
-  CHECK_FALSE(result.path.complete);
+  CHECK(result.path.partialReason == PartialReason::Unreachable);
+  CHECK_FALSE(result.path.complete());
   const auto [tile, last] = query.snapshot()->polyOf(result.corridor.back());
   REQUIRE(last != nullptr);
   CHECK(tile->verts[last->verts[0]].x == Approx(4.0f));  // the cell beside the gap, row of the goal
@@ -220,11 +221,14 @@ TEST_CASE("node budget stops the search and reports Partial", "[runtime][core][p
   options.maxNodes = 10;
   const PathResult budget = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor, options);
   CHECK(budget.status == QueryStatus::Partial);
-  CHECK(budget.budgetHit);
+  CHECK(budget.partialReason == PartialReason::NodeBudget);
+  CHECK(budget.budgetHit());
+  CHECK_FALSE(budget.complete());
   CHECK(budget.nodesTouched <= 10);
   const PathResult full = query.findPath(a.ref, b.ref, a.point, b.point, {}, corridor);
   CHECK(full.status == QueryStatus::Ok);
-  CHECK_FALSE(full.budgetHit);
+  CHECK(full.partialReason == PartialReason::None);
+  CHECK_FALSE(full.budgetHit());
   CHECK(full.nodesTouched > 10);
 }
 

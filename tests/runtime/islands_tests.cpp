@@ -12,6 +12,7 @@
 
 #include "core_fixtures.h"
 #include "islands.h"
+#include "snapshot_data.h"
 
 using namespace nav;
 using namespace nav::runtime;
@@ -49,7 +50,7 @@ std::map<PolyRef, int> floodFill(const Snapshot& snapshot) {
         if (code == kEdgeWall || isPortal(code)) continue;
         neighbours.push_back(encodePolyRef(saltOf(ref), slotOf(ref), code - 1u));
       }
-      for (const detail::CrossLink& link : snapshot.crossLinksOf(ref)) neighbours.push_back(link.target);
+      for (const detail::CrossLink& link : detail::dataOf(snapshot).crossLinksOf(ref)) neighbours.push_back(link.target);
       for (const PolyRef n : neighbours) {
         if (island.emplace(n, next).second) stack.push_back(n);
       }
@@ -62,7 +63,7 @@ std::map<PolyRef, int> floodFill(const Snapshot& snapshot) {
 /// Checks the snapshot's island table against the flood fill (same island exactly when joined;
 /// every polygon listed once, under its own island) and returns its island count.
 uint32_t checkIslands(const Snapshot& snapshot) {
-  const detail::IslandTable* table = snapshot.islands();
+  const detail::IslandTable* table = detail::dataOf(snapshot).islands();
   REQUIRE(table != nullptr);
   const std::map<PolyRef, int> expected = floodFill(snapshot);
   for (const auto& [a, islandA] : expected) {
@@ -85,7 +86,7 @@ uint32_t checkIslands(const Snapshot& snapshot) {
 /// Number of polygons of island `island`.
 size_t islandSize(const Snapshot& snapshot, uint32_t island) {
   size_t size = 0;
-  detail::forEachIslandPoly(snapshot, *snapshot.islands(), island, [&](PolyRef, const Aabb&) { ++size; });
+  detail::forEachIslandPoly(snapshot, *detail::dataOf(snapshot).islands(), island, [&](PolyRef, const Aabb&) { ++size; });
   return size;
 }
 
@@ -122,10 +123,10 @@ TEST_CASE("islands are the connected components of the polygons, across tiles", 
   REQUIRE(mesh.addTile(nav::test::makeGridTile(third)).ok());
   const auto snapshot = mesh.snapshot();
   CHECK(checkIslands(*snapshot) == 2);
-  const detail::IslandTable& table = *snapshot->islands();
+  const detail::IslandTable& table = *detail::dataOf(*snapshot).islands();
   CHECK(islandSize(*snapshot, 0) == 4 * 8);  // tile 0's west part comes first
   CHECK(islandSize(*snapshot, 1) == 3 * 8 + 2 * 64);
-  CHECK(snapshot->slots()[0].tile->parts.count() == 2);  // tile 0 alone has two parts
+  CHECK(detail::dataOf(*snapshot).slots()[0].tile->parts.count() == 2);  // tile 0 alone has two parts
   // One cell of tile 2 is area 7: the island it joins (through tile 1) says so, the other not.
   CHECK(table.summary[1].areaMask == ((1ull << kAreaGround) | (1ull << 7)));
   CHECK_FALSE(table.acceptsAll(1, ~(1ull << 7), 0xffff, 0));
@@ -172,7 +173,7 @@ TEST_CASE("islands follow every swap: removing the bridge tile splits them, putt
   CHECK(query.areConnected(westPoly.ref, eastPoly.ref).connected);
   const PathResult joined = pathBetween(query, west, east, {}, corridor);
   CHECK(joined.status == QueryStatus::Ok);
-  CHECK(joined.complete);
+  CHECK(joined.complete());
 }
 
 TEST_CASE("a filter that drops part of the start's island: the partial path ends where the search can reach",

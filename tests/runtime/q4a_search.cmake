@@ -3,3 +3,4 @@
 nav_add_test(nav_tests_runtime_q4a_search
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/q4a_search_tests.cpp
   LIBS nav::runtime)
+target_include_directories(nav_tests_runtime_q4a_search PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core_fixtures.h"
+#include "snapshot_data.h"
 
 using namespace nav;
 using namespace nav::runtime;
@@ -56,7 +57,7 @@ TEST_CASE("a tile's internal links list exactly its neighbour codes' internal ne
   REQUIRE(mesh.addTile(nav::test::makeGridTile(holedTile(1))).ok());
   const auto snapshot = mesh.snapshot();
   size_t tilesSeen = 0, walls = 0, portals = 0;
-  for (const detail::SlotEntry& entry : snapshot->slots()) {
+  for (const detail::SlotEntry& entry : detail::dataOf(*snapshot).slots()) {
     if (entry.tile == nullptr) continue;
     ++tilesSeen;
     const detail::MeshTile& tile = *entry.tile;

@@ -410,8 +410,11 @@ TEST_CASE("path requests report bad input and unreachable goals with a status", 
   request.end = {6.5f, 0, 2.5f};
   const PathResponse partial = runPathRequest(query, request);
   CHECK(partial.status == QueryStatus::Partial);
-  CHECK(partial.found);
-  CHECK_FALSE(partial.complete);
+  CHECK(partial.partialReason == PartialReason::Unreachable);
+  CHECK(partial.found());
+  CHECK(partial.startPoly);
+  CHECK(partial.endPoly);
+  CHECK_FALSE(partial.complete());
   REQUIRE_FALSE(partial.points.empty());
   CHECK(partial.points.back().x <= 3.0f);  // ends on the start's island
 
@@ -420,6 +423,6 @@ TEST_CASE("path requests report bad input and unreachable goals with a status", 
   request.end = {500, 0, 500};
   const PathResponse far = runPathRequest(query, request);
   CHECK(far.status == QueryStatus::NotFound);
-  CHECK_FALSE(far.found);
+  CHECK_FALSE(far.found());
   CHECK(far.points.empty());
 }

@@ -123,7 +123,7 @@ TEST_CASE("pooled results equal synchronous results", "[runtime][service][pool]"
     CHECK(got.points == expected.points);
     CHECK(got.corridor == expected.corridor);
     CHECK(got.nodesTouched == expected.nodesTouched);
-    complete += got.complete ? 1 : 0;
+    complete += got.complete() ? 1 : 0;
   }
   CHECK(complete > 0);
   CHECK(service.counters().searchesRun >= requests.size() - 1);  // the last may still be counting
@@ -143,17 +143,19 @@ TEST_CASE("a new request for the same agent supersedes its pending one; cancel(t
   PendingPath other = service.submit(requests[2]);
   REQUIRE(ready(first.response));  // resolved at once by the superseding submit
   const PathResponse superseded = first.response.get();
-  CHECK(superseded.cancelled);
+  CHECK(superseded.cancelled());
+  CHECK(superseded.status == QueryStatus::Cancelled);
+  CHECK_FALSE(superseded.found());
   CHECK(superseded.points.empty());
   CHECK_FALSE(ready(second.response));
   CHECK(service.cancel(other.ticket));
   CHECK_FALSE(service.cancel(other.ticket));  // already gone
-  CHECK(other.response.get().cancelled);
+  CHECK(other.response.get().status == QueryStatus::Cancelled);
   CHECK(service.counters().pending == 1);
   paused.release();
 
   const PathResponse ran = second.response.get();
-  CHECK_FALSE(ran.cancelled);
+  CHECK_FALSE(ran.cancelled());
   CHECK(hasResult(ran.status));
   service.flushWork();
   CHECK(service.counters().cancelled == 2);

@@ -7,9 +7,10 @@
 /// node pool and open list, which grow as needed and are reused, so there is no allocation per
 /// query after warm-up). Any number of NavQuery objects may share one NavMesh, also while tiles
 /// are swapped. Each call reads the snapshot current when the call starts and keeps it pinned
-/// until a later call sees a newer version (or release() is called); snapshot() names it. The
-/// pin takes no lock and never waits for a writer (a hazard slot the mesh's writers respect
-/// before they free a replaced snapshot; one slot a NavQuery, taken at construction). A ref
+/// until a later call sees a newer version (or release() is called); snapshot() names it, and a
+/// SnapshotHold keeps every call on one snapshot while it lives. The pin takes no lock and never
+/// waits for a writer (a hazard slot the mesh's writers respect before they free a replaced
+/// snapshot; one slot a NavQuery, taken at construction). A ref
 /// from an older snapshot whose tile was replaced or removed is rejected with StaleRef.
 /// No member function throws; every one validates its input (NaN/Inf -> InvalidInput).
 
@@ -63,12 +64,19 @@ struct PathOptions {
 
 /// Result of findPath; the corridor (polygons start .. last) is in the caller's buffer.
 struct PathResult {
-  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, Partial, BufferTooSmall, or an error
+  /// Ok (the corridor reaches the end polygon), Partial (it ends short: see partialReason),
+  /// BufferTooSmall (either of those, cut to the buffer), or an error (no corridor).
+  QueryStatus status = QueryStatus::InvalidInput;
+  /// Why the corridor ends short of the end polygon; None when it reaches it or on an error.
+  PartialReason partialReason = PartialReason::None;
   size_t polyCount = 0;       ///< corridor polygons written (a prefix when BufferTooSmall)
   size_t polysNeeded = 0;     ///< corridor length the full result needs
-  bool complete = false;      ///< the corridor reaches the end polygon
-  bool budgetHit = false;     ///< PathOptions::maxNodes stopped the search
   uint32_t nodesTouched = 0;  ///< A* nodes created (the work done)
+
+  /// True when the corridor (the full one, when BufferTooSmall) reaches the end polygon.
+  bool complete() const noexcept { return hasResult(status) && partialReason == PartialReason::None; }
+  /// True when PathOptions::maxNodes stopped the search.
+  bool budgetHit() const noexcept { return partialReason == PartialReason::NodeBudget; }
 };
 
 /// Flags of one straight-path corner.
@@ -182,21 +190,17 @@ class NavQuery {
   /// The snapshot the last call read (null before the first call and after release()); it stays
   /// valid until the next call that moves on to a newer snapshot, release() or destruction.
   const Snapshot* snapshot() const noexcept { return snapshot_; }
-  /// Drops the pinned snapshot (so swapped-out tiles can be freed) until the next call.
+  /// Drops the pinned snapshot (so swapped-out tiles can be freed) until the next call. While a
+  /// SnapshotHold lives, the next call pins the then current snapshot and the hold keeps that.
   void release() noexcept;
-  /// Holds every later call on the current snapshot until unhold() (or release()), so that a
-  /// request of several calls sees one mesh even while tiles are swapped (added by r2 for
-  /// runPathRequest).
-  void hold() noexcept;
-  /// Lets calls move on to newer snapshots again.
-  void unhold() noexcept { held_ = false; }
 
  private:
+  friend class SnapshotHold;
   struct Scratch;
   const Snapshot& acquire() noexcept;
 
   /// A point findNearestPoly returned: on its polygon, at the surface height, so its own closest
-  /// point on the polygon (added by q2). Tiles are immutable and a replaced tile's refs go stale,
+  /// point on the polygon. Tiles are immutable and a replaced tile's refs go stale,
   /// so the pair stays true while `ref` is valid.
   struct SurfacePoint {
     PolyRef ref;  // the polygon (null = empty entry)
@@ -220,11 +224,37 @@ class NavQuery {
   const Snapshot* snapshot_ = nullptr;  // pinned in slot_ (or held by fallback_)
   std::shared_ptr<const Snapshot> fallback_;  // holds snapshot_ when there is no slot
   std::unique_ptr<Scratch> scratch_;
-  bool held_ = false;  // hold(): acquire() keeps snapshot_
+  uint32_t holds_ = 0;  // live SnapshotHolds: while > 0, acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
   uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next
   Projection lastProjection_;      // findPath's last partial-path end (see Projection)
   std::vector<PathCorner> cornerScratch_;  // findStraightPath into a vector: funnel output, kept
+};
+
+/// Keeps every call of one NavQuery on the snapshot current when the hold starts, for as long as
+/// the hold lives, so that a request of several calls sees one mesh even while tiles are
+/// swapped (tiles swapped out meanwhile are not freed until it ends). Holds nest: the query
+/// moves on to newer snapshots again once the last of them ends.
+///
+/// Threading: a SnapshotHold belongs to its NavQuery's thread, like the NavQuery itself; it must
+/// end before the query is destroyed. Non-copyable; moving it hands the hold over (the
+/// moved-from object holds nothing).
+class [[nodiscard]] SnapshotHold {
+ public:
+  /// Pins the current snapshot in `query` (unless it is held already) and holds it.
+  explicit SnapshotHold(NavQuery& query) noexcept;
+  /// Ends the hold.
+  ~SnapshotHold();
+  SnapshotHold(const SnapshotHold&) = delete;
+  SnapshotHold& operator=(const SnapshotHold&) = delete;
+  /// Takes over `other`'s hold.
+  SnapshotHold(SnapshotHold&& other) noexcept;
+  /// Ends this hold, then takes over `other`'s.
+  SnapshotHold& operator=(SnapshotHold&& other) noexcept;
+
+ private:
+  void end() noexcept;
+  NavQuery* query_;  // null: moved from
 };
 
 }  // namespace nav::runtime

@@ -42,20 +42,31 @@ struct PathRequest {
 
 /// What a path request produced.
 struct PathResponse {
-  QueryStatus status = QueryStatus::InvalidInput;  ///< Ok, Partial (not complete), NotFound (no start or end polygon), or an error
-  bool cancelled = false;  ///< the request was cancelled or superseded before it ran (status NoPath)
-  bool found = false;      ///< start and end polygons were found
-  bool complete = false;   ///< the path reaches the end polygon
+  /// Ok (the path reaches the end polygon), Partial (it ends short: see partialReason),
+  /// NotFound (no start or end polygon in the search box), Cancelled (cancelled or superseded
+  /// before it ran), or another error.
+  QueryStatus status = QueryStatus::InvalidInput;
+  /// Why the A* corridor ends short of the end polygon (None when it reaches it, or no search ran).
+  PartialReason partialReason = PartialReason::None;
+  PolyRef startPoly;  ///< the polygon nearest the start (null when none was found)
+  PolyRef endPoly;    ///< the polygon nearest the end (null when none was found)
   std::vector<Vec3> points;       ///< the path, start to end, metres (heights from the mesh)
   std::vector<PolyRef> polys;     ///< a polygon under each point (same size as points)
   std::vector<PolyRef> corridor;  ///< the A* corridor, start polygon to last polygon
   uint32_t nodesTouched = 0;      ///< A* nodes touched
   double lengthM = 0;             ///< 3D length of points, metres
   uint64_t meshVersion = 0;       ///< version of the NavMesh snapshot the request ran on
+
+  /// True when the request was cancelled or superseded before it ran.
+  bool cancelled() const noexcept { return status == QueryStatus::Cancelled; }
+  /// True when both the start and the end polygon were found.
+  bool found() const noexcept { return startPoly && endPoly; }
+  /// True when the path reaches the end polygon.
+  bool complete() const noexcept { return status == QueryStatus::Ok; }
 };
 
 /// Runs `request` on `query`. Every step runs on the snapshot current when the request starts
-/// (NavQuery::hold), so a tile swap meanwhile never mixes two meshes; the query is unheld after.
+/// (a SnapshotHold for the request's length), so a tile swap meanwhile never mixes two meshes.
 PathResponse runPathRequest(NavQuery& query, const PathRequest& request) noexcept;
 
 }  // namespace nav::runtime

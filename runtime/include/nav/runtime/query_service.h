@@ -8,7 +8,7 @@
 ///   inside submit().
 /// - submit() returns a future or calls a callback; submitBatch() submits many at once.
 /// - A request with a non-zero agentId supersedes that agent's pending (not yet running) request,
-///   whose future resolves with PathResponse::cancelled set; cancel(ticket) does the same.
+///   whose future resolves with status Cancelled; cancel(ticket) does the same.
 /// - queueUpdate(key, fn) queues a change of the mesh; queuing the same key again replaces the
 ///   queued function, so it runs once. flushUpdates() stops new searches from starting, waits for
 ///   the running ones, applies every queued update on the calling thread, and resumes.
