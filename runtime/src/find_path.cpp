@@ -269,7 +269,7 @@ constexpr float kBoundSlack = 0.9999f;
 /// (3D); ties go to the lower candidate index. A seed candidate likely to lie near is measured
 /// first, so that its distance lets lower bounds skip most other candidates before their closest
 /// point is worked out: first the distance to the polygon's surface box (worked out when its
-/// tile was added; a few inline instructions), then its shape in XZ (surfaceDistSqBound).
+/// tile was added), then its shape in XZ (surfaceDistSqBound).
 class NearestToGoal {
  public:
   NearestToGoal(const Snapshot& snapshot, const Vec3& goal, PolyRef seedRef, uint32_t seedIndex)

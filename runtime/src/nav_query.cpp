@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <utility>
 
 #include "islands.h"
 #include "mesh_access.h"

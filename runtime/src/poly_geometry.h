@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh_tile.h"
 #include "nav/format/geometry.h"
 #include "nav/format/tile.h"
-#include "mesh_tile.h"
 #include "nav/runtime/nav_mesh.h"
 
 namespace nav::runtime::geo {
