@@ -61,8 +61,9 @@ struct PathResponse {
   bool cancelled() const noexcept { return status == QueryStatus::Cancelled; }
   /// True when both the start and the end polygon were found.
   bool found() const noexcept { return startPoly && endPoly; }
-  /// True when the path reaches the end polygon.
-  bool complete() const noexcept { return status == QueryStatus::Ok; }
+  /// True when the A* corridor reaches the end polygon: status Ok, unless a step after the search
+  /// failed (then the status names that failure).
+  bool complete() const noexcept { return found() && !corridor.empty() && partialReason == PartialReason::None; }
 };
 
 /// Runs `request` on `query`. Every step runs on the snapshot current when the request starts
