@@ -37,6 +37,7 @@ add_library(nav_bake STATIC
   ${NAV_BAKE_CONFIG_SOURCES}
 )
 add_library(nav::bake ALIAS nav_bake)
+set_target_properties(nav_bake PROPERTIES EXPORT_NAME bake)  # installed as nav::bake too
 target_include_directories(nav_bake
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -8,6 +8,7 @@ add_library(nav_format STATIC
   src/tile_codec.cpp
 )
 add_library(nav::format ALIAS nav_format)
+set_target_properties(nav_format PROPERTIES EXPORT_NAME format)  # installed as nav::format too
 target_include_directories(nav_format PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(nav_format PRIVATE ${NAV_ZSTD_TARGET})

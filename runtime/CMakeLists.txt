@@ -23,6 +23,7 @@ add_library(nav_runtime STATIC
   src/version.cpp
 )
 add_library(nav::runtime ALIAS nav_runtime)
+set_target_properties(nav_runtime PROPERTIES EXPORT_NAME runtime)  # installed as nav::runtime too
 target_include_directories(nav_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(nav_runtime PUBLIC nav::format Threads::Threads)
