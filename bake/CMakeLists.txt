@@ -43,6 +43,8 @@ target_include_directories(nav_bake
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nav_bake
   PUBLIC nav::format
-  PRIVATE assimp::assimp embree Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json Threads::Threads
+  # Header-only, used in src/import.cpp only: the installed nav::bake needs no Eigen.
+  PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_compile_definitions(nav_bake PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")
 nav_target_warnings(nav_bake)

@@ -46,8 +46,8 @@ function(nav_package_link_items target out)
     string(MAKE_C_IDENTIFIER "${item}" id)
     get_property(known GLOBAL PROPERTY nav_package_known_${id})
     if(NOT known)
-      message(FATAL_ERROR "navbake: ${target} links '${item}', which cmake/NavInstall.cmake does not "
-                          "know: add a nav_package_dependency() row for it")
+      message(FATAL_ERROR "navbake: ${target} links '${item}', which cmake/NavInstall.cmake "
+                          "does not know: add a nav_package_dependency() row for it")
     endif()
     list(APPEND items "${item}")
   endforeach()
@@ -100,7 +100,8 @@ function(nav_install_pkg_config target)
   string(REPLACE ";" " " NAV_PC_LIBS "${libs}")
   set(NAV_PC_NAME ${ARG_NAME})
   set(NAV_PC_DESCRIPTION "${ARG_DESCRIPTION}")
-  configure_file(${PROJECT_SOURCE_DIR}/cmake/navbake.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${ARG_NAME}.pc @ONLY)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/navbake.pc.in
+                 ${PROJECT_BINARY_DIR}/pkgconfig/${ARG_NAME}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${ARG_NAME}.pc DESTINATION ${NAV_PKG_CONFIG_DIR}
           COMPONENT ${ARG_COMPONENT})
 endfunction()
@@ -163,5 +164,6 @@ configure_package_config_file(cmake/navbakeConfig.cmake.in
   INSTALL_DESTINATION ${NAV_CMAKE_PACKAGE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/navbakeConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/navbakeConfig.cmake ${PROJECT_BINARY_DIR}/navbakeConfigVersion.cmake
+install(FILES ${PROJECT_BINARY_DIR}/navbakeConfig.cmake
+              ${PROJECT_BINARY_DIR}/navbakeConfigVersion.cmake
         DESTINATION ${NAV_CMAKE_PACKAGE_DIR} COMPONENT runtime)

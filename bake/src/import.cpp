@@ -1,10 +1,10 @@
 /// @file import.cpp
 /// Level import through assimp. Walks the node tree itself (instead of assimp's
-/// PreTransformVertices) so that node transforms are accumulated per instance and area tags
-/// on nodes are inherited by their children. Tags: a node, mesh or material name equal to or
-/// starting with "nav_exclude" removes the geometry; a name equal to a known area tag
-/// ("water", "road", ...) or starting with "nav_area_" names an area; glTF extras arrive as
-/// node metadata `nav_area` (string) and `nav_exclude` (bool). Triangles with a non-finite
+/// PreTransformVertices) so that node transforms are accumulated per instance (as Eigen
+/// matrices) and area tags on nodes are inherited by their children. Tags: a node, mesh or
+/// material name equal to or starting with "nav_exclude" removes the geometry; a name equal to
+/// a known area tag ("water", "road", ...) or starting with "nav_area_" names an area; glTF
+/// extras arrive as node metadata `nav_area` (string) and `nav_exclude` (bool). Triangles with a non-finite
 /// coordinate or zero area are dropped and counted.
 
 #include "nav/bake/import.h"
@@ -14,6 +14,8 @@
 #include <assimp/LogStream.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <bit>
@@ -25,6 +27,7 @@
 #include <optional>
 #include <set>
 #include <system_error>
+#include <type_traits>
 #include <unordered_set>
 
 #include "nav/format/tile.h"
@@ -143,6 +146,49 @@ class ScopedAssimpLog {
   bool createdLogger_ = false;
 };
 
+/// A node's transform to world space: assimp's 4x4 matrix for column vectors, in Eigen.
+///
+/// Every sum below runs in the order of assimp's aiMatrix4x4 operators (terms k = 0..3, left to
+/// right). Eigen's product kernels order their sums by vectorization and FMA, which would make
+/// the vertices, and so the bake's output bytes, depend on how navbake was compiled.
+using NodeTransform = Eigen::Matrix4f;
+
+static_assert(std::is_same_v<ai_real, float> && sizeof(aiMatrix4x4) == 16 * sizeof(float),
+              "aiMatrix4x4 is 16 floats, row by row");
+
+/// A node's own transform (assimp stores it row by row).
+NodeTransform localTransform(const aiNode& node) {
+  return Eigen::Map<const Eigen::Matrix<float, 4, 4, Eigen::RowMajor>>(&node.mTransformation.a1);
+}
+
+/// parent * child: a child node's transform to world space from its parent's and its own.
+NodeTransform compose(const NodeTransform& parent, const NodeTransform& child) {
+  NodeTransform out;
+  for (int j = 0; j < 4; ++j) {
+    out.col(j) = parent.col(0) * child(0, j) + parent.col(1) * child(1, j) +
+                 parent.col(2) * child(2, j) + parent.col(3) * child(3, j);
+  }
+  return out;
+}
+
+/// The point `p` through the affine part of `transform` (the bottom row is not applied).
+Vec3 transformPoint(const NodeTransform& transform, const aiVector3D& p) {
+  const auto affine = transform.topRows<3>();
+  const Eigen::Vector3f q =
+      affine.col(0) * p.x + affine.col(1) * p.y + affine.col(2) * p.z + affine.col(3);
+  return {q.x(), q.y(), q.z()};
+}
+
+/// True when `transform` mirrors (its linear part's determinant is negative). The six terms
+/// are summed as aiMatrix4x4::Determinant() sums them for an affine matrix, so that a
+/// near-singular transform (a zero scale), whose sign is rounding noise, gets assimp's answer.
+bool mirrors(const NodeTransform& m) {
+  const float determinant = m(0, 0) * m(1, 1) * m(2, 2) - m(0, 0) * m(1, 2) * m(2, 1) +
+                            m(0, 1) * m(1, 2) * m(2, 0) - m(0, 1) * m(1, 0) * m(2, 2) +
+                            m(0, 2) * m(1, 0) * m(2, 1) - m(0, 2) * m(1, 1) * m(2, 0);
+  return determinant < 0;
+}
+
 /// One kept triangle before area ids are numbered.
 struct PendingTriangle {
   Vec3 corners[3];
@@ -159,7 +205,7 @@ class SceneWalker {
     size_t faces = 0;  // each mesh once: a good guess, as most meshes have one instance
     for (unsigned m = 0; m < scene_.mNumMeshes; ++m) faces += scene_.mMeshes[m]->mNumFaces;
     triangles_.reserve(faces);
-    return visit(*scene_.mRootNode, aiMatrix4x4(), Tag{}, 0);
+    return visit(*scene_.mRootNode, NodeTransform::Identity(), Tag{}, 0);
   }
   /// The kept triangles, in the order of the walk.
   const std::vector<PendingTriangle>& triangles() const { return triangles_; }
@@ -167,9 +213,10 @@ class SceneWalker {
   const std::vector<std::string>& areaTags() const { return areaTags_; }
 
  private:
-  bool visit(const aiNode& node, const aiMatrix4x4& parentTransform, const Tag& inherited, int depth) {
+  bool visit(const aiNode& node, const NodeTransform& parentTransform, const Tag& inherited,
+             int depth) {
     if (depth > kMaxNodeDepth || !onPath_.insert(&node).second) return false;
-    const aiMatrix4x4 transform = parentTransform * node.mTransformation;
+    const NodeTransform transform = compose(parentTransform, localTransform(node));
     Tag tag = tagFromNode(node);
     tag.exclude = tag.exclude || inherited.exclude;
     if (tag.areaName.empty()) tag.areaName = inherited.areaName;
@@ -208,11 +255,11 @@ class SceneWalker {
     return it->second;
   }
 
-  void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform, const Tag& nodeTag) {
+  void addMesh(const aiMesh& mesh, const NodeTransform& transform, const Tag& nodeTag) {
     const Tag tag = meshTag(mesh, nodeTag);
     const uint32_t areaTag = internArea(tag.areaName);
     // A mirroring transform flips the winding; swap two corners to keep ccw = outward.
-    const bool mirrored = transform.Determinant() < 0;
+    const bool mirrored = mirrors(transform);
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
@@ -229,8 +276,7 @@ class SceneWalker {
           valid = false;
           break;
         }
-        const aiVector3D p = transform * mesh.mVertices[index];
-        tri.corners[k] = {p.x, p.y, p.z};
+        tri.corners[k] = transformPoint(transform, mesh.mVertices[index]);
       }
       if (!valid || !isFinite(tri)) {
         ++stats_.droppedNonFinite;

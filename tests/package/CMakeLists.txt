@@ -16,13 +16,29 @@ else()
   set(nav_package_bake OFF)
 endif()
 
+# What package_test.sh reads: the trees, the tools and compilers of this build, and the .nav the
+# runtime consumers run on (the golden v1 file: four tiles, a path across them).
+set(nav_package_environment
+  NAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  NAV_BINARY_DIR=${PROJECT_BINARY_DIR}
+  NAV_PACKAGE_WORK=${CMAKE_CURRENT_BINARY_DIR}
+  NAV_CMAKE=${CMAKE_COMMAND}
+  NAV_GENERATOR=${CMAKE_GENERATOR}
+  NAV_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+  NAV_CC=${CMAKE_C_COMPILER}
+  NAV_CXX=${CMAKE_CXX_COMPILER}
+  NAV_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+  NAV_PKG_CONFIG=${NAV_PKG_CONFIG_EXECUTABLE}
+  NAV_BAKE=${nav_package_bake}
+  NAV_TEST_NAV=${PROJECT_SOURCE_DIR}/tests/format/golden/v1.nav)
+
 # nav_add_package_test(STEP): package.STEP, run by package_test.sh STEP.
 function(nav_add_package_test step)
   add_test(NAME package.${step} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${step})
   set_tests_properties(package.${step} PROPERTIES
     LABELS package
     TIMEOUT 300
-    ENVIRONMENT "NAV_SOURCE_DIR=${PROJECT_SOURCE_DIR};NAV_BINARY_DIR=${PROJECT_BINARY_DIR};NAV_PACKAGE_WORK=${CMAKE_CURRENT_BINARY_DIR};NAV_CMAKE=${CMAKE_COMMAND};NAV_GENERATOR=${CMAKE_GENERATOR};NAV_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM};NAV_CC=${CMAKE_C_COMPILER};NAV_CXX=${CMAKE_CXX_COMPILER};NAV_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER};NAV_PKG_CONFIG=${NAV_PKG_CONFIG_EXECUTABLE};NAV_BAKE=${nav_package_bake};NAV_TEST_NAV=${PROJECT_SOURCE_DIR}/tests/format/golden/v1.nav")
+    ENVIRONMENT "${nav_package_environment}")
   if(step STREQUAL "install")
     set_tests_properties(package.${step} PROPERTIES FIXTURES_SETUP nav_package_prefix)
   else()

@@ -18,7 +18,7 @@ foreach(target nav::runtime nav::format)
 endforeach()
 foreach(target nav_test_main navbake navbake_runtime_example)
   if(TARGET ${target})
-    message(FATAL_ERROR "navbake: add_subdirectory built ${target}, which is the top-level project's")
+    message(FATAL_ERROR "navbake: add_subdirectory built ${target}, the top-level project's")
   endif()
 endforeach()
 

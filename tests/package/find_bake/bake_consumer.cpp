@@ -22,12 +22,14 @@ int main(int argc, char** argv) {
   }
   nav::bake::BakeOptions options;
   options.threads = 1;
-  nav::Result<nav::bake::BakeResult> baked = nav::bake::bakeLevel(level.value().mesh, nav::paperPreset(), options);
+  nav::Result<nav::bake::BakeResult> baked =
+      nav::bake::bakeLevel(level.value().mesh, nav::paperPreset(), options);
   if (!baked.ok()) {
     std::fprintf(stderr, "%s\n", baked.error().message.c_str());
     return 1;
   }
-  nav::Result<std::vector<uint8_t>> bytes = nav::encodeNavFile(baked.value().header, baked.value().tiles);
+  nav::Result<std::vector<uint8_t>> bytes =
+      nav::encodeNavFile(baked.value().header, baked.value().tiles);
   if (!bytes.ok()) {
     std::fprintf(stderr, "%s\n", bytes.error().message.c_str());
     return 1;
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", written.error().message.c_str());
     return 1;
   }
-  std::printf("navbake %s: %d tiles, %lld polygons\n", nav::bake::versionString(), baked.value().stats.tilesTotal,
-              static_cast<long long>(baked.value().stats.polygons));
-  return baked.value().stats.polygons > 0 ? 0 : 1;
+  const nav::bake::BakeStats& stats = baked.value().stats;
+  std::printf("navbake %s: %d tiles, %lld polygons\n", nav::bake::versionString(), stats.tilesTotal,
+              static_cast<long long>(stats.polygons));
+  return stats.polygons > 0 ? 0 : 1;
 }

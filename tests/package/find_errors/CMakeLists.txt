@@ -14,7 +14,8 @@ endmacro()
 
 # A bare request loads the runtime and looks for nothing of the baker.
 find_package(navbake 0.1 QUIET)
-expect(navbake_FOUND AND TARGET nav::runtime AND TARGET nav::format MESSAGE "find_package(navbake 0.1) defines nav::runtime and nav::format")
+expect(navbake_FOUND AND TARGET nav::runtime AND TARGET nav::format
+       MESSAGE "find_package(navbake 0.1) defines nav::runtime and nav::format")
 expect(NOT TARGET nav::bake MESSAGE "find_package(navbake) loads no nav::bake")
 foreach(package assimp embree Eigen3 nlohmann_json)
   expect(NOT DEFINED ${package}_DIR MESSAGE "find_package(navbake) looks for no ${package}")
@@ -30,10 +31,13 @@ expect(NOT navbake_FOUND MESSAGE "0.1 does not meet a request for 0.2")
 
 # Unknown components.
 find_package(navbake 0.1 QUIET COMPONENTS runtime warp_drive)
-expect(NOT navbake_FOUND AND NOT navbake_warp_drive_FOUND MESSAGE "an unknown required component fails find_package")
-expect(navbake_NOT_FOUND_MESSAGE MATCHES "unknown component 'warp_drive'" MESSAGE "the failure names the unknown component")
+expect(NOT navbake_FOUND AND NOT navbake_warp_drive_FOUND
+       MESSAGE "an unknown required component fails find_package")
+expect(navbake_NOT_FOUND_MESSAGE MATCHES "unknown component 'warp_drive'"
+       MESSAGE "the failure names the unknown component")
 find_package(navbake 0.1 QUIET COMPONENTS runtime OPTIONAL_COMPONENTS warp_drive)
-expect(navbake_FOUND AND NOT navbake_warp_drive_FOUND MESSAGE "an unknown optional component leaves navbake found")
+expect(navbake_FOUND AND NOT navbake_warp_drive_FOUND
+       MESSAGE "an unknown optional component leaves navbake found")
 
 # The bake component, installed or not.
 find_package(navbake 0.1 QUIET COMPONENTS runtime OPTIONAL_COMPONENTS bake)
@@ -41,8 +45,10 @@ expect(navbake_FOUND AND navbake_runtime_FOUND MESSAGE "an optional bake leaves 
 if(NAV_BAKE_INSTALLED)
   expect(navbake_bake_FOUND AND TARGET nav::bake MESSAGE "an installed bake component is found")
 else()
-  expect(NOT navbake_bake_FOUND AND NOT TARGET nav::bake MESSAGE "a bake component not installed is not found")
+  expect(NOT navbake_bake_FOUND AND NOT TARGET nav::bake
+         MESSAGE "a bake component not installed is not found")
   find_package(navbake 0.1 QUIET COMPONENTS bake)
   expect(NOT navbake_FOUND MESSAGE "a required bake component not installed fails find_package")
-  expect(navbake_NOT_FOUND_MESSAGE MATCHES "the bake component is not installed" MESSAGE "the failure says the bake component is not installed")
+  expect(navbake_NOT_FOUND_MESSAGE MATCHES "the bake component is not installed"
+         MESSAGE "the failure says the bake component is not installed")
 endif()
