@@ -43,7 +43,11 @@ no_bake_dependency() {
     fail "a runtime consumer looked for a bake dependency"
   fi
   local commands
-  commands=$("$NAV_MAKE_PROGRAM" -C "$dir" -t commands game)
+  if [ -f "$dir/build.ninja" ]; then
+    commands=$("$NAV_MAKE_PROGRAM" -C "$dir" -t commands game)
+  else
+    commands=$(cat "$dir/CMakeFiles/game.dir/link.txt")
+  fi
   if echo "$commands" | grep -iE 'assimp|embree|nav_bake|tbb'; then
     fail "a runtime consumer links a bake library"
   fi
