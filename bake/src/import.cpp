@@ -165,8 +165,8 @@ NodeTransform localTransform(const aiNode& node) {
 NodeTransform compose(const NodeTransform& parent, const NodeTransform& child) {
   NodeTransform out;
   for (int j = 0; j < 4; ++j) {
-    out.col(j) = parent.col(0) * child(0, j) + parent.col(1) * child(1, j) +
-                 parent.col(2) * child(2, j) + parent.col(3) * child(3, j);
+    out.col(j) = parent.col(0) * child(0, j) + parent.col(1) * child(1, j) + parent.col(2) * child(2, j) +
+                 parent.col(3) * child(3, j);
   }
   return out;
 }
@@ -174,8 +174,7 @@ NodeTransform compose(const NodeTransform& parent, const NodeTransform& child) {
 /// The point `p` through the affine part of `transform` (the bottom row is not applied).
 Vec3 transformPoint(const NodeTransform& transform, const aiVector3D& p) {
   const auto affine = transform.topRows<3>();
-  const Eigen::Vector3f q =
-      affine.col(0) * p.x + affine.col(1) * p.y + affine.col(2) * p.z + affine.col(3);
+  const Eigen::Vector3f q = affine.col(0) * p.x + affine.col(1) * p.y + affine.col(2) * p.z + affine.col(3);
   return {q.x(), q.y(), q.z()};
 }
 
@@ -183,9 +182,8 @@ Vec3 transformPoint(const NodeTransform& transform, const aiVector3D& p) {
 /// are summed as aiMatrix4x4::Determinant() sums them for an affine matrix, so that a
 /// near-singular transform (a zero scale), whose sign is rounding noise, gets assimp's answer.
 bool mirrors(const NodeTransform& m) {
-  const float determinant = m(0, 0) * m(1, 1) * m(2, 2) - m(0, 0) * m(1, 2) * m(2, 1) +
-                            m(0, 1) * m(1, 2) * m(2, 0) - m(0, 1) * m(1, 0) * m(2, 2) +
-                            m(0, 2) * m(1, 0) * m(2, 1) - m(0, 2) * m(1, 1) * m(2, 0);
+  const float determinant = m(0, 0) * m(1, 1) * m(2, 2) - m(0, 0) * m(1, 2) * m(2, 1) + m(0, 1) * m(1, 2) * m(2, 0) -
+                            m(0, 1) * m(1, 0) * m(2, 2) + m(0, 2) * m(1, 0) * m(2, 1) - m(0, 2) * m(1, 1) * m(2, 0);
   return determinant < 0;
 }
 
@@ -213,8 +211,7 @@ class SceneWalker {
   const std::vector<std::string>& areaTags() const { return areaTags_; }
 
  private:
-  bool visit(const aiNode& node, const NodeTransform& parentTransform, const Tag& inherited,
-             int depth) {
+  bool visit(const aiNode& node, const NodeTransform& parentTransform, const Tag& inherited, int depth) {
     if (depth > kMaxNodeDepth || !onPath_.insert(&node).second) return false;
     const NodeTransform transform = compose(parentTransform, localTransform(node));
     Tag tag = tagFromNode(node);

@@ -22,14 +22,12 @@ int main(int argc, char** argv) {
   }
   nav::bake::BakeOptions options;
   options.threads = 1;
-  nav::Result<nav::bake::BakeResult> baked =
-      nav::bake::bakeLevel(level.value().mesh, nav::paperPreset(), options);
+  nav::Result<nav::bake::BakeResult> baked = nav::bake::bakeLevel(level.value().mesh, nav::paperPreset(), options);
   if (!baked.ok()) {
     std::fprintf(stderr, "%s\n", baked.error().message.c_str());
     return 1;
   }
-  nav::Result<std::vector<uint8_t>> bytes =
-      nav::encodeNavFile(baked.value().header, baked.value().tiles);
+  nav::Result<std::vector<uint8_t>> bytes = nav::encodeNavFile(baked.value().header, baked.value().tiles);
   if (!bytes.ok()) {
     std::fprintf(stderr, "%s\n", bytes.error().message.c_str());
     return 1;
