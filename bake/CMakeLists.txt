@@ -37,11 +37,14 @@ add_library(nav_bake STATIC
   ${NAV_BAKE_CONFIG_SOURCES}
 )
 add_library(nav::bake ALIAS nav_bake)
+set_target_properties(nav_bake PROPERTIES EXPORT_NAME bake)  # installed as nav::bake too
 target_include_directories(nav_bake
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nav_bake
   PUBLIC nav::format
-  PRIVATE assimp::assimp embree Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json Threads::Threads
+  # Header-only, used in src/import.cpp only: the installed nav::bake needs no Eigen.
+  PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_compile_definitions(nav_bake PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")
 nav_target_warnings(nav_bake)
