@@ -23,18 +23,12 @@ set(NAV_BAKE_MESH_SOURCES
   src/tiled_bake.cpp
 )
 
-# BakeConfig <-> JSON (--config files, stats), shared by navbake and navbench.
-set(NAV_BAKE_CONFIG_SOURCES
-  src/config_json.cpp
-)
-
 add_library(nav_bake STATIC
   src/version.cpp
   src/worker_pool.cpp
   src/process_memory.cpp
   ${NAV_BAKE_RASTER_SOURCES}
   ${NAV_BAKE_MESH_SOURCES}
-  ${NAV_BAKE_CONFIG_SOURCES}
 )
 add_library(nav::bake ALIAS nav_bake)
 target_include_directories(nav_bake
@@ -42,6 +36,6 @@ target_include_directories(nav_bake
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nav_bake
   PUBLIC nav::format
-  PRIVATE assimp::assimp embree Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE assimp::assimp embree Eigen3::Eigen Threads::Threads)
 target_compile_definitions(nav_bake PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")
 nav_target_warnings(nav_bake)

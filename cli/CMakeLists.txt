@@ -1,6 +1,9 @@
-# The command-line tools. cli/common holds what every tool shares: exit codes, one-line errors.
+# The command-line tools. cli/common holds what every tool shares: exit codes, one-line errors,
+# the BakeConfig's JSON and docs table.
 add_library(nav_cli_common STATIC
   common/cli_common.cpp
+  common/config_json.cpp
+  common/config_table.cpp
   common/diff_svg.cpp
   common/loaded_nav.cpp
   common/mesh_export.cpp
@@ -12,13 +15,18 @@ target_include_directories(nav_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/com
 target_link_libraries(nav_cli_common PUBLIC nav::format CLI11::CLI11 nlohmann_json::nlohmann_json)
 nav_target_warnings(nav_cli_common)
 
+# The part of cli/common that links nav::bake, for the tools that bake (navinspect does not).
+add_library(nav_cli_bake STATIC common/stats_json.cpp)
+target_link_libraries(nav_cli_bake PUBLIC nav_cli_common nav::bake)
+nav_target_warnings(nav_cli_bake)
+
 add_executable(navbake
   navbake/main.cpp
   navbake/options.cpp
   navbake/progress.cpp
   navbake/run_bake.cpp
 )
-target_link_libraries(navbake PRIVATE nav_cli_common nav::bake)
+target_link_libraries(navbake PRIVATE nav_cli_bake)
 nav_target_warnings(navbake)
 
 add_executable(navinspect

@@ -43,6 +43,8 @@ int runTool(const std::string& tool, CLI::App& app, int argc, char** argv,
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::Success& e) {  // an option that did its work and ends the program
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     printError(tool, std::string(e.what()) + " (see --help)");
     return kExitBadInput;

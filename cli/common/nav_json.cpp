@@ -6,10 +6,6 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <type_traits>
-#include <variant>
-
-#include "nav/format/config_fields.h"
 
 namespace nav::cli {
 
@@ -23,21 +19,6 @@ double jsonFloat(float value) {
 nlohmann::json boundsToJson(const Aabb& box) {
   return {{"min", {jsonFloat(box.min.x), jsonFloat(box.min.y), jsonFloat(box.min.z)}},
           {"max", {jsonFloat(box.max.x), jsonFloat(box.max.y), jsonFloat(box.max.z)}}};
-}
-
-nlohmann::json configToJson(const BakeConfig& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const ConfigField& field : configFields()) {
-    std::visit([&](auto member) {
-      if constexpr (std::is_same_v<decltype(member), float BakeConfig::*>) {
-        j[field.jsonKey] = jsonFloat(c.*member);
-      } else {
-        j[field.jsonKey] = c.*member;
-      }
-    }, field.member);
-  }
-  j["partition"] = "watershed";
-  return j;
 }
 
 std::string hashHex(uint64_t hash) {

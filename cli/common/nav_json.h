@@ -1,15 +1,14 @@
 #pragma once
 /// @file nav_json.h
-/// JSON spellings of the format's values, shared by every tool that prints --json: BakeConfig
-/// as snake_case keys with units ("cell_size_m"), boxes as {"min": [x,y,z], "max": [x,y,z]},
-/// hashes as 16-digit lower-case hex strings. Pure functions, safe from any thread.
+/// JSON spellings of the format's values, shared by every tool that prints --json: floats as
+/// their shortest decimal, boxes as {"min": [x,y,z], "max": [x,y,z]}, hashes as 16-digit
+/// lower-case hex strings (BakeConfig: config_json.h). Pure functions, safe from any thread.
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
 
-#include "nav/format/bake_config.h"
 #include "nav/format/geometry.h"
 
 namespace nav::cli {
@@ -18,8 +17,6 @@ namespace nav::cli {
 double jsonFloat(float value);
 /// {"min": [x, y, z], "max": [x, y, z]}, metres.
 nlohmann::json boundsToJson(const Aabb& box);
-/// Every BakeConfig field under its snake_case key with units, e.g. "cell_size_m", "max_slope_deg".
-nlohmann::json configToJson(const BakeConfig& config);
 /// A 64-bit hash as 16 lower-case hex digits.
 std::string hashHex(uint64_t hash);
 

@@ -1,23 +1,32 @@
 /// @file options.cpp
 /// navbake's options and config resolution. The per-field flags come from the one field table in
-/// nav/bake/config_json.h, so a new BakeConfig field gets its flag, its JSON key and its help
-/// line in one place.
+/// nav/format/config_fields.h, so a new BakeConfig field gets its flag, its JSON key, its limits
+/// and its help line in one place.
 
 #include "options.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <type_traits>
 
-#include "nav/bake/config_json.h"
+#include "config_json.h"
+#include "config_table.h"
+#include "nav/format/config_fields.h"
 
 namespace nav::cli {
 
 namespace {
 
-using bake::ConfigField;
+/// A field's --help line: "XZ size of a voxel column (0.01 .. 10 m)"; "turn off: ..." for a switch.
+std::string fieldHelp(const ConfigField& field) {
+  if (isSwitch(field)) return std::string("turn off: ") + field.help;
+  std::string limits = limitsText(field);
+  if (field.zeroMeans != nullptr) limits += std::string("; 0 = ") + field.zeroMeans;
+  return std::string(field.help) + " (" + limits + ")";
+}
 
 /// Adds the flag of one config field, storing into slot `index` of `options`.
 CLI::Option* addFieldOption(CLI::App& app, NavbakeOptions& options, const ConfigField& field, size_t index) {
@@ -25,11 +34,11 @@ CLI::Option* addFieldOption(CLI::App& app, NavbakeOptions& options, const Config
       [&](auto member) -> CLI::Option* {
         using Value = std::remove_reference_t<decltype(std::declval<BakeConfig&>().*member)>;
         if constexpr (std::is_same_v<Value, bool>) {
-          return app.add_flag(field.flag, options.offFlags[index], field.help)->group("Bake parameters");
+          return app.add_flag(field.flag, options.offFlags[index], fieldHelp(field))->group("Bake parameters");
         } else if constexpr (std::is_same_v<Value, float>) {
-          return app.add_option(field.flag, options.floatValues[index], field.help)->group("Bake parameters");
+          return app.add_option(field.flag, options.floatValues[index], fieldHelp(field))->group("Bake parameters");
         } else {
-          return app.add_option(field.flag, options.intValues[index], field.help)->group("Bake parameters");
+          return app.add_option(field.flag, options.intValues[index], fieldHelp(field))->group("Bake parameters");
         }
       },
       field.member);
@@ -38,7 +47,7 @@ CLI::Option* addFieldOption(CLI::App& app, NavbakeOptions& options, const Config
 /// The flags that were given, as a JSON object keyed like a --config file.
 nlohmann::json givenFlagsAsJson(const NavbakeOptions& options) {
   nlohmann::json given = nlohmann::json::object();
-  const auto fields = bake::configFields();
+  const auto fields = configFields();
   for (size_t i = 0; i < fields.size(); ++i) {
     if (options.fieldOptions[i]->count() == 0) continue;
     std::visit(
@@ -59,7 +68,7 @@ nlohmann::json givenFlagsAsJson(const NavbakeOptions& options) {
 
 /// Rejects a float flag whose value does not fit a float (it would turn into inf silently).
 Status checkFloatRange(const NavbakeOptions& options) {
-  const auto fields = bake::configFields();
+  const auto fields = configFields();
   for (size_t i = 0; i < fields.size(); ++i) {
     if (options.fieldOptions[i]->count() == 0) continue;
     const double value = options.floatValues[i];
@@ -76,8 +85,9 @@ void addNavbakeOptions(CLI::App& app, NavbakeOptions& options) {
   app.add_option("INPUT", options.inputPath, "level file: glTF/GLB, OBJ, FBX or any format assimp reads")
       ->required();
   app.add_option("-o,--output", options.outputPath, "the .nav file to write (replaced atomically)")->required();
-  app.add_option("--preset", options.preset, "starting config: paper (default) or recast-demo")
-      ->check(CLI::IsMember({"paper", "recast-demo"}));
+  app.add_option("--preset", options.preset,
+                 "starting config: paper (the default, also called default) or recast-demo")
+      ->check(CLI::IsMember(presetNames()));
   app.add_option("--config", options.configPath,
                  "JSON file of config keys (e.g. {\"cell_size_m\": 0.2}); applied over the preset");
   app.add_option("--threads", options.threads, "worker threads; 0 = every core (default)")
@@ -87,8 +97,15 @@ void addNavbakeOptions(CLI::App& app, NavbakeOptions& options) {
   app.add_flag("--incremental", options.incremental,
                "reuse the tiles of the existing OUTPUT whose input is unchanged (same bytes as a full bake)");
   app.add_flag("--json", options.json, "print the statistics JSON on stdout instead of the summary line");
+  app.add_flag_callback(
+      "--print-config-table",
+      [] {
+        std::cout << configTableMarkdown();
+        throw CLI::Success();
+      },
+      "print the parameter table of docs/baking.md (made from the config field table) and exit");
 
-  const auto fields = bake::configFields();
+  const auto fields = configFields();
   options.floatValues.assign(fields.size(), 0.0);
   options.intValues.assign(fields.size(), 0);
   options.offFlags.assign(fields.size(), false);
@@ -97,15 +114,15 @@ void addNavbakeOptions(CLI::App& app, NavbakeOptions& options) {
 }
 
 Result<BakeConfig> resolveConfig(const NavbakeOptions& options) {
-  Result<BakeConfig> preset = bake::presetByName(options.preset);
+  Result<BakeConfig> preset = presetByName(options.preset);
   if (!preset.ok()) return preset.error();
   BakeConfig config = preset.value();
   if (!options.configPath.empty()) {
-    if (Status s = bake::applyConfigFile(options.configPath, config); !s.ok()) return s.error();
+    if (Status s = applyConfigFile(options.configPath, config); !s.ok()) return s.error();
   }
   if (Status s = checkFloatRange(options); !s.ok()) return s.error();
-  if (Status s = bake::applyConfigJson(givenFlagsAsJson(options), config, "command line"); !s.ok()) return s.error();
-  if (Status s = bake::validateConfig(config); !s.ok()) return s.error();
+  if (Status s = applyConfigJson(givenFlagsAsJson(options), config, "command line"); !s.ok()) return s.error();
+  if (Status s = validateConfig(config); !s.ok()) return s.error();
   return config;
 }
 

@@ -20,7 +20,7 @@ namespace nav::cli {
 struct NavbakeOptions {
   std::string inputPath;      ///< level file to bake (glTF/GLB, OBJ, FBX, ...)
   std::string outputPath;     ///< .nav file to write
-  std::string preset = "paper";  ///< "paper" or "recast-demo"
+  std::string preset = "paper";  ///< a name of presetNames() (config_json.h)
   std::string configPath;     ///< --config FILE.json, or empty
   std::string statsJsonPath;  ///< --stats-json FILE, or empty
   int threads = 0;            ///< worker threads; 0 = every core

@@ -14,11 +14,11 @@
 
 #include "cli_common.h"
 #include "nav/bake/bake.h"
-#include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
 #include "nav/format/container.h"
 #include "progress.h"
+#include "stats_json.h"
 
 namespace nav::cli {
 
@@ -91,7 +91,7 @@ std::optional<NavFile> loadPrevious(const NavbakeOptions& options, const BakeCon
 /// The --stats-json / --json object: the bake's stats plus import and write times and counts.
 nlohmann::json statsJson(const bake::BakeResult& result, const bake::ImportStats& imported, double importMs,
                          double bakeWallMs, double writeMs, size_t outputBytes) {
-  nlohmann::json json = bake::statsToJson(result.stats);
+  nlohmann::json json = statsToJson(result.stats);
   json["dropped_triangles"] =
       result.stats.droppedTriangles + imported.droppedNonFinite + imported.droppedDegenerate;
   json["input_triangles"] = imported.trianglesRead;

@@ -1,5 +1,5 @@
 /// @file bench_bake.cpp
-/// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--tile-size CELLS] [--repeat R] [--json]`:
+/// `navbench bake LEVEL [--preset paper|default|recast-demo] [--threads N] [--tile-size CELLS] [--repeat R] [--json]`:
 /// imports the level once, then bakes it R times and reports the median wall time of the bake
 /// (import excluded), of its process CPU time ("bake_cpu_ms", all threads: on a busy machine the
 /// uncontended cost), of the slowest single tile ("slowest_tile_ms": with "scene" in the timings,
@@ -27,9 +27,9 @@
 #include <sys/resource.h>
 
 #include "commands.h"
+#include "config_json.h"
 #include "recast_solo.h"
 #include "nav/bake/bake.h"
-#include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
 
@@ -138,7 +138,7 @@ nlohmann::json recastLocalJson(const std::vector<RecastSoloResult>& runs, const 
 }
 
 int runBenchBake(const BenchBakeOptions& options) {
-  Result<BakeConfig> config = bake::presetByName(options.preset);
+  Result<BakeConfig> config = presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
   if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
   // As navbake does: the allocator policy before any thread, the warm-up beside the import.
@@ -243,8 +243,8 @@ Subcommand addBenchBake(CLI::App& app) {
   auto options = std::make_shared<BenchBakeOptions>();
   CLI::App* sub = app.add_subcommand("bake", "bake a level repeatedly; median wall time and per-stage times");
   sub->add_option("LEVEL", options->levelPath, "level file to bake")->required()->check(CLI::ExistingFile);
-  sub->add_option("--preset", options->preset, "paper or recast-demo (default)")
-      ->check(CLI::IsMember({"paper", "recast-demo"}));
+  sub->add_option("--preset", options->preset, "paper (also called default) or recast-demo (used when not given)")
+      ->check(CLI::IsMember(presetNames()));
   sub->add_option("--threads", options->threads, "worker threads; 0 = every core (default)")->check(CLI::Range(0, 1024));
   sub->add_option("--tile-size", options->tileSizeCells, "tile size, cells (default: the preset's)")
       ->check(CLI::Range(16, 4096));

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "config_json.h"
 #include "loaded_nav.h"
 #include "nav_json.h"
 

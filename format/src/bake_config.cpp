@@ -1,10 +1,8 @@
 /// @file bake_config.cpp
-/// BakeConfig presets and validation. Limits are documented in docs/baking.md.
+/// BakeConfig presets, and validation against the limits of the field table (config_fields.h).
 
 #include "nav/format/bake_config.h"
-#include "nav/format/tile.h"
-
-#include <cmath>
+#include "nav/format/config_fields.h"
 
 namespace nav {
 
@@ -24,34 +22,19 @@ BakeConfig recastDemoPreset() {
 
 namespace {
 
-Status rangeError(const char* field, double value, const char* limits) {
-  return makeError(ErrorKind::InvalidInput, std::string("config field ") + field + " = " +
-                                                std::to_string(value) + " is out of range (" + limits + ")");
+/// "config field cellSizeM = -1.000000 is out of range (0.01 .. 10 m)".
+Error rangeError(const ConfigField& field, double value) {
+  return makeError(ErrorKind::InvalidInput, std::string("config field ") + field.fieldName + " = " +
+                                                std::to_string(value) + " is out of range (" + limitsText(field) + ")");
 }
-
-bool inRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 }  // namespace
 
 Status validate(const BakeConfig& c) {
-  if (!inRange(c.cellSizeM, 0.01, 10)) return rangeError("cellSizeM", c.cellSizeM, "0.01 .. 10 m");
-  if (!inRange(c.cellHeightM, 0.01, 10)) return rangeError("cellHeightM", c.cellHeightM, "0.01 .. 10 m");
-  if (!inRange(c.agentHeightM, 0.01, 100)) return rangeError("agentHeightM", c.agentHeightM, "0.01 .. 100 m");
-  if (!inRange(c.agentRadiusM, 0, 100)) return rangeError("agentRadiusM", c.agentRadiusM, "0 .. 100 m");
-  if (!inRange(c.agentClimbM, 0, 100)) return rangeError("agentClimbM", c.agentClimbM, "0 .. 100 m");
-  if (!inRange(c.maxSlopeDeg, 0, 89.9)) return rangeError("maxSlopeDeg", c.maxSlopeDeg, "0 .. 89.9 degrees");
-  if (!inRange(c.maxEdgeLengthM, 0, 10000)) return rangeError("maxEdgeLengthM", c.maxEdgeLengthM, "0 .. 10000 m");
-  if (!inRange(c.maxEdgeErrorCells, 0.1, 20)) return rangeError("maxEdgeErrorCells", c.maxEdgeErrorCells, "0.1 .. 20 cells");
-  if (!inRange(c.regionMinSizeCells, 0, 10000)) return rangeError("regionMinSizeCells", c.regionMinSizeCells, "0 .. 10000 cells");
-  if (!inRange(c.regionMergeSizeCells, 0, 10000)) return rangeError("regionMergeSizeCells", c.regionMergeSizeCells, "0 .. 10000 cells");
-  if (!inRange(c.maxVertsPerPoly, 3, kMaxVertsPerPoly)) return rangeError("maxVertsPerPoly", c.maxVertsPerPoly, "3 .. 8");
-  if (!(c.detailSampleDistCells == 0 || inRange(c.detailSampleDistCells, 0.9, 1000)))
-    return rangeError("detailSampleDistCells", c.detailSampleDistCells, "0, or 0.9 .. 1000 cells");
-  if (!inRange(c.detailMaxErrorCellHeights, 0, 1000))
-    return rangeError("detailMaxErrorCellHeights", c.detailMaxErrorCellHeights, "0 .. 1000 cell heights");
-  if (!inRange(c.tileSizeCells, 16, 4096)) return rangeError("tileSizeCells", c.tileSizeCells, "16 .. 4096 cells");
+  if (const ConfigField* field = firstInvalidField(c)) return rangeError(*field, fieldValue(c, *field));
   if (c.partition != PartitionKind::Watershed)
-    return makeError(ErrorKind::InvalidInput, "config field partition: only watershed is supported");
+    return makeError(ErrorKind::InvalidInput,
+                     std::string("config field ") + kPartitionKey + ": only " + kPartitionName + " is supported");
   return {};
 }
 

@@ -8,7 +8,8 @@ nav_add_test(nav_tests_cli_navbake
     ${CMAKE_CURRENT_LIST_DIR}/navbake_errors.cpp
     ${CMAKE_CURRENT_LIST_DIR}/navbake_options.cpp
     ${CMAKE_CURRENT_LIST_DIR}/navbake_bench_bake.cpp
-  LIBS nav::bake nav::format nlohmann_json::nlohmann_json)
+    ${CMAKE_CURRENT_LIST_DIR}/navbake_config_table.cpp
+  LIBS nav_cli_bake nav::format nlohmann_json::nlohmann_json)
 if(TARGET navbake)
   add_dependencies(nav_tests_cli_navbake navbake navbench navinspect)
 endif()

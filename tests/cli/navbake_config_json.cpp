@@ -1,5 +1,5 @@
 /// @file navbake_config_json.cpp
-/// BakeConfig <-> JSON (nav/bake/config_json.h): the keys --config reads, round trips, errors
+/// BakeConfig <-> JSON (cli/common/config_json.h): the keys --config reads, round trips, errors
 /// that name the key, and the stats object.
 
 #include <catch2/catch.hpp>
@@ -7,7 +7,9 @@
 
 #include <set>
 
-#include "nav/bake/config_json.h"
+#include "config_json.h"
+#include "nav/format/config_fields.h"
+#include "stats_json.h"
 #include "navbake_run.h"
 #include "test_paths.h"
 
@@ -15,13 +17,13 @@ using nlohmann::json;
 
 TEST_CASE("config json: every field has a distinct key and flag; the JSON has them all", "[cli][navbake][config]") {
   std::set<std::string> keys, flags;
-  for (const nav::bake::ConfigField& field : nav::bake::configFields()) {
+  for (const nav::ConfigField& field : nav::configFields()) {
     keys.insert(field.jsonKey);
     flags.insert(field.flag);
   }
-  CHECK(keys.size() == nav::bake::configFields().size());
-  CHECK(flags.size() == nav::bake::configFields().size());
-  const json out = nav::bake::configToJson(nav::paperPreset());
+  CHECK(keys.size() == nav::configFields().size());
+  CHECK(flags.size() == nav::configFields().size());
+  const json out = nav::cli::configToJson(nav::paperPreset());
   CHECK(out.size() == keys.size() + 1);  // + "partition"
   CHECK(out["cell_size_m"] == 0.1);      // printed as the shortest decimal
   CHECK(out["max_verts_per_poly"] == 6);
@@ -35,13 +37,13 @@ TEST_CASE("config json: a config round-trips through JSON", "[cli][navbake][conf
   original.filterLowHangingObstacles = false;
   original.detailSampleDistCells = 0;
   nav::BakeConfig back = nav::paperPreset();
-  REQUIRE(nav::bake::applyConfigJson(json::parse(nav::bake::configToJson(original).dump()), back, "test").ok());
+  REQUIRE(nav::cli::applyConfigJson(json::parse(nav::cli::configToJson(original).dump()), back, "test").ok());
   CHECK(back == original);
 }
 
 TEST_CASE("config json: a partial object changes only its keys", "[cli][navbake][config]") {
   nav::BakeConfig config = nav::paperPreset();
-  REQUIRE(nav::bake::applyConfigJson(json{{"agent_radius_m", 0.25}, {"tile_size_cells", 64}}, config, "test").ok());
+  REQUIRE(nav::cli::applyConfigJson(json{{"agent_radius_m", 0.25}, {"tile_size_cells", 64}}, config, "test").ok());
   nav::BakeConfig expected = nav::paperPreset();
   expected.agentRadiusM = 0.25f;
   expected.tileSizeCells = 64;
@@ -51,7 +53,7 @@ TEST_CASE("config json: a partial object changes only its keys", "[cli][navbake]
 TEST_CASE("config json: bad keys and values are errors naming the source and the key", "[cli][navbake][config]") {
   nav::BakeConfig config;
   auto messageFor = [&config](const json& input) {
-    const nav::Status status = nav::bake::applyConfigJson(input, config, "my.json");
+    const nav::Status status = nav::cli::applyConfigJson(input, config, "my.json");
     REQUIRE_FALSE(status.ok());
     CHECK(status.error().kind == nav::ErrorKind::InvalidInput);
     CHECK(status.error().message.find("my.json") != std::string::npos);
@@ -69,28 +71,28 @@ TEST_CASE("config json: bad keys and values are errors naming the source and the
 TEST_CASE("config json: validateConfig names the key and the flag", "[cli][navbake][config]") {
   nav::BakeConfig config;
   config.maxSlopeDeg = 120;
-  const nav::Status status = nav::bake::validateConfig(config);
+  const nav::Status status = nav::cli::validateConfig(config);
   REQUIRE_FALSE(status.ok());
   CHECK_THAT(status.error().message, Catch::Contains("max_slope_deg") && Catch::Contains("--max-slope"));
-  CHECK(nav::bake::validateConfig(nav::recastDemoPreset()).ok());
+  CHECK(nav::cli::validateConfig(nav::recastDemoPreset()).ok());
 }
 
 TEST_CASE("config json: a config file applies over a base config", "[cli][navbake][config]") {
   const std::filesystem::path dir = nav::test::scratchDir("config_json_file");
   nav::test::writeText(dir / "c.json", R"({"max_edge_length_m": 6.5})");
   nav::BakeConfig config = nav::recastDemoPreset();
-  REQUIRE(nav::bake::applyConfigFile(dir / "c.json", config).ok());
+  REQUIRE(nav::cli::applyConfigFile(dir / "c.json", config).ok());
   CHECK(config.maxEdgeLengthM == 6.5f);
   CHECK(config.cellSizeM == 0.3f);
-  const nav::Status missing = nav::bake::applyConfigFile(dir / "none.json", config);
+  const nav::Status missing = nav::cli::applyConfigFile(dir / "none.json", config);
   REQUIRE_FALSE(missing.ok());
   CHECK_THAT(missing.error().message, Catch::Contains("none.json"));
 }
 
 TEST_CASE("config json: presets by name", "[cli][navbake][config]") {
-  CHECK(nav::bake::presetByName("paper").value() == nav::paperPreset());
-  CHECK(nav::bake::presetByName("recast-demo").value() == nav::recastDemoPreset());
-  const auto unknown = nav::bake::presetByName("fast");
+  CHECK(nav::cli::presetByName("paper").value() == nav::paperPreset());
+  CHECK(nav::cli::presetByName("recast-demo").value() == nav::recastDemoPreset());
+  const auto unknown = nav::cli::presetByName("fast");
   REQUIRE_FALSE(unknown.ok());
   CHECK_THAT(unknown.error().message, Catch::Contains("fast"));
 }
@@ -106,7 +108,7 @@ TEST_CASE("config json: stats carry every --stats-json key", "[cli][navbake][con
   stats.droppedTriangles = 1;
   stats.warnings = {"tile 0,0: something"};
   stats.timingsMs = {{"bake", 3.0}, {"contours", 1.0}};
-  const json out = nav::bake::statsToJson(stats);
+  const json out = nav::cli::statsToJson(stats);
   CHECK(out["tiles_total"] == 5);
   CHECK(out["tiles_baked"] == 3);
   CHECK(out["tiles_reused"] == 2);

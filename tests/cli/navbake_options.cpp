@@ -8,7 +8,8 @@
 
 #include <thread>
 
-#include "nav/bake/config_json.h"
+#include "config_json.h"
+#include "nav/format/config_fields.h"
 #include "nav/format/container.h"
 #include "navbake_run.h"
 #include "test_paths.h"
@@ -50,7 +51,7 @@ TEST_CASE("navbake: --help lists every option", "[cli][navbake][options]") {
   const fs::path dir = nav::test::scratchDir("navbake_help");
   const nav::test::ToolRun run = nav::test::runNavbake({"--help"}, dir);
   CHECK(run.exitCode == 0);
-  for (const nav::bake::ConfigField& field : nav::bake::configFields()) {
+  for (const nav::ConfigField& field : nav::configFields()) {
     INFO(field.flag);
     CHECK(run.out.find(field.flag) != std::string::npos);
   }
@@ -223,7 +224,7 @@ TEST_CASE("navbake: navinspect info's config is a valid --config file for the sa
   const nav::test::ToolRun info = nav::test::runTool("navinspect", {"info", (dir / "first.nav").string(), "--json"}, dir);
   REQUIRE(info.exitCode == 0);
   const json printed = json::parse(info.out).at("config");
-  CHECK(printed == nav::bake::configToJson(readNav(dir / "first.nav").header.config));  // same keys, same values
+  CHECK(printed == nav::cli::configToJson(readNav(dir / "first.nav").header.config));  // same keys, same values
 
   nav::test::writeText(dir / "printed.json", printed.dump());
   const nav::test::ToolRun again = nav::test::runNavbake(

@@ -1,25 +1,28 @@
 /// @file config_json.cpp
-/// BakeConfig <-> JSON and BakeStats -> JSON, following the field table of
-/// nav/format/config_fields.h (the one place that names each field's key, flag and help).
+/// BakeConfig <-> JSON and the presets by name, following the field table of
+/// nav/format/config_fields.h (the one place that names each field's key, flag, unit and limits).
 
-#include "nav/bake/config_json.h"
-
-#include <nlohmann/json.hpp>
+#include "config_json.h"
 
 #include <array>
-#include <charconv>
-#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-namespace nav::bake {
+#include "nav/format/config_fields.h"
+#include "nav_json.h"
+
+namespace nav::cli {
 
 namespace {
 
 using nlohmann::json;
 
-constexpr const char* kPartitionKey = "partition";
+constexpr std::array<ConfigPreset, 2> kPresets = {{
+    {"paper", "default", &paperPreset},
+    {"recast-demo", nullptr, &recastDemoPreset},
+}};
 
 Error keyError(const std::string& sourceName, const std::string& key, const std::string& problem) {
   return makeError(ErrorKind::InvalidInput, sourceName + ": config key \"" + key + "\" " + problem);
@@ -50,25 +53,16 @@ Status applyValue(const json& value, bool BakeConfig::*member, BakeConfig& confi
 }
 
 Status applyPartition(const json& value, BakeConfig& config, const std::string& sourceName) {
-  if (!value.is_string() || value.get<std::string>() != "watershed")
-    return keyError(sourceName, kPartitionKey, "must be \"watershed\" (the only partition in this version)");
+  if (!value.is_string() || value.get<std::string>() != kPartitionName)
+    return keyError(sourceName, kPartitionKey,
+                    std::string("must be \"") + kPartitionName + "\" (the only partition in this version)");
   config.partition = PartitionKind::Watershed;
   return {};
 }
 
-/// A float as the shortest decimal that reads back to the same float (0.1f prints as 0.1).
-double shortestDecimal(float value) {
-  std::array<char, 32> text{};
-  auto [end, ec] = std::to_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc()) return value;
-  double out = value;
-  std::from_chars(text.data(), end, out);
-  return out;
-}
-
-json fieldValue(float value) { return shortestDecimal(value); }
-json fieldValue(int32_t value) { return value; }
-json fieldValue(bool value) { return value; }
+json jsonValue(float value) { return jsonFloat(value); }
+json jsonValue(int32_t value) { return value; }
+json jsonValue(bool value) { return value; }
 
 const ConfigField* findField(const std::string& key) {
   for (const ConfigField& field : configFields()) {
@@ -82,9 +76,9 @@ const ConfigField* findField(const std::string& key) {
 json configToJson(const BakeConfig& config) {
   json out = json::object();
   for (const ConfigField& field : configFields()) {
-    std::visit([&](auto member) { out[field.jsonKey] = fieldValue(config.*member); }, field.member);
+    std::visit([&](auto member) { out[field.jsonKey] = jsonValue(config.*member); }, field.member);
   }
-  out[kPartitionKey] = "watershed";
+  out[kPartitionKey] = kPartitionName;
   return out;
 }
 
@@ -120,33 +114,30 @@ Status applyConfigFile(const std::filesystem::path& path, BakeConfig& config) {
 Status validateConfig(const BakeConfig& config) {
   Status status = validate(config);
   if (status.ok()) return status;
-  const std::string& message = status.error().message;
-  for (const ConfigField& field : configFields()) {
-    if (message.find(std::string(field.fieldName) + " ") != std::string::npos)
-      return makeError(status.error().kind,
-                       message + " (key " + field.jsonKey + ", flag " + field.flag + ")");
+  const ConfigField* field = firstInvalidField(config);
+  if (field == nullptr) return status;
+  return makeError(status.error().kind,
+                   status.error().message + " (key " + field->jsonKey + ", flag " + field->flag + ")");
+}
+
+std::span<const ConfigPreset> configPresets() { return kPresets; }
+
+std::vector<std::string> presetNames() {
+  std::vector<std::string> names;
+  for (const ConfigPreset& preset : kPresets) {
+    names.push_back(preset.name);
+    if (preset.synonym != nullptr) names.push_back(preset.synonym);
   }
-  return status;
+  return names;
 }
 
 Result<BakeConfig> presetByName(const std::string& name) {
-  if (name == "paper") return paperPreset();
-  if (name == "recast-demo") return recastDemoPreset();
-  return makeError(ErrorKind::InvalidInput, "unknown preset \"" + name + "\" (known: paper, recast-demo)");
+  for (const ConfigPreset& preset : kPresets) {
+    if (name == preset.name || (preset.synonym != nullptr && name == preset.synonym)) return preset.make();
+  }
+  std::string known;
+  for (const std::string& presetName : presetNames()) known += (known.empty() ? "" : ", ") + presetName;
+  return makeError(ErrorKind::InvalidInput, "unknown preset \"" + name + "\" (known: " + known + ")");
 }
 
-json statsToJson(const BakeStats& stats) {
-  json timings = json::object();
-  for (const auto& [stage, ms] : stats.timingsMs) timings[stage] = ms;
-  return json{{"tiles_total", stats.tilesTotal},
-              {"tiles_baked", stats.tilesBaked},
-              {"tiles_reused", stats.tilesReused},
-              {"threads", stats.threads},
-              {"polygons", stats.polygons},
-              {"walkable_area_m2", stats.walkableAreaM2},
-              {"dropped_triangles", stats.droppedTriangles},
-              {"warnings", stats.warnings},
-              {"timings_ms", timings}};
-}
-
-}  // namespace nav::bake
+}  // namespace nav::cli
