@@ -1,5 +1,6 @@
 /// @file process_memory.cpp
-/// The allocator policy (glibc's mallopt) and the warm-up bake of process_memory.h.
+/// The allocator policy (glibc's mallopt), the warm-up bake and the start sequence of
+/// process_memory.h.
 
 #include "nav/bake/process_memory.h"
 
@@ -95,6 +96,14 @@ void prepareBakeRuntime(int threads, const BakeConfig& config) {
   }
   touchThreadHeap(bytes);
   allTouched.arrive_and_wait();
+}
+
+BakeStartup::BakeStartup(int threads, const BakeConfig& config)
+    : allocatorConfigured_(configureProcessAllocator()),
+      warmUp_([threads, config] { prepareBakeRuntime(threads, config); }) {}
+
+void BakeStartup::finish() {
+  if (warmUp_.joinable()) warmUp_.join();
 }
 
 }  // namespace nav::bake

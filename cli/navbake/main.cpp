@@ -5,13 +5,10 @@
 /// Exit codes: 0 ok, 2 bad input or usage, 1 any other failure (see cli_common.h).
 
 #include "cli_common.h"
-#include "nav/bake/process_memory.h"
 #include "options.h"
 #include "run_bake.h"
 
 int main(int argc, char** argv) {
-  // Before any thread: the bake reuses the memory the import frees (process_memory.h).
-  nav::bake::configureProcessAllocator();
   CLI::App app{"navbake: bake a level into a tiled .nav navmesh.\n"
                "Config precedence: --preset < --config FILE.json < individual flags. "
                "Parameters, units and limits: docs/baking.md."};

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <thread>
 
 #include "cli_common.h"
 #include "nav/bake/bake.h"
@@ -154,14 +153,13 @@ int runNavbake(const NavbakeOptions& options) {
   if (Status s = checkOutputPath(options.outputPath); !s.ok()) return fail(kTool, s.error());
   removeStaleTemporaries(options.outputPath);
 
-  // Embree's one-time start runs beside the import (which is one thread) instead of in the bake.
-  // On the error paths below, the jthread's destructor waits for it.
-  std::jthread warmUp([&options, &config] { bake::prepareBakeRuntime(options.threads, config.value()); });
+  // The allocator policy, and Embree's one-time start beside the import instead of in the bake.
+  bake::BakeStartup startup(options.threads, config.value());
   const Stopwatch importClock;
   Result<bake::ImportedLevel> level = bake::importLevel(options.inputPath);
   if (!level.ok()) return fail(kTool, namingFile(level.error(), options.inputPath));
   const double importMs = importClock.elapsedMs();
-  warmUp.join();
+  startup.finish();
 
   std::optional<NavFile> previous;
   if (options.incremental) previous = loadPrevious(options, config.value());

@@ -22,7 +22,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include <sys/resource.h>
 
@@ -141,17 +140,15 @@ int runBenchBake(const BenchBakeOptions& options) {
   Result<BakeConfig> config = presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
   if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
-  // As navbake does: the allocator policy before any thread, the warm-up beside the import.
-  if (!options.plainProcess) bake::configureProcessAllocator();
-  std::jthread warmUp([&options, &config] {
-    if (!options.plainProcess) bake::prepareBakeRuntime(options.threads, config.value());
-  });
+  // As navbake does, unless --plain-process: the allocator policy, the warm-up beside the import.
+  std::optional<bake::BakeStartup> startup;
+  if (!options.plainProcess) startup.emplace(options.threads, config.value());
   const auto importStart = std::chrono::steady_clock::now();
   Result<bake::ImportedLevel> level = bake::importLevel(options.levelPath);
   if (!level.ok()) return fail(kTool, level.error());
   const double importMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - importStart).count();
-  warmUp.join();
+  if (startup) startup->finish();
 
   bake::BakeOptions bakeOptions;
   bakeOptions.threads = options.threads;

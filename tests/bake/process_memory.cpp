@@ -1,7 +1,8 @@
 /// @file process_memory.cpp
 /// configureProcessAllocator() keeps freed memory for the next allocation, and
 /// prepareBakeRuntime() leaves a warm heap for the next thread (both counted in page faults, not
-/// timed); prepareBakeRuntime() never changes a bake's output, also while a bake runs beside it.
+/// timed), and BakeStartup does both; prepareBakeRuntime() never changes a bake's output, also
+/// while a bake runs beside it.
 
 #include <catch2/catch.hpp>
 
@@ -84,6 +85,22 @@ TEST_CASE("prepareBakeRuntime on a thread that ends leaves the next thread a war
   const long faults = faultsInNewThread(kWorkerBytes);
   INFO("faults " << faults);
   CHECK(faults < 64);
+}
+
+TEST_CASE("BakeStartup: the allocator policy, and a warm heap for the thread after it", "[bake][process]") {
+  nav::bake::BakeStartup startup(2, nav::recastDemoPreset());
+  startup.finish();
+  if (!nav::test::kSanitizedBuild) REQUIRE(startup.allocatorConfigured());
+  if (!startup.allocatorConfigured()) {
+    WARN("skipped: this build's malloc (a sanitizer's) takes no mallopt");
+    return;
+  }
+  constexpr size_t kBytes = size_t{24} << 20;
+  faultsToTouchFreshBlock(kBytes);
+  CHECK(faultsToTouchFreshBlock(kBytes) < 64);  // the policy: the freed block stays in the heap
+  const long faults = faultsInNewThread(kWorkerBytes);
+  INFO("faults " << faults);
+  CHECK(faults < 64);  // the warm-up ran on a thread of its own, which ended
 }
 #endif
 

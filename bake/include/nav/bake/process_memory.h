@@ -10,8 +10,13 @@
 /// the VMs we measure on a fault costs ~8 us, and a first bake of oa_dm5 faulted ~870 pages
 /// (7 ms of 24). With these settings the bake reuses the memory the import freed.
 ///
+/// A program that imports a level and bakes it takes both through BakeStartup, the sequence
+/// written once.
+///
 /// Threading: call configureProcessAllocator() once, at program start, before any other thread
 /// exists. prepareBakeRuntime() may be called from any thread at any time, also beside a bake.
+
+#include <thread>
 
 #include "nav/format/bake_config.h"
 
@@ -44,5 +49,27 @@ bool configureProcessAllocator(const AllocatorPolicy& policy = {});
 /// Run it on a thread of its own that ends before the bake starts: navbake runs it beside the
 /// import, which takes one thread. bakeLevel() works without it; it never changes the output.
 void prepareBakeRuntime(int threads, const BakeConfig& config);
+
+/// A baking program's start, as navbake and `navbench bake` take it: construct it right before
+/// the import, run the import, call finish(), then bake. The constructor applies
+/// configureProcessAllocator() and starts prepareBakeRuntime() on a thread of its own, beside the
+/// import; finish() waits for that thread, and so does the destructor (an early return).
+///
+/// Threading: construct it before the program starts any other thread (the allocator policy);
+/// one object, used from one thread.
+class BakeStartup {
+ public:
+  /// Applies the allocator policy and starts the warm-up for a bake of `config` on `threads`
+  /// threads (0 = every core).
+  BakeStartup(int threads, const BakeConfig& config);
+  /// Waits for the warm-up to end; the bake starts after. Calling it again does nothing.
+  void finish();
+  /// True when the C library took the allocator policy (configureProcessAllocator()).
+  bool allocatorConfigured() const { return allocatorConfigured_; }
+
+ private:
+  bool allocatorConfigured_;
+  std::jthread warmUp_;
+};
 
 }  // namespace nav::bake
