@@ -31,6 +31,7 @@
 #include "nav/bake/bake.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
+#include "nav/format/config_fields.h"
 
 namespace nav::cli {
 
@@ -243,8 +244,9 @@ Subcommand addBenchBake(CLI::App& app) {
   sub->add_option("--preset", options->preset, "paper (also called default) or recast-demo (used when not given)")
       ->check(CLI::IsMember(presetNames()));
   sub->add_option("--threads", options->threads, "worker threads; 0 = every core (default)")->check(CLI::Range(0, 1024));
+  const ConfigField& tileSize = configField(&BakeConfig::tileSizeCells);
   sub->add_option("--tile-size", options->tileSizeCells, "tile size, cells (default: the preset's)")
-      ->check(CLI::Range(16, 4096));
+      ->check(CLI::Range(static_cast<int>(tileSize.minValue), static_cast<int>(tileSize.maxValue)));
   sub->add_option("--repeat", options->repeat, "bakes to take the median of (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--reference", options->referencePath,
                   "Recast reference JSON (default: ../reference/<level>_<preset>.json beside the level's folder)");

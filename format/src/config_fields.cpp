@@ -4,8 +4,10 @@
 
 #include "nav/format/config_fields.h"
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace nav {
 
@@ -22,6 +24,14 @@ std::string limitText(double value) {
 bool zeroBelowMin(const ConfigField& field) { return field.zeroMeans != nullptr && field.minValue > 0; }
 
 }  // namespace
+
+const ConfigField& configField(ConfigMember member) {
+  for (const ConfigField& field : configFields()) {
+    if (field.member == member) return field;
+  }
+  assert(false && "every numeric and boolean member of BakeConfig is in kConfigFields");
+  std::abort();
+}
 
 double fieldValue(const BakeConfig& config, const ConfigField& field) {
   return std::visit([&config](auto member) { return static_cast<double>(config.*member); }, field.member);

@@ -56,9 +56,11 @@ TEST_CASE("config table: navbake --print-config-table prints it and exits 0", "[
   CHECK(nav::test::lineCount(run.out) == static_cast<int>(nav::configFields().size()) + 3);
 }
 
-TEST_CASE("config fields: validate() names the field and its limits, validateConfig() its key and flag",
+TEST_CASE("config fields: validate() names the field and its limits, validateConfig() its key and flag; "
+          "configField() finds each",
           "[cli][navbake][config]") {
   for (const nav::ConfigField& field : nav::configFields()) {
+    CHECK(&nav::configField(field.member) == &field);
     if (nav::isSwitch(field)) continue;
     INFO(field.fieldName);
     for (const double value : {field.minValue - 1, field.maxValue + 1}) {

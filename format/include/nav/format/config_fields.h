@@ -118,6 +118,9 @@ inline constexpr const char* kPartitionName = "watershed";
 /// Every numeric and boolean field of BakeConfig (kConfigFields).
 constexpr std::span<const ConfigField> configFields() noexcept { return kConfigFields; }
 
+/// The table's entry for `member`, e.g. configField(&BakeConfig::tileSizeCells).
+const ConfigField& configField(ConfigMember member);
+
 /// True for a bool field: a switch with no unit and no limits.
 constexpr bool isSwitch(const ConfigField& field) noexcept {
   return std::holds_alternative<bool BakeConfig::*>(field.member);
