@@ -9,8 +9,8 @@
 
 #include "config_json.h"
 #include "nav/format/config_fields.h"
-#include "stats_json.h"
 #include "navbake_run.h"
+#include "stats_json.h"
 #include "test_paths.h"
 
 using nlohmann::json;

@@ -1,9 +1,9 @@
 #pragma once
 /// @file config_fields.h
 /// The one table of BakeConfig's numeric and boolean fields: member, JSON key, command-line flag,
-/// unit, limits and help. validate(), the JSON reader and writer (navbake --config, bake stats,
-/// navinspect), navbake's flags and the parameter table of docs/baking.md are all made from it,
-/// and a test checks that the docs match. A field's default is its initializer in BakeConfig.
+/// unit, limits and help. validate(), the JSON reader and writer (navbake --config, navinspect
+/// info), navbake's flags and the parameter table of docs/baking.md are all made from it, and a
+/// test checks that the docs match. A field's default is its initializer in BakeConfig.
 /// Dependency-free, so every tool can use it.
 
 #include <array>
