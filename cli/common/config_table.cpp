@@ -50,9 +50,10 @@ std::string headerRows() {
   return row(cells) + separator + "\n";
 }
 
-std::string fieldRow(const ConfigField& field) {
+/// One field's row; `presets` holds each preset's configToJson(), in configPresets() order.
+std::string fieldRow(const ConfigField& field, const std::vector<nlohmann::json>& presets) {
   std::vector<std::string> cells = {code(field.flag), code(field.jsonKey), isSwitch(field) ? "bool" : field.unit};
-  for (const ConfigPreset& preset : configPresets()) cells.push_back(configToJson(preset.make())[field.jsonKey].dump());
+  for (const nlohmann::json& preset : presets) cells.push_back(preset[field.jsonKey].dump());
   cells.push_back(limitsCell(field));
   cells.push_back(effectCell(field));
   return row(cells);
@@ -70,8 +71,10 @@ std::string partitionRow() {
 }  // namespace
 
 std::string configTableMarkdown() {
+  std::vector<nlohmann::json> presets;
+  for (const ConfigPreset& preset : configPresets()) presets.push_back(configToJson(preset.make()));
   std::string table = headerRows();
-  for (const ConfigField& field : configFields()) table += fieldRow(field);
+  for (const ConfigField& field : configFields()) table += fieldRow(field, presets);
   return table + partitionRow();
 }
 
