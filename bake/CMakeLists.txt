@@ -23,18 +23,12 @@ set(NAV_BAKE_MESH_SOURCES
   src/tiled_bake.cpp
 )
 
-# BakeConfig <-> JSON (--config files, stats), shared by navbake and navbench.
-set(NAV_BAKE_CONFIG_SOURCES
-  src/config_json.cpp
-)
-
 add_library(nav_bake STATIC
   src/version.cpp
   src/worker_pool.cpp
   src/process_memory.cpp
   ${NAV_BAKE_RASTER_SOURCES}
   ${NAV_BAKE_MESH_SOURCES}
-  ${NAV_BAKE_CONFIG_SOURCES}
 )
 add_library(nav::bake ALIAS nav_bake)
 set_target_properties(nav_bake PROPERTIES EXPORT_NAME bake)  # installed as nav::bake too
@@ -43,7 +37,7 @@ target_include_directories(nav_bake
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nav_bake
   PUBLIC nav::format
-  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE assimp::assimp embree Threads::Threads
   # Header-only, used in src/import.cpp only: the installed nav::bake needs no Eigen.
   PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_compile_definitions(nav_bake PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")

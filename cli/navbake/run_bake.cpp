@@ -10,15 +10,14 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <thread>
 
 #include "cli_common.h"
 #include "nav/bake/bake.h"
-#include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
 #include "nav/format/container.h"
 #include "progress.h"
+#include "stats_json.h"
 
 namespace nav::cli {
 
@@ -91,7 +90,7 @@ std::optional<NavFile> loadPrevious(const NavbakeOptions& options, const BakeCon
 /// The --stats-json / --json object: the bake's stats plus import and write times and counts.
 nlohmann::json statsJson(const bake::BakeResult& result, const bake::ImportStats& imported, double importMs,
                          double bakeWallMs, double writeMs, size_t outputBytes) {
-  nlohmann::json json = bake::statsToJson(result.stats);
+  nlohmann::json json = statsToJson(result.stats);
   json["dropped_triangles"] =
       result.stats.droppedTriangles + imported.droppedNonFinite + imported.droppedDegenerate;
   json["input_triangles"] = imported.trianglesRead;
@@ -154,14 +153,13 @@ int runNavbake(const NavbakeOptions& options) {
   if (Status s = checkOutputPath(options.outputPath); !s.ok()) return fail(kTool, s.error());
   removeStaleTemporaries(options.outputPath);
 
-  // Embree's one-time start runs beside the import (which is one thread) instead of in the bake.
-  // On the error paths below, the jthread's destructor waits for it.
-  std::jthread warmUp([&options, &config] { bake::prepareBakeRuntime(options.threads, config.value()); });
+  // The allocator policy, and Embree's one-time start beside the import instead of in the bake.
+  bake::BakeStartup startup(options.threads, config.value());
   const Stopwatch importClock;
   Result<bake::ImportedLevel> level = bake::importLevel(options.inputPath);
   if (!level.ok()) return fail(kTool, namingFile(level.error(), options.inputPath));
   const double importMs = importClock.elapsedMs();
-  warmUp.join();
+  startup.finish();
 
   std::optional<NavFile> previous;
   if (options.incremental) previous = loadPrevious(options, config.value());

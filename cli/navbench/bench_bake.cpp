@@ -1,5 +1,5 @@
 /// @file bench_bake.cpp
-/// `navbench bake LEVEL [--preset paper|recast-demo] [--threads N] [--tile-size CELLS] [--repeat R] [--json]`:
+/// `navbench bake LEVEL [--preset paper|default|recast-demo] [--threads N] [--tile-size CELLS] [--repeat R] [--json]`:
 /// imports the level once, then bakes it R times and reports the median wall time of the bake
 /// (import excluded), of its process CPU time ("bake_cpu_ms", all threads: on a busy machine the
 /// uncontended cost), of the slowest single tile ("slowest_tile_ms": with "scene" in the timings,
@@ -22,16 +22,16 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include <sys/resource.h>
 
 #include "commands.h"
+#include "config_json.h"
 #include "recast_solo.h"
 #include "nav/bake/bake.h"
-#include "nav/bake/config_json.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
+#include "nav/format/config_fields.h"
 
 namespace nav::cli {
 
@@ -138,20 +138,18 @@ nlohmann::json recastLocalJson(const std::vector<RecastSoloResult>& runs, const 
 }
 
 int runBenchBake(const BenchBakeOptions& options) {
-  Result<BakeConfig> config = bake::presetByName(options.preset);
+  Result<BakeConfig> config = presetByName(options.preset);
   if (!config.ok()) return fail(kTool, config.error());
   if (options.tileSizeCells > 0) config.value().tileSizeCells = options.tileSizeCells;
-  // As navbake does: the allocator policy before any thread, the warm-up beside the import.
-  if (!options.plainProcess) bake::configureProcessAllocator();
-  std::jthread warmUp([&options, &config] {
-    if (!options.plainProcess) bake::prepareBakeRuntime(options.threads, config.value());
-  });
+  // As navbake does, unless --plain-process: the allocator policy, the warm-up beside the import.
+  std::optional<bake::BakeStartup> startup;
+  if (!options.plainProcess) startup.emplace(options.threads, config.value());
   const auto importStart = std::chrono::steady_clock::now();
   Result<bake::ImportedLevel> level = bake::importLevel(options.levelPath);
   if (!level.ok()) return fail(kTool, level.error());
   const double importMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - importStart).count();
-  warmUp.join();
+  if (startup) startup->finish();
 
   bake::BakeOptions bakeOptions;
   bakeOptions.threads = options.threads;
@@ -243,11 +241,12 @@ Subcommand addBenchBake(CLI::App& app) {
   auto options = std::make_shared<BenchBakeOptions>();
   CLI::App* sub = app.add_subcommand("bake", "bake a level repeatedly; median wall time and per-stage times");
   sub->add_option("LEVEL", options->levelPath, "level file to bake")->required()->check(CLI::ExistingFile);
-  sub->add_option("--preset", options->preset, "paper or recast-demo (default)")
-      ->check(CLI::IsMember({"paper", "recast-demo"}));
+  sub->add_option("--preset", options->preset, "paper (also called default) or recast-demo (used when not given)")
+      ->check(CLI::IsMember(presetNames()));
   sub->add_option("--threads", options->threads, "worker threads; 0 = every core (default)")->check(CLI::Range(0, 1024));
+  const ConfigField& tileSize = configField(&BakeConfig::tileSizeCells);
   sub->add_option("--tile-size", options->tileSizeCells, "tile size, cells (default: the preset's)")
-      ->check(CLI::Range(16, 4096));
+      ->check(CLI::Range(static_cast<int>(tileSize.minValue), static_cast<int>(tileSize.maxValue)));
   sub->add_option("--repeat", options->repeat, "bakes to take the median of (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--reference", options->referencePath,
                   "Recast reference JSON (default: ../reference/<level>_<preset>.json beside the level's folder)");

@@ -18,6 +18,7 @@ nav_add_test(nav_tests_cli
   SOURCES
     navbake_run.cpp
     navbake_config_json_test.cpp
+    navbake_config_table_test.cpp
     navbake_errors_test.cpp
     navbake_options_test.cpp
     navbench_bake_test.cpp
@@ -28,7 +29,7 @@ nav_add_test(nav_tests_cli
     robustness_inputs_test.cpp
     robustness_crash_test.cpp
     robustness_limits_test.cpp
-  LIBS nav_test_seeds nav::bake nav::format nlohmann_json::nlohmann_json)
+  LIBS nav_test_seeds nav_cli_bake nav::bake nav::format nlohmann_json::nlohmann_json)
 foreach(tool navbake navbench navinspect)
   if(TARGET ${tool})
     add_dependencies(nav_tests_cli ${tool})
