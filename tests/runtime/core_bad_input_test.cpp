@@ -183,7 +183,7 @@ TEST_CASE("a failed NAV_ASSERT calls the handler with the expression, file and l
   setAssertHandler(previous);
   REQUIRE(gFailedAssert.calls == 1);
   CHECK(std::strcmp(gFailedAssert.expression, "++evaluations == 5") == 0);
-  CHECK(std::strstr(gFailedAssert.file, "core_bad_input_tests.cpp") != nullptr);
+  CHECK(std::strstr(gFailedAssert.file, "core_bad_input_test.cpp") != nullptr);
   CHECK(gFailedAssert.line == failingLine);
   CHECK(setAssertHandler(nullptr) == previous);  // null restores the default, which stays in place
   CHECK(setAssertHandler(nullptr) == previous);
