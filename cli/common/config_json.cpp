@@ -91,7 +91,8 @@ Status applyConfigJson(const json& input, BakeConfig& config, const std::string&
     }
     const ConfigField* field = findField(key);
     if (field == nullptr) return keyError(sourceName, key, "is unknown (see docs/baking.md for the keys)");
-    Status s = std::visit([&](auto member) { return applyValue(value, member, config, sourceName, key); }, field->member);
+    Status s =
+        std::visit([&](auto member) { return applyValue(value, member, config, sourceName, key); }, field->member);
     if (!s.ok()) return s;
   }
   return {};

@@ -37,9 +37,9 @@ Status validateConfig(const BakeConfig& config);
 
 /// A named starting config for `--preset`.
 struct ConfigPreset {
-  const char* name;     ///< e.g. "paper"
-  const char* synonym;  ///< another name for the same preset (e.g. "default"), or nullptr
-  BakeConfig (*make)(); ///< makes the config
+  const char* name;      ///< e.g. "paper"
+  const char* synonym;   ///< another name for the same preset (e.g. "default"), or nullptr
+  BakeConfig (*make)();  ///< makes the config
 };
 
 /// Every preset: paper (also called default), recast-demo.

@@ -85,8 +85,7 @@ void addNavbakeOptions(CLI::App& app, NavbakeOptions& options) {
   app.add_option("INPUT", options.inputPath, "level file: glTF/GLB, OBJ, FBX or any format assimp reads")
       ->required();
   app.add_option("-o,--output", options.outputPath, "the .nav file to write (replaced atomically)")->required();
-  app.add_option("--preset", options.preset,
-                 "starting config: paper (the default, also called default) or recast-demo")
+  app.add_option("--preset", options.preset, "starting config: paper (the default, also called default) or recast-demo")
       ->check(CLI::IsMember(presetNames()));
   app.add_option("--config", options.configPath,
                  "JSON file of config keys (e.g. {\"cell_size_m\": 0.2}); applied over the preset");

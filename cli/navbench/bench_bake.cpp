@@ -27,11 +27,11 @@
 
 #include "commands.h"
 #include "config_json.h"
-#include "recast_solo.h"
 #include "nav/bake/bake.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
 #include "nav/format/config_fields.h"
+#include "recast_solo.h"
 
 namespace nav::cli {
 

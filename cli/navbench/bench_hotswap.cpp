@@ -150,7 +150,8 @@ void readerLoop(const runtime::NavMesh& mesh, uint64_t seed, const std::atomic<i
     const runtime::RandomPoint to = query.findRandomPoint(request.filter, rng);
     if (from.status != runtime::QueryStatus::Ok || to.status != runtime::QueryStatus::Ok) {
       ++out.failed;  // the mesh always holds A's unchanged tiles: a random point must exist
-      ++out.failedBy[std::string("random_point_") + runtime::toString(from.status != runtime::QueryStatus::Ok ? from.status : to.status)];
+      ++out.failedBy[std::string("random_point_") +
+                     runtime::toString(from.status != runtime::QueryStatus::Ok ? from.status : to.status)];
       continue;
     }
     request.start = from.point;

@@ -46,12 +46,9 @@ runtime::SmoothQuality smoothQualityOf(const std::string& name) {
 nlohmann::json responseToJson(const runtime::PathResponse& response) {
   nlohmann::json points = nlohmann::json::array();
   for (const Vec3& p : response.points) points.push_back({p.x, p.y, p.z});
-  return {{"found", response.found()},
-          {"complete", response.complete()},
-          {"length_m", response.lengthM},
-          {"corridor_polygons", response.corridor.size()},
-          {"nodes", response.nodesTouched},
-          {"points", std::move(points)}};
+  return {{"found", response.found()},      {"complete", response.complete()},
+          {"length_m", response.lengthM},   {"corridor_polygons", response.corridor.size()},
+          {"nodes", response.nodesTouched}, {"points", std::move(points)}};
 }
 
 void printHuman(size_t line, const runtime::PathResponse& response) {

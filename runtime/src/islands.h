@@ -44,7 +44,8 @@ struct IslandTable {
   /// The island of polygon `ref` (valid in the snapshot the table belongs to).
   uint32_t islandOf(const Snapshot& snapshot, PolyRef ref) const noexcept {
     const uint32_t slot = slotOf(ref);
-    return islandOfPart[firstPartBySlot[slot] + detail::dataOf(snapshot).slots()[slot].tile->parts.partOf[polyIndexOf(ref)]];
+    return islandOfPart[firstPartBySlot[slot] +
+                        detail::dataOf(snapshot).slots()[slot].tile->parts.partOf[polyIndexOf(ref)]];
   }
   /// The parts of island `island`.
   std::span<const PartAt> partsOf(uint32_t island) const noexcept {

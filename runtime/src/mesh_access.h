@@ -80,10 +80,9 @@ void forEachNeighbourPoly(const Snapshot& snapshot, const detail::SlotEntry& ent
 /// view of `ref`); a-b as in forEachNeighbourPoly.
 template <class Fn>
 void forEachNeighbour(const Snapshot& snapshot, PolyRef ref, const PolyView& p, Fn&& fn) {
-  forEachNeighbourPoly(snapshot, detail::dataOf(snapshot).slots()[p.slot], ref,
-                       [&](PolyRef next, const Poly&, uint32_t, int edge, const Vec3& a, const Vec3& b) {
-                         fn(next, edge, a, b);
-                       });
+  forEachNeighbourPoly(
+      snapshot, detail::dataOf(snapshot).slots()[p.slot], ref,
+      [&](PolyRef next, const Poly&, uint32_t, int edge, const Vec3& a, const Vec3& b) { fn(next, edge, a, b); });
 }
 
 /// The point of the polygon closest to `pos`: over the polygon, pos at the surface height;

@@ -17,10 +17,10 @@ namespace nav::runtime::detail {
 /// One cross-tile link: the part [tMin, tMax] of a polygon's portal edge that opens onto `target`.
 /// t runs along the source edge from verts[edge] (0) to verts[edge + 1] (1).
 struct CrossLink {
-  PolyRef target;      ///< polygon in the adjacent tile
-  uint32_t edge = 0;   ///< edge index in the source polygon
-  float tMin = 0;      ///< start of the shared part along the source edge, 0..1
-  float tMax = 1;      ///< end of the shared part along the source edge, 0..1
+  PolyRef target;     ///< polygon in the adjacent tile
+  uint32_t edge = 0;  ///< edge index in the source polygon
+  float tMin = 0;     ///< start of the shared part along the source edge, 0..1
+  float tMax = 1;     ///< end of the shared part along the source edge, 0..1
 };
 /// The cross-tile links of one tile: polygon p's links are links[firstByPoly[p] .. firstByPoly[p+1]).
 struct TileLinks {

@@ -69,8 +69,8 @@ class SnapshotData final : public Snapshot {
   std::vector<std::shared_ptr<const MeshTile>> tileOwners_;   // by slot
   std::vector<std::shared_ptr<const TileLinks>> linkOwners_;  // by slot
   std::vector<TileIndexEntry> index_;                         // sorted by key
-  std::vector<uint32_t> freeSlots_;  // empty slots whose salt was bumped, reused LIFO
-  std::shared_ptr<const IslandTable> islands_;  // rebuilt by every SnapshotBuilder::finish
+  std::vector<uint32_t> freeSlots_;                           // empty slots whose salt was bumped, reused LIFO
+  std::shared_ptr<const IslandTable> islands_;                // rebuilt by every SnapshotBuilder::finish
 };
 
 /// The tables of `snapshot` (every Snapshot is a SnapshotData).

@@ -15,16 +15,20 @@ const char* toString(QueryStatus status) noexcept {
     case QueryStatus::StaleRef: return "stale_ref";
     case QueryStatus::NotFound: return "not_found";
     case QueryStatus::OutOfMemory: return "out_of_memory";
-    case QueryStatus::Cancelled: return "cancelled";
+    case QueryStatus::Cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
 
 const char* toString(PartialReason reason) noexcept {
   switch (reason) {
-    case PartialReason::None: return "none";
-    case PartialReason::Unreachable: return "unreachable";
-    case PartialReason::NodeBudget: return "node_budget";
+    case PartialReason::None:
+      return "none";
+    case PartialReason::Unreachable:
+      return "unreachable";
+    case PartialReason::NodeBudget:
+      return "node_budget";
   }
   return "unknown";
 }

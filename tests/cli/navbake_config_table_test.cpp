@@ -31,8 +31,9 @@ std::string textBetweenMarkers(const std::string& text, const std::string& begin
 
 /// `config` with the numeric `field` set to `value` (rounded to the field's type).
 nav::BakeConfig withValue(nav::BakeConfig config, const nav::ConfigField& field, double value) {
-  std::visit([&](auto member) { config.*member = static_cast<std::remove_reference_t<decltype(config.*member)>>(value); },
-             field.member);
+  std::visit(
+      [&](auto member) { config.*member = static_cast<std::remove_reference_t<decltype(config.*member)>>(value); },
+      field.member);
   return config;
 }
 
@@ -56,9 +57,10 @@ TEST_CASE("config table: navbake --print-config-table prints it and exits 0", "[
   CHECK(nav::test::lineCount(run.out) == static_cast<int>(nav::configFields().size()) + 3);
 }
 
-TEST_CASE("config fields: validate() names the field and its limits, validateConfig() its key and flag; "
-          "configField() finds each",
-          "[cli][navbake][config]") {
+TEST_CASE(
+    "config fields: validate() names the field and its limits, validateConfig() its key and flag; "
+    "configField() finds each",
+    "[cli][navbake][config]") {
   for (const nav::ConfigField& field : nav::configFields()) {
     CHECK(&nav::configField(field.member) == &field);
     if (nav::isSwitch(field)) continue;

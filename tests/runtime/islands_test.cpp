@@ -50,7 +50,8 @@ std::map<PolyRef, int> floodFill(const Snapshot& snapshot) {
         if (code == kEdgeWall || isPortal(code)) continue;
         neighbours.push_back(encodePolyRef(saltOf(ref), slotOf(ref), code - 1u));
       }
-      for (const detail::CrossLink& link : detail::dataOf(snapshot).crossLinksOf(ref)) neighbours.push_back(link.target);
+      for (const detail::CrossLink& link : detail::dataOf(snapshot).crossLinksOf(ref))
+        neighbours.push_back(link.target);
       for (const PolyRef n : neighbours) {
         if (island.emplace(n, next).second) stack.push_back(n);
       }
@@ -86,7 +87,8 @@ uint32_t checkIslands(const Snapshot& snapshot) {
 /// Number of polygons of island `island`.
 size_t islandSize(const Snapshot& snapshot, uint32_t island) {
   size_t size = 0;
-  detail::forEachIslandPoly(snapshot, *detail::dataOf(snapshot).islands(), island, [&](PolyRef, const Aabb&) { ++size; });
+  detail::forEachIslandPoly(snapshot, *detail::dataOf(snapshot).islands(), island,
+                            [&](PolyRef, const Aabb&) { ++size; });
   return size;
 }
 

@@ -31,8 +31,7 @@ void assertFailed(const char* expression, const char* file, int line) noexcept;
 
 #if !defined(NDEBUG) || defined(NAV_ENABLE_ASSERTS)
 /// Checks an internal invariant: when `condition` is false, calls the assert handler.
-#define NAV_ASSERT(condition) \
-  ((condition) ? static_cast<void>(0) : ::nav::assertFailed(#condition, __FILE__, __LINE__))
+#define NAV_ASSERT(condition) ((condition) ? static_cast<void>(0) : ::nav::assertFailed(#condition, __FILE__, __LINE__))
 #else
 /// Checks an internal invariant (compiled out: NDEBUG without NAV_ENABLE_ASSERTS).
 #define NAV_ASSERT(condition) static_cast<void>(sizeof(condition))

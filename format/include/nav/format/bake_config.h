@@ -32,9 +32,9 @@ struct BakeConfig {
   int32_t regionMinSizeCells = 8;     ///< regions smaller than this squared (area) are removed, cells
   int32_t regionMergeSizeCells = 20;  ///< regions smaller than this squared (area) are merged, cells
   int32_t maxVertsPerPoly = 6;        ///< polygon vertex limit
-  float detailSampleDistCells = 6.0f; ///< detail mesh sample spacing, cells (0 = no detail samples)
+  float detailSampleDistCells = 6.0f;      ///< detail mesh sample spacing, cells (0 = no detail samples)
   float detailMaxErrorCellHeights = 1.0f;  ///< detail mesh height tolerance, cell heights
-  int32_t tileSizeCells = 128;        ///< tile width and depth in cells, without border
+  int32_t tileSizeCells = 128;             ///< tile width and depth in cells, without border
   bool filterLowHangingObstacles = true;  ///< a non-walkable span just above a walkable one becomes walkable
   bool filterLedgeSpans = true;           ///< spans next to a drop deeper than agentClimbM are not walkable
   bool filterLowHeightSpans = true;       ///< spans with less than agentHeightM clearance are not walkable

@@ -28,7 +28,9 @@ struct ConfigField {
   const char* unit;       ///< "m", "degrees", "cells", ...; "" for a bool field
   double minValue;        ///< smallest valid value, in `unit` (unused for a bool field)
   double maxValue;        ///< largest valid value, in `unit` (unused for a bool field)
-  const char* zeroMeans;  ///< what 0 means when it means something of its own (then 0 is valid even below minValue), else nullptr
+  /// What 0 means when it means something of its own (then 0 is valid even below minValue), else
+  /// nullptr.
+  const char* zeroMeans;
   const char* help;       ///< what the field does, one line without unit or limits (--help)
   const char* details;    ///< what docs/baking.md says beyond `help`, or ""
   ConfigMember member;    ///< the field it reads and writes
@@ -36,6 +38,8 @@ struct ConfigField {
 
 /// Every numeric and boolean field of BakeConfig, in declaration order ("partition" is the only
 /// field not listed: a string key, always kPartitionName in this version).
+// One row per field, its parts on lines of their own.
+// clang-format off
 inline constexpr std::array<ConfigField, 17> kConfigFields = {{
     {"cellSizeM", "cell_size_m", "--cell-size", "m", 0.01, 10, nullptr,
      "XZ size of a voxel column",
@@ -109,6 +113,7 @@ inline constexpr std::array<ConfigField, 17> kConfigFields = {{
      "",
      &BakeConfig::filterLowHeightSpans},
 }};
+// clang-format on
 
 /// The JSON key of BakeConfig::partition.
 inline constexpr const char* kPartitionKey = "partition";

@@ -53,9 +53,9 @@ struct TileKey {
 };
 
 namespace detail {
-struct MeshTile;      // a resident tile and what the runtime derives from it (runtime/src)
-struct ReaderSlot;    // a NavQuery's hazard slot (runtime/src)
-class SnapshotData;   // a Snapshot's tables (runtime/src)
+struct MeshTile;     // a resident tile and what the runtime derives from it (runtime/src)
+struct ReaderSlot;   // a NavQuery's hazard slot (runtime/src)
+class SnapshotData;  // a Snapshot's tables (runtime/src)
 }  // namespace detail
 
 /// An immutable view of the mesh at one moment: every tile, its links and its generation.

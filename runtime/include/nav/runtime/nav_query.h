@@ -224,7 +224,7 @@ class NavQuery {
   const Snapshot* snapshot_ = nullptr;  // pinned in slot_ (or held by fallback_)
   std::shared_ptr<const Snapshot> fallback_;  // holds snapshot_ when there is no slot
   std::unique_ptr<Scratch> scratch_;
-  uint32_t holds_ = 0;  // live SnapshotHolds: while > 0, acquire() keeps snapshot_
+  uint32_t holds_ = 0;             // live SnapshotHolds: while > 0, acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
   uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next
   Projection lastProjection_;      // findPath's last partial-path end (see Projection)

@@ -48,8 +48,8 @@ struct PathResponse {
   QueryStatus status = QueryStatus::InvalidInput;
   /// Why the A* corridor ends short of the end polygon (None when it reaches it, or no search ran).
   PartialReason partialReason = PartialReason::None;
-  PolyRef startPoly;  ///< the polygon nearest the start (null when none was found)
-  PolyRef endPoly;    ///< the polygon nearest the end (null when none was found)
+  PolyRef startPoly;              ///< the polygon nearest the start (null when none was found)
+  PolyRef endPoly;                ///< the polygon nearest the end (null when none was found)
   std::vector<Vec3> points;       ///< the path, start to end, metres (heights from the mesh)
   std::vector<PolyRef> polys;     ///< a polygon under each point (same size as points)
   std::vector<PolyRef> corridor;  ///< the A* corridor, start polygon to last polygon
