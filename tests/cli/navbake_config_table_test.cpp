@@ -69,8 +69,10 @@ TEST_CASE(
       const nav::BakeConfig config = withValue(nav::paperPreset(), field, value);
       const nav::Status status = nav::validate(config);
       REQUIRE_FALSE(status.ok());
-      CHECK_THAT(status.error().message, Catch::StartsWith(std::string("config field ") + field.fieldName + " = ") &&
-                                             Catch::EndsWith("(" + nav::limitsText(field) + ")"));
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, wrongly) on "(" + std::string.
+      const std::string start = std::string("config field ").append(field.fieldName).append(" = ");
+      const std::string end = std::string("(").append(nav::limitsText(field)).append(")");
+      CHECK_THAT(status.error().message, Catch::StartsWith(start) && Catch::EndsWith(end));
       const nav::Status withKey = nav::cli::validateConfig(config);
       REQUIRE_FALSE(withKey.ok());
       CHECK(withKey.error().message ==

@@ -31,9 +31,9 @@ struct ConfigField {
   /// What 0 means when it means something of its own (then 0 is valid even below minValue), else
   /// nullptr.
   const char* zeroMeans;
-  const char* help;       ///< what the field does, one line without unit or limits (--help)
-  const char* details;    ///< what docs/baking.md says beyond `help`, or ""
-  ConfigMember member;    ///< the field it reads and writes
+  const char* help;     ///< what the field does, one line without unit or limits (--help)
+  const char* details;  ///< what docs/baking.md says beyond `help`, or ""
+  ConfigMember member;  ///< the field it reads and writes
 };
 
 /// Every numeric and boolean field of BakeConfig, in declaration order ("partition" is the only
