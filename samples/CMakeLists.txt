@@ -11,6 +11,7 @@ add_library(nav_levelgen STATIC
   levelgen/gltf_writer.cpp
   levelgen/maze.cpp
   levelgen/mesh.cpp
+  levelgen/plaza.cpp
   levelgen/terrain.cpp
 )
 target_include_directories(nav_levelgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/levelgen)

@@ -1,7 +1,7 @@
 #pragma once
 /// @file levels.h
 /// The sample levels navbake_levelgen writes. Their feature coordinates are in
-/// courtyard_layout.h; docs/samples.md has a map of each.
+/// courtyard_layout.h and plaza_layout.h; docs/samples.md has a map of each.
 ///
 /// Threading: pure functions of their arguments; safe from any thread.
 
@@ -17,6 +17,9 @@ Scene buildCourtyard();
 
 /// maze.glb: a seeded 21 x 21 maze of 2 m wall cells on a floor (nav::samples::maze).
 Scene buildMaze(uint64_t seed);
+
+/// plaza.glb: a walled 100 m x 100 m ground with eight pillars on a 30 m circle (see plaza_layout.h).
+Scene buildPlaza();
 
 /// A sizeM x sizeM heightmap of gentle hills with scattered box buildings, at most
 /// terrain::kMaxGridCells^2 * 2 ground triangles (320k) plus the buildings.

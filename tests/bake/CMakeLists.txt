@@ -6,13 +6,14 @@
 #   schedule_*  level-wide bake work and tile scheduling: the triangle-count bound that orders the
 #               tiles, the scene built on several threads, the critical-path figures of
 #               bakeLevel() and the WorkerPool the bake's steps share, [bake][schedule]
-#   e2e_*       end to end: the analytic must-holds on samples/levels/courtyard.glb, determinism,
-#               incremental bakes, quality against Recast on ../shared (skipped when absent) and a
-#               hidden [.memory] measurement, [bake][e2e]; judged by an independent navmesh
-#               reader (e2e_navmesh_probe)
+#   e2e_*       end to end: the analytic must-holds on samples/levels/courtyard.glb and plaza.glb,
+#               determinism, incremental bakes, quality against Recast on ../shared (skipped when
+#               absent) and a hidden [.memory] measurement, [bake][e2e]; judged by an independent
+#               navmesh reader (e2e_navmesh_probe)
 #   levelgen_*  the sample levels (when the samples are built), [bake][samples]: the committed
 #               .glb files are what navbake_levelgen writes, assimp reads them as navbake will,
-#               and every point of samples/levelgen/courtyard_layout.h lies on the geometry it names
+#               every point of samples/levelgen/courtyard_layout.h lies on the geometry it names
+#               and plaza.glb holds the sizes of plaza_layout.h
 nav_add_test(nav_tests_bake
   SOURCES
     raster_scenes_test.cpp
@@ -36,6 +37,7 @@ nav_add_test(nav_tests_bake
     e2e_support.cpp
     e2e_probe_test.cpp
     e2e_courtyard_test.cpp
+    e2e_plaza_test.cpp
     e2e_determinism_test.cpp
     e2e_incremental_test.cpp
     e2e_recast_quality_test.cpp
@@ -48,7 +50,8 @@ if(TARGET nav_levelgen)
     levelgen_support.cpp
     levelgen_files_test.cpp
     levelgen_assimp_test.cpp
-    levelgen_layout_test.cpp)
+    levelgen_layout_test.cpp
+    levelgen_plaza_test.cpp)
   target_link_libraries(nav_tests_bake PRIVATE nav_levelgen assimp::assimp)
   target_compile_definitions(nav_tests_bake PRIVATE NAV_LEVELGEN_EXE="$<TARGET_FILE:navbake_levelgen>")
   add_dependencies(nav_tests_bake navbake_levelgen)

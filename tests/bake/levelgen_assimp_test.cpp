@@ -84,7 +84,7 @@ TEST_CASE("levelgen: courtyard.glb loads in assimp with its named nodes and extr
 }
 
 TEST_CASE("levelgen: every triangle's winding agrees with its normal", "[bake][samples][levelgen]") {
-  for (const char* file : {"courtyard.glb", "maze.glb"}) {
+  for (const char* file : {"courtyard.glb", "maze.glb", "plaza.glb"}) {
     INFO(file);
     const lg::Level& lvl = level(file);
     REQUIRE_FALSE(lvl.triangles.empty());
@@ -98,7 +98,7 @@ TEST_CASE("levelgen: every triangle's winding agrees with its normal", "[bake][s
 }
 
 TEST_CASE("levelgen: every solid is closed and wound outwards", "[bake][samples][levelgen]") {
-  for (const char* file : {"courtyard.glb", "maze.glb"}) {
+  for (const char* file : {"courtyard.glb", "maze.glb", "plaza.glb"}) {
     const lg::Level& lvl = level(file);
     for (const std::string& node : lvl.nodeNames) {
       if (node == "wall_one_sided") continue;  // a single quad on purpose

@@ -51,6 +51,24 @@ TEST_CASE("levelgen: regenerating maze.glb gives the committed bytes", "[bake][s
   CHECK(nav::samples::encodeGlb(nav::samples::buildMaze(nav::samples::maze::kSeed)) == committed);
 }
 
+TEST_CASE("levelgen: regenerating plaza.glb gives the committed bytes", "[bake][samples][levelgen]") {
+  const std::vector<uint8_t> committed = readBytes(nav::test::samplePath("plaza.glb"));
+  REQUIRE_FALSE(committed.empty());
+  CHECK(nav::samples::encodeGlb(nav::samples::buildPlaza()) == committed);
+}
+
+TEST_CASE("levelgen: plaza -o writes the same bytes on every run", "[bake][samples][levelgen][cli]") {
+  const std::filesystem::path scratch = nav::test::scratchDir("levelgen_plaza");
+  std::string errorText;
+  REQUIRE(runLevelgen("plaza -o " + quoted(scratch / "first.glb"), scratch, errorText) == 0);
+  REQUIRE(runLevelgen("plaza -o " + quoted(scratch / "second.glb"), scratch, errorText) == 0);
+  CHECK(errorText.empty());
+  const std::vector<uint8_t> first = readBytes(scratch / "first.glb");
+  REQUIRE_FALSE(first.empty());
+  CHECK(first == readBytes(scratch / "second.glb"));
+  CHECK(first == readBytes(nav::test::samplePath("plaza.glb")));
+}
+
 TEST_CASE("levelgen: the GLB container follows the glTF 2.0 layout", "[bake][samples][levelgen]") {
   const std::vector<uint8_t> bytes = readBytes(nav::test::samplePath("courtyard.glb"));
   REQUIRE(bytes.size() > 28);
@@ -75,7 +93,8 @@ TEST_CASE("levelgen: the GLB container follows the glTF 2.0 layout", "[bake][sam
 
 TEST_CASE("levelgen: the committed levels stay under 2 MB together", "[bake][samples][levelgen]") {
   const auto total = std::filesystem::file_size(nav::test::samplePath("courtyard.glb")) +
-                     std::filesystem::file_size(nav::test::samplePath("maze.glb"));
+                     std::filesystem::file_size(nav::test::samplePath("maze.glb")) +
+                     std::filesystem::file_size(nav::test::samplePath("plaza.glb"));
   CHECK(total < 2u * 1024u * 1024u);
 }
 
@@ -164,13 +183,14 @@ TEST_CASE("levelgen: a small terrain written by the tool loads in assimp", "[bak
   CHECK(expected > 80u * 80u);  // 2.5 m cells over 200 m, two triangles each, less the buildings' cells
 }
 
-TEST_CASE("levelgen: all --out-dir writes both committed levels", "[bake][samples][levelgen][cli]") {
+TEST_CASE("levelgen: all --out-dir writes every committed level", "[bake][samples][levelgen][cli]") {
   const std::filesystem::path scratch = nav::test::scratchDir("levelgen_all");
   std::string errorText;
   const std::filesystem::path outDir = scratch / "new-folder";  // created by the tool
   REQUIRE(runLevelgen("all --out-dir " + quoted(outDir), scratch, errorText) == 0);
   CHECK(readBytes(outDir / "courtyard.glb") == readBytes(nav::test::samplePath("courtyard.glb")));
   CHECK(readBytes(outDir / "maze.glb") == readBytes(nav::test::samplePath("maze.glb")));
+  CHECK(readBytes(outDir / "plaza.glb") == readBytes(nav::test::samplePath("plaza.glb")));
 }
 
 TEST_CASE("levelgen: bad usage exits 2 with one line and writes nothing", "[bake][samples][levelgen][cli]") {
@@ -184,6 +204,8 @@ TEST_CASE("levelgen: bad usage exits 2 with one line and writes nothing", "[bake
                                "courtyard --bogus -o " + out,
                                "courtyard -o " + out + " extra",
                                "courtyard --seed 3 -o " + out,
+                               "plaza --seed 3 -o " + out,
+                               "plaza --size-m 50 -o " + out,
                                "maze --size-m 50 -o " + out,
                                "all"};
   for (const std::string& arguments : cases) {
