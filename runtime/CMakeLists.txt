@@ -29,3 +29,6 @@ target_include_directories(nav_runtime PUBLIC
 target_link_libraries(nav_runtime PUBLIC nav::format Threads::Threads)
 target_compile_definitions(nav_runtime PRIVATE NAV_VERSION_STRING="${PROJECT_VERSION}")
 nav_target_warnings(nav_runtime)
+
+# nav::crowd (runtime/crowd): agents and local avoidance on top of the runtime.
+add_subdirectory(crowd)

@@ -1,0 +1,13 @@
+# nav::crowd: agents on the navmesh. For now the local-avoidance solver alone (ORCA-class
+# reciprocal velocity obstacles, docs/crowd.md). Depends on nav::runtime only; no bake dependency.
+add_library(nav_crowd STATIC
+  src/avoidance.cpp
+  src/half_planes.cpp
+  src/linear_program.cpp
+)
+add_library(nav::crowd ALIAS nav_crowd)
+set_target_properties(nav_crowd PROPERTIES EXPORT_NAME crowd)
+target_include_directories(nav_crowd PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(nav_crowd PUBLIC nav::runtime)
+nav_target_warnings(nav_crowd)
