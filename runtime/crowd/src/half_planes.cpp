@@ -24,7 +24,7 @@ Vec2d unitOr(Vec2d a, Vec2d fallback) {
 
 /// The outward normal of the cone's leg nearest to `w` and the signed distance of `relVelocity`
 /// inside the cone (the part of u along the normal). The cone's apex is the origin, its axis
-/// `relPosition` (|relPosition| > radius), its half-angle asin(radius / |relPosition|).
+/// `relPosition` (not zero, and no shorter than radius), its half-angle asin(radius / |relPosition|).
 /// Exactly on the axis, the leg that makes each agent keep to its right is taken.
 std::pair<Vec2d, double> nearestLeg(Vec2d relPosition, Vec2d relVelocity, Vec2d w, double radius) {
   const double distSq = lengthSq(relPosition);
