@@ -1,9 +1,17 @@
-# nav::crowd: agents on the navmesh. For now the local-avoidance solver alone (ORCA-class
-# reciprocal velocity obstacles, docs/crowd.md). Depends on nav::runtime only; no bake dependency.
+# nav::crowd: agents on the navmesh (Crowd: paths, steering, movement on the surface) and the
+# local-avoidance solver they use (ORCA-class reciprocal velocity obstacles, docs/crowd.md). Depends on nav::runtime only; no bake dependency.
 add_library(nav_crowd STATIC
+  src/agent_grid.cpp
+  src/agent_params.cpp
   src/avoidance.cpp
+  src/boundary.cpp
+  src/crowd.cpp
+  src/crowd_update.cpp
   src/half_planes.cpp
   src/linear_program.cpp
+  src/separation.cpp
+  src/steering.cpp
+  src/surface_move.cpp
 )
 add_library(nav::crowd ALIAS nav_crowd)
 set_target_properties(nav_crowd PROPERTIES EXPORT_NAME crowd)

@@ -6,12 +6,24 @@
 #   avoidance_scenarios_test  simulations with avoidance_sim.cpp (Euler, 1/30 s ticks): head-on
 #                             pair, wall, corridor, the 100-agent circle, 100 agents converging on
 #                             a point, determinism, [crowd][avoidance][scenario]
+#   crowd_agents_test         the Crowd's agents: generational ids, parameter validation, the feet
+#                             point on a two-storey mesh, bad input, a target on another island,
+#                             [crowd][agents]
+#   crowd_walk_test           Crowds walking grid levels (crowd_fixture.cpp measures every tick):
+#                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
+#                             the overlap projection at a wall, determinism, [crowd][walk]
+# The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
 nav_add_test(nav_tests_crowd
   SOURCES
     avoidance_sim.cpp
     avoidance_solver_test.cpp
     avoidance_scenarios_test.cpp
+    crowd_fixture.cpp
+    crowd_agents_test.cpp
+    crowd_walk_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/runtime/service_fixture.cpp
   LIBS nav::crowd)
-target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src)
+target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src
+                                                   ${PROJECT_SOURCE_DIR}/tests/runtime)
 
 nav_check_test_sources()

@@ -1,0 +1,26 @@
+#pragma once
+/// @file boundary.h
+/// The navmesh walls near an agent, as obstacle segments for the avoidance solver. Threading:
+/// reads one immutable Snapshot; safe from any thread.
+
+#include <span>
+#include <vector>
+
+#include "nav/crowd/avoidance.h"
+#include "nav/runtime/nav_mesh.h"
+#include "nav/runtime/poly_ref.h"
+
+namespace nav::crowd::detail {
+
+/// Appends to `out` the wall edges (neighbour code kEdgeWall) within `rangeM` of `centerM` (XZ)
+/// of the polygons around the agent: `seeds` (its polygon and the first corridor polygons) and
+/// the polygons reached from them through internal edges of their tiles while they lie within
+/// `rangeM`. Portal edges between tiles are not walls. Stale or null seeds are skipped; each
+/// polygon is visited once, in a deterministic order.
+void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds,
+                         Vec2 centerM, float rangeM, std::vector<AvoidanceSegment>& out);
+
+/// Distance from `pointM` to the segment a-b in XZ, metres.
+float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM);
+
+}  // namespace nav::crowd::detail

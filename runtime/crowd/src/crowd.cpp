@@ -1,0 +1,129 @@
+/// @file crowd.cpp
+/// Crowd: adding, removing and targeting agents, and reading them (see crowd.h). The update
+/// passes are in crowd_update.cpp.
+
+#include <algorithm>
+#include <cmath>
+
+#include "crowd_impl.h"
+
+namespace nav::crowd {
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+/// Vertical half extent of the feet search: less than a storey, so a pivot finds its own floor.
+float feetSearchHalfHeightM(const AgentParams& params) { return std::min(params.heightM * 0.5f, 1.0f); }
+
+/// The box in which a target is put on the mesh.
+constexpr Vec3 kTargetHalfExtentsM{2.0f, 4.0f, 2.0f};
+
+}  // namespace
+
+CrowdAgent* Crowd::Impl::find(AgentId id) {
+  if (id.index >= agents.size()) return nullptr;
+  CrowdAgent& agent = agents[id.index];
+  return agent.alive && agent.generation == id.generation ? &agent : nullptr;
+}
+
+const CrowdAgent* Crowd::Impl::find(AgentId id) const { return const_cast<Impl*>(this)->find(id); }
+
+Crowd::Crowd(const runtime::NavMesh& mesh, const CrowdConfig& config) : impl_(std::make_unique<Impl>(mesh, config)) {}
+
+Crowd::~Crowd() = default;
+
+AddAgentResult Crowd::addAgent(const Vec3& pivotM, float pivotHeightAboveFeetM, const AgentParams& params) {
+  AddAgentResult result;
+  if (!finite(pivotM) || !std::isfinite(pivotHeightAboveFeetM) || pivotHeightAboveFeetM < 0) return result;
+  if (validateAgentParams(params) != CrowdStatus::Ok) {
+    result.status = CrowdStatus::InvalidParams;
+    return result;
+  }
+  const Vec3 feetGuessM{pivotM.x, pivotM.y - pivotHeightAboveFeetM, pivotM.z};
+  const float horizontalM = std::max(params.radiusM, 0.5f);
+  const Vec3 halfExtentsM{horizontalM, feetSearchHalfHeightM(params), horizontalM};
+  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(feetGuessM, halfExtentsM, params.filter);
+  if (nearest.status != runtime::QueryStatus::Ok) {
+    result.status = nearest.status == runtime::QueryStatus::InvalidInput ? CrowdStatus::InvalidInput : CrowdStatus::NotOnMesh;
+    return result;
+  }
+  uint32_t index = static_cast<uint32_t>(impl_->agents.size());
+  if (!impl_->freeSlots.empty()) {
+    index = impl_->freeSlots.back();
+    impl_->freeSlots.pop_back();
+  } else {
+    impl_->agents.emplace_back();
+  }
+  CrowdAgent& agent = impl_->agents[index];
+  const uint32_t generation = agent.generation + 1 == 0 ? 1 : agent.generation + 1;
+  agent = CrowdAgent{};
+  agent.alive = true;
+  agent.generation = generation;
+  agent.params = params;
+  agent.poly = nearest.ref;
+  agent.feetM = nearest.point;
+  ++impl_->liveCount;
+  result.status = CrowdStatus::Ok;
+  result.id = {index, generation};
+  return result;
+}
+
+CrowdStatus Crowd::removeAgent(AgentId id) {
+  CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return CrowdStatus::StaleId;
+  agent->alive = false;
+  agent->corridor.clear();
+  impl_->freeSlots.push_back(id.index);
+  --impl_->liveCount;
+  return CrowdStatus::Ok;
+}
+
+CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
+  CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return CrowdStatus::StaleId;
+  if (!finite(targetM)) return CrowdStatus::InvalidInput;
+  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(targetM, kTargetHalfExtentsM, agent->params.filter);
+  if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
+  agent->hasTarget = true;
+  agent->targetM = nearest.point;
+  agent->targetPoly = nearest.ref;
+  agent->needsPath = true;
+  agent->state = AgentState::WaitingForPath;
+  return CrowdStatus::Ok;
+}
+
+CrowdStatus Crowd::clearTarget(AgentId id) {
+  CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return CrowdStatus::StaleId;
+  agent->hasTarget = false;
+  agent->needsPath = false;
+  agent->pathPartial = false;
+  agent->corridor.clear();
+  agent->velocityMps = {};
+  agent->desiredMps = {};
+  agent->chosenMps = {};
+  agent->state = AgentState::Idle;
+  return CrowdStatus::Ok;
+}
+
+AgentResult Crowd::agent(AgentId id) const {
+  AgentResult result;
+  const CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return result;
+  result.status = CrowdStatus::Ok;
+  result.view = {agent->feetM, agent->velocityMps, agent->headingRad, agent->state, agent->pathPartial, agent->poly,
+                 agent->params};
+  return result;
+}
+
+size_t Crowd::agentCount() const noexcept { return impl_->liveCount; }
+
+std::vector<AgentId> Crowd::agentIds() const {
+  std::vector<AgentId> ids;
+  for (uint32_t i = 0; i < impl_->agents.size(); ++i) {
+    if (impl_->agents[i].alive) ids.push_back({i, impl_->agents[i].generation});
+  }
+  return ids;
+}
+
+}  // namespace nav::crowd
