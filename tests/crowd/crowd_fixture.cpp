@@ -34,9 +34,10 @@ void CrowdRunner::measure() {
       report_.maxPairPenetrationM = std::max(report_.maxPairPenetrationM, overlapM);
     }
     const runtime::NearestPoly nearest = query_.findNearestPoly(a.feetM, {1, 1, 1}, {});
-    const float offM = nearest.status == runtime::QueryStatus::Ok
-                           ? std::hypot(nearest.point.x - a.feetM.x, nearest.point.y - a.feetM.y, nearest.point.z - a.feetM.z)
-                           : 1e9f;
+    const float offM =
+        nearest.status == runtime::QueryStatus::Ok
+            ? std::hypot(nearest.point.x - a.feetM.x, nearest.point.y - a.feetM.y, nearest.point.z - a.feetM.z)
+            : 1e9f;
     report_.maxOffMeshM = std::max(report_.maxOffMeshM, offM);
     if (level_ != nullptr) {
       const int cx = static_cast<int>(std::floor(a.feetM.x / level_->cellM));
@@ -51,7 +52,8 @@ void CrowdRunner::measure() {
 }
 
 bool CrowdRunner::allArrived() const {
-  return std::all_of(ids_.begin(), ids_.end(), [&](AgentId id) { return crowd_.agent(id).view.state == AgentState::Arrived; });
+  return std::all_of(ids_.begin(), ids_.end(),
+                     [&](AgentId id) { return crowd_.agent(id).view.state == AgentState::Arrived; });
 }
 
 const CrowdReport& CrowdRunner::runUntilArrived(int maxTicks) {
@@ -63,7 +65,8 @@ std::vector<uint32_t> crowdBits(const Crowd& crowd, const std::vector<AgentId>& 
   std::vector<uint32_t> bits;
   for (AgentId id : ids) {
     const AgentView view = crowd.agent(id).view;
-    for (float value : {view.feetM.x, view.feetM.y, view.feetM.z, view.velocityMps.x, view.velocityMps.z, view.headingRad}) {
+    for (float value :
+         {view.feetM.x, view.feetM.y, view.feetM.z, view.velocityMps.x, view.velocityMps.z, view.headingRad}) {
       bits.push_back(std::bit_cast<uint32_t>(value));
     }
   }

@@ -19,12 +19,12 @@ inline constexpr float kDtS = 1.0f / 30.0f;
 
 /// What a run measured.
 struct CrowdReport {
-  int ticks = 0;                     ///< ticks run
-  float maxPairPenetrationM = 0;     ///< deepest pair overlap at the end of any tick, metres
-  float maxOffMeshM = 0;             ///< farthest feet point from the mesh surface, metres
-  int wallCellVisits = 0;            ///< agent-ticks whose feet were in a wall cell of the level
-  int lastArrivalTick = -1;          ///< the tick when the last agent first became Arrived
-  std::vector<int> arrivalTicks;     ///< per agent (in the order of `ids`), -1 = never
+  int ticks = 0;                  ///< ticks run
+  float maxPairPenetrationM = 0;  ///< deepest pair overlap at the end of any tick, metres
+  float maxOffMeshM = 0;          ///< farthest feet point from the mesh surface, metres
+  int wallCellVisits = 0;         ///< agent-ticks whose feet were in a wall cell of the level
+  int lastArrivalTick = -1;       ///< the tick when the last agent first became Arrived
+  std::vector<int> arrivalTicks;  ///< per agent (in the order of `ids`), -1 = never
 };
 
 /// Ticks `crowd` and measures (the level tells wall cells apart; the mesh is the level's).

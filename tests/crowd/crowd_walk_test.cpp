@@ -109,7 +109,8 @@ TEST_CASE("two agents head-on in a 1.2 m corridor pass without overlap and arriv
   Crowd crowd(*mesh);
   AgentParams params = humanoidAgent();
   params.radiusM = 0.25f;
-  std::vector<AgentId> ids{addAt(crowd, cellCenter(level, 1, 1), params), addAt(crowd, cellCenter(level, 38, 1), params)};
+  std::vector<AgentId> ids{addAt(crowd, cellCenter(level, 1, 1), params),
+                           addAt(crowd, cellCenter(level, 38, 1), params)};
   REQUIRE(crowd.setTarget(ids[0], cellCenter(level, 38, 1)) == CrowdStatus::Ok);
   REQUIRE(crowd.setTarget(ids[1], cellCenter(level, 1, 1)) == CrowdStatus::Ok);
   CrowdRunner runner(crowd, *mesh, &level, ids);

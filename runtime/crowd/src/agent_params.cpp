@@ -47,22 +47,32 @@ CrowdStatus validateAgentParams(const AgentParams& params) noexcept {
 
 const char* toString(CrowdStatus status) noexcept {
   switch (status) {
-    case CrowdStatus::Ok: return "ok";
-    case CrowdStatus::InvalidInput: return "invalid_input";
-    case CrowdStatus::InvalidParams: return "invalid_params";
-    case CrowdStatus::StaleId: return "stale_id";
-    case CrowdStatus::NotOnMesh: return "not_on_mesh";
+    case CrowdStatus::Ok:
+      return "ok";
+    case CrowdStatus::InvalidInput:
+      return "invalid_input";
+    case CrowdStatus::InvalidParams:
+      return "invalid_params";
+    case CrowdStatus::StaleId:
+      return "stale_id";
+    case CrowdStatus::NotOnMesh:
+      return "not_on_mesh";
   }
   return "unknown";
 }
 
 const char* toString(AgentState state) noexcept {
   switch (state) {
-    case AgentState::Idle: return "idle";
-    case AgentState::WaitingForPath: return "waiting_for_path";
-    case AgentState::Moving: return "moving";
-    case AgentState::Waiting: return "waiting";
-    case AgentState::Arrived: return "arrived";
+    case AgentState::Idle:
+      return "idle";
+    case AgentState::WaitingForPath:
+      return "waiting_for_path";
+    case AgentState::Moving:
+      return "moving";
+    case AgentState::Waiting:
+      return "waiting";
+    case AgentState::Arrived:
+      return "arrived";
   }
   return "unknown";
 }

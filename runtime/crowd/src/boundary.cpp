@@ -68,8 +68,8 @@ float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM) {
   return std::sqrt(dx * dx + dz * dz);
 }
 
-void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds,
-                         Vec2 centerM, float rangeM, std::vector<AvoidanceSegment>& out) {
+void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
+                         float rangeM, std::vector<AvoidanceSegment>& out) {
   Visitor visitor{snapshot, centerM, rangeM, out, {}};
   for (runtime::PolyRef seed : seeds) {
     if (snapshot.isValid(seed) && !visitor.seen(seed)) visitor.visited.push_back(seed);

@@ -17,8 +17,8 @@ namespace nav::crowd::detail {
 /// the polygons reached from them through internal edges of their tiles while they lie within
 /// `rangeM`. Portal edges between tiles are not walls. Stale or null seeds are skipped; each
 /// polygon is visited once, in a deterministic order.
-void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds,
-                         Vec2 centerM, float rangeM, std::vector<AvoidanceSegment>& out);
+void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
+                         float rangeM, std::vector<AvoidanceSegment>& out);
 
 /// Distance from `pointM` to the segment a-b in XZ, metres.
 float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM);

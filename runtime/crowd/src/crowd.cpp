@@ -44,7 +44,8 @@ AddAgentResult Crowd::addAgent(const Vec3& pivotM, float pivotHeightAboveFeetM, 
   const Vec3 halfExtentsM{horizontalM, feetSearchHalfHeightM(params), horizontalM};
   const runtime::NearestPoly nearest = impl_->query.findNearestPoly(feetGuessM, halfExtentsM, params.filter);
   if (nearest.status != runtime::QueryStatus::Ok) {
-    result.status = nearest.status == runtime::QueryStatus::InvalidInput ? CrowdStatus::InvalidInput : CrowdStatus::NotOnMesh;
+    result.status =
+        nearest.status == runtime::QueryStatus::InvalidInput ? CrowdStatus::InvalidInput : CrowdStatus::NotOnMesh;
     return result;
   }
   uint32_t index = static_cast<uint32_t>(impl_->agents.size());
@@ -111,8 +112,8 @@ AgentResult Crowd::agent(AgentId id) const {
   const CrowdAgent* agent = impl_->find(id);
   if (agent == nullptr) return result;
   result.status = CrowdStatus::Ok;
-  result.view = {agent->feetM, agent->velocityMps, agent->headingRad, agent->state, agent->pathPartial, agent->poly,
-                 agent->params};
+  result.view = {agent->feetM,       agent->velocityMps, agent->headingRad, agent->state,
+                 agent->pathPartial, agent->poly,        agent->params};
   return result;
 }
 

@@ -71,8 +71,8 @@ void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
     }
     const bool due = agent.state != AgentState::Arrived && agent.sinceRepathS >= agent.params.repathIntervalS;
     if (!agent.needsPath && !due && corridorValid(query, agent.corridor)) continue;
-    const runtime::PathResult path = query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
-                                                    agent.params.filter, agent.corridor);
+    const runtime::PathResult path =
+        query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM, agent.params.filter, agent.corridor);
     ++stats.pathsPlanned;
     agent.needsPath = false;
     agent.sinceRepathS = 0;
@@ -107,8 +107,9 @@ void Crowd::Impl::steer(CrowdAgent& agent, float dtS) {
   const runtime::StraightPathResult straight =
       query.findStraightPath(agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(corners));
   const size_t count = runtime::hasResult(straight.status) ? straight.cornerCount : 0;
-  detail::SteerTarget target = detail::pickCorner(std::span(corners.data(), count), xz(agent.feetM),
-                                                  agent.params.pickNextWaypointDistanceM, agent.params.radiusM + kCornerMarginM);
+  detail::SteerTarget target =
+      detail::pickCorner(std::span(corners.data(), count), xz(agent.feetM), agent.params.pickNextWaypointDistanceM,
+                         agent.params.radiusM + kCornerMarginM);
   if (straight.cornersNeeded > count) target.remainingM = 1e9f;
   if (target.valid && target.remainingM <= config.arrivalDistanceM) {
     agent.state = agent.pathPartial ? AgentState::Waiting : AgentState::Arrived;
@@ -132,10 +133,12 @@ void Crowd::Impl::avoid(uint32_t index, float dtS) {
   runtime::PolyRef seeds[1 + kWallSeedPolys];
   size_t seedCount = 0;
   seeds[seedCount++] = agent.poly;
-  for (size_t k = 0; k < agent.corridor.size() && seedCount < std::size(seeds); ++k) seeds[seedCount++] = agent.corridor[k];
+  for (size_t k = 0; k < agent.corridor.size() && seedCount < std::size(seeds); ++k)
+    seeds[seedCount++] = agent.corridor[k];
   AvoidanceParams params = config.avoidance;
   params.maxSpeedMps = agent.params.maxSpeedMps;
-  const float wallRangeM = agent.params.radiusM * 2 + agent.params.maxSpeedMps * std::max(params.obstacleTimeHorizonS, dtS);
+  const float wallRangeM =
+      agent.params.radiusM * 2 + agent.params.maxSpeedMps * std::max(params.obstacleTimeHorizonS, dtS);
   if (const runtime::Snapshot* snapshot = query.snapshot()) {
     detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, wallRangeM, segments);
   }
@@ -163,7 +166,7 @@ void Crowd::Impl::move(CrowdAgent& agent, float dtS) {
     if (!agent.pathPartial || wantsToMove) agent.state = blocked ? AgentState::Waiting : AgentState::Moving;
   }
   if (agent.state == AgentState::Arrived && length({agent.feetM.x - agent.targetM.x, agent.feetM.z - agent.targetM.z}) >
-                                               std::max(kArrivedDriftM, agent.params.radiusM)) {
+                                                std::max(kArrivedDriftM, agent.params.radiusM)) {
     agent.state = AgentState::Moving;
     agent.needsPath = true;
   }

@@ -84,7 +84,8 @@ Vec2 limitVelocity(Vec2 currentMps, Vec2 desiredMps, const AgentParams& params, 
   const float alignment = std::max(std::cos(wrapAngle(std::atan2(desiredMps.z, desiredMps.x) - headingRad)), 0.0f);
   const float targetSpeedMps = desiredSpeedMps > 1e-4f ? desiredSpeedMps * alignment : 0.0f;
   const float maxChangeMps = params.maxAccelerationMps2 * dtS;
-  const float speedMps = std::clamp(targetSpeedMps, length(currentMps) - maxChangeMps, length(currentMps) + maxChangeMps);
+  const float speedMps =
+      std::clamp(targetSpeedMps, length(currentMps) - maxChangeMps, length(currentMps) + maxChangeMps);
   const float clampedMps = std::clamp(speedMps, 0.0f, params.maxSpeedMps);
   return {std::cos(headingRad) * clampedMps, std::sin(headingRad) * clampedMps};
 }

@@ -14,9 +14,9 @@ namespace nav::crowd::detail {
 
 /// Where an agent steers to.
 struct SteerTarget {
-  Vec2 cornerM{};               ///< the corner it heads for, XZ
-  float remainingM = 0;         ///< path length from the agent to the path's end, metres
-  bool valid = false;           ///< false when the corners are empty
+  Vec2 cornerM{};        ///< the corner it heads for, XZ
+  float remainingM = 0;  ///< path length from the agent to the path's end, metres
+  bool valid = false;    ///< false when the corners are empty
 };
 
 /// The first corner of `corners` (a straight path from the agent at `positionM`) farther than

@@ -21,8 +21,8 @@ struct Leg {
 };
 
 /// One raycast leg, stopped kWallBackOffM short of a wall.
-Leg castLeg(runtime::NavQuery& query, const runtime::QueryFilter& filter, runtime::PolyRef startPoly, const Vec3& startM,
-            const Vec3& goalM, std::vector<runtime::PolyRef>& crossed) {
+Leg castLeg(runtime::NavQuery& query, const runtime::QueryFilter& filter, runtime::PolyRef startPoly,
+            const Vec3& startM, const Vec3& goalM, std::vector<runtime::PolyRef>& crossed) {
   Leg leg;
   const runtime::RaycastResult ray = query.raycast(startPoly, startM, goalM, filter, crossed);
   if (!runtime::hasResult(ray.status) || !ray.lastPoly) return leg;

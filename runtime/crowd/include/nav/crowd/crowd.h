@@ -39,15 +39,15 @@ const char* toString(CrowdStatus status) noexcept;
 
 /// How an agent moves. Threading: plain data.
 struct AgentParams {
-  float radiusM = 0.3f;                     ///< disc radius, metres, (0, 10]
-  float heightM = 1.8f;                     ///< standing height, metres, (0, 20]
-  float maxSpeedMps = 1.4f;                 ///< top speed, m/s, (0, 50]
-  float maxAccelerationMps2 = 6.0f;         ///< most change of speed a second, m/s^2, (0, 1000]
-  float maxTurnRateDegPerS = 720.0f;        ///< most change of heading a second, deg/s, (0, 36000]
-  float repathIntervalS = 2.0f;             ///< seconds between path refreshes, (0, 3600]
-  float slowDownDistanceM = 1.0f;           ///< decelerates within this of the final target, [0, 1000]
-  float pickNextWaypointDistanceM = 0.3f;   ///< a corner this close is passed, metres, [0, 100]
-  runtime::QueryFilter filter;              ///< polygons it may walk on, and their costs
+  float radiusM = 0.3f;                    ///< disc radius, metres, (0, 10]
+  float heightM = 1.8f;                    ///< standing height, metres, (0, 20]
+  float maxSpeedMps = 1.4f;                ///< top speed, m/s, (0, 50]
+  float maxAccelerationMps2 = 6.0f;        ///< most change of speed a second, m/s^2, (0, 1000]
+  float maxTurnRateDegPerS = 720.0f;       ///< most change of heading a second, deg/s, (0, 36000]
+  float repathIntervalS = 2.0f;            ///< seconds between path refreshes, (0, 3600]
+  float slowDownDistanceM = 1.0f;          ///< decelerates within this of the final target, [0, 1000]
+  float pickNextWaypointDistanceM = 0.3f;  ///< a corner this close is passed, metres, [0, 100]
+  runtime::QueryFilter filter;             ///< polygons it may walk on, and their costs
 };
 
 /// A walking person: 0.3 m radius, 1.8 m tall, 1.4 m/s, turns quickly (the defaults).
@@ -80,14 +80,14 @@ const char* toString(AgentState state) noexcept;
 
 /// An agent as it is between ticks (a copy).
 struct AgentView {
-  Vec3 feetM;                     ///< feet point, on the mesh surface, metres
-  Vec2 velocityMps;               ///< velocity of the last tick (XZ), m/s
-  float headingRad = 0;           ///< facing, radians from +x towards +z
+  Vec3 feetM;                           ///< feet point, on the mesh surface, metres
+  Vec2 velocityMps;                     ///< velocity of the last tick (XZ), m/s
+  float headingRad = 0;                 ///< facing, radians from +x towards +z
   AgentState state = AgentState::Idle;  ///< what it does
-  bool pathPartial = false;       ///< its path ends short of the target (another island): it
-                                  ///< walks as close as it can, then Waiting
-  runtime::PolyRef poly;          ///< polygon under its feet
-  AgentParams params;             ///< its parameters
+  bool pathPartial = false;             ///< its path ends short of the target (another island): it
+                                        ///< walks as close as it can, then Waiting
+  runtime::PolyRef poly;                ///< polygon under its feet
+  AgentParams params;                   ///< its parameters
 };
 
 /// Result of addAgent.
@@ -104,18 +104,18 @@ struct AgentResult {
 
 /// Crowd-wide settings. Threading: plain data.
 struct CrowdConfig {
-  AvoidanceParams avoidance;           ///< solver horizons (its maxSpeedMps is each agent's own)
-  uint32_t maxNeighbours = 10;         ///< neighbours an agent avoids, nearest first
-  float neighbourRangeM = 4.0f;        ///< farthest neighbour, centre to centre, metres
-  float separationSlackM = 0.02f;      ///< pairs overlapping by more are pushed apart after moving
-  uint32_t separationIterations = 4;   ///< passes of the pairwise projection a tick
-  float arrivalDistanceM = 0.05f;      ///< an agent this close to its target has arrived, metres
+  AvoidanceParams avoidance;          ///< solver horizons (its maxSpeedMps is each agent's own)
+  uint32_t maxNeighbours = 10;        ///< neighbours an agent avoids, nearest first
+  float neighbourRangeM = 4.0f;       ///< farthest neighbour, centre to centre, metres
+  float separationSlackM = 0.02f;     ///< pairs overlapping by more are pushed apart after moving
+  uint32_t separationIterations = 4;  ///< passes of the pairwise projection a tick
+  float arrivalDistanceM = 0.05f;     ///< an agent this close to its target has arrived, metres
 };
 
 /// Counters of the last update(), for tests and tuning.
 struct CrowdStats {
-  uint32_t pathsPlanned = 0;      ///< findPath calls
-  uint32_t separatedPairs = 0;    ///< pair projections applied
+  uint32_t pathsPlanned = 0;              ///< findPath calls
+  uint32_t separatedPairs = 0;            ///< pair projections applied
   float maxOverlapBeforeSeparationM = 0;  ///< deepest pair overlap after moving, before separating
 };
 
