@@ -129,8 +129,8 @@ TEST_CASE("a dense pack converging on one point: the projection keeps overlaps w
   auto mesh = nav::test::buildGridMesh(level);
   Crowd crowd(*mesh);
   std::vector<AgentId> ids;
-  for (int i = 0; i < 40; ++i) {
-    const double angle = 2.0 * 3.14159265358979 * i / 40.0;
+  for (int i = 0; i < 80; ++i) {
+    const double angle = 2.0 * 3.14159265358979 * i / 80.0;
     const Vec3 start{static_cast<float>(12 + 10 * std::cos(angle)), 0, static_cast<float>(12 + 10 * std::sin(angle))};
     ids.push_back(addAt(crowd, start));
     REQUIRE(crowd.setTarget(ids.back(), {12, 0, 12}) == CrowdStatus::Ok);
@@ -142,7 +142,7 @@ TEST_CASE("a dense pack converging on one point: the projection keeps overlaps w
     deepestBeforeM = std::max(deepestBeforeM, crowd.lastStats().maxOverlapBeforeSeparationM);
   }
   const CrowdReport& report = runner.report();
-  std::printf("crowd 40 converging: deepest overlap %.4f m after the projection, %.4f m before it\n",
+  std::printf("crowd 80 converging: deepest overlap %.4f m after the projection, %.4f m before it\n",
               report.maxPairPenetrationM, deepestBeforeM);
   CAPTURE(report.maxPairPenetrationM, deepestBeforeM, report.maxOffMeshM);
   CHECK(report.maxPairPenetrationM <= kPenetrationBoundM);
