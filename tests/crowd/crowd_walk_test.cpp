@@ -163,6 +163,44 @@ TEST_CASE("the overlap projection never pushes an agent through a wall", "[crowd
   CHECK(runner.report().maxOffMeshM <= kOffMeshBoundM);
 }
 
+TEST_CASE("a tile swap mid-walk: the stale corridor is planned again and the agent arrives", "[crowd][walk][swap]") {
+  const GridLevel level = openLevel(12);
+  auto mesh = nav::test::buildGridMesh(level);
+  Crowd crowd(*mesh);
+  const AgentId id = addAt(crowd, cellCenter(level, 1, 1));
+  REQUIRE(crowd.setTarget(id, cellCenter(level, 10, 10)) == CrowdStatus::Ok);
+  CrowdRunner runner(crowd, *mesh, &level, {id});
+  for (int tick = 0; tick < 60; ++tick) runner.step();
+  const runtime::PolyRef before = crowd.agent(id).view.poly;
+  for (int tz = 0; tz < level.tilesZ(); ++tz) {
+    for (int tx = 0; tx < level.tilesX(); ++tx) REQUIRE(mesh->replaceTile(nav::test::buildGridTile(level, tx, tz)).ok());
+  }
+  runner.step();
+  CHECK(crowd.lastStats().pathsPlanned == 1);
+  CHECK(crowd.agent(id).view.poly != before);  // on the new tile's polygon
+  runner.runUntilArrived(900);
+  CHECK(crowd.agent(id).view.state == AgentState::Arrived);
+  CHECK(runner.report().maxOffMeshM <= kOffMeshBoundM);
+}
+
+TEST_CASE("a vehicle turns slowly and reaches a target behind it", "[crowd][walk][vehicle]") {
+  const GridLevel level = openLevel(24);
+  auto mesh = nav::test::buildGridMesh(level);
+  Crowd crowd(*mesh);
+  const AgentId id = addAt(crowd, cellCenter(level, 12, 12), vehicleAgent());
+  REQUIRE(crowd.setTarget(id, cellCenter(level, 4, 12)) == CrowdStatus::Ok);  // heading 0 faces +x: behind it
+  CrowdRunner runner(crowd, *mesh, &level, {id});
+  runner.step();
+  runner.step();
+  // After two ticks it has turned at most 2 x 3 degrees.
+  CHECK(std::abs(crowd.agent(id).view.headingRad) <= 2 * 3.0f * 3.14159265f / 180.0f + 1e-4f);
+  const CrowdReport& report = runner.runUntilArrived(900);
+  std::printf("crowd vehicle turning back: arrived at tick %d\n", report.lastArrivalTick);
+  CHECK(crowd.agent(id).view.state == AgentState::Arrived);
+  CHECK(report.maxOffMeshM <= kOffMeshBoundM);
+  CHECK(report.wallCellVisits == 0);
+}
+
 TEST_CASE("a crowd is deterministic: two runs are bit-identical", "[crowd][walk][determinism]") {
   const GridLevel level = openLevel(20);
   auto mesh = nav::test::buildGridMesh(level);
