@@ -173,7 +173,8 @@ TEST_CASE("a tile swap mid-walk: the stale corridor is planned again and the age
   for (int tick = 0; tick < 60; ++tick) runner.step();
   const runtime::PolyRef before = crowd.agent(id).view.poly;
   for (int tz = 0; tz < level.tilesZ(); ++tz) {
-    for (int tx = 0; tx < level.tilesX(); ++tx) REQUIRE(mesh->replaceTile(nav::test::buildGridTile(level, tx, tz)).ok());
+    for (int tx = 0; tx < level.tilesX(); ++tx)
+      REQUIRE(mesh->replaceTile(nav::test::buildGridTile(level, tx, tz)).ok());
   }
   runner.step();
   CHECK(crowd.lastStats().pathsPlanned == 1);
