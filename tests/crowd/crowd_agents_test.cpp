@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "boundary.h"
 #include "core_fixtures.h"
 #include "crowd_fixture.h"
 
@@ -101,6 +102,27 @@ TEST_CASE("a centre pivot maps to the agent's own floor of a two-storey mesh", "
   const AddAgentResult high = crowd.addAgent({4.5f, 0.5f + centreM, 4.5f}, centreM, humanoidAgent());
   REQUIRE(high.status == CrowdStatus::Ok);
   CHECK(crowd.agent(high.id).view.feetM.y == Approx(0.0f).margin(1e-4));
+}
+
+TEST_CASE("the wall segments near an agent are its neighbourhood's edges without a neighbour",
+          "[crowd][agents][walls]") {
+  const GridLevel level = openLevel(4);
+  auto mesh = nav::test::buildGridMesh(level);
+  const std::shared_ptr<const runtime::Snapshot> snapshot = mesh->snapshot();
+  runtime::NavQuery query(*mesh);
+  const Vec3 centre = nav::test::cellCenter(level, 1, 1);  // (1.5, 1.5)
+  const runtime::PolyRef seed = query.findNearestPoly(centre, {}).ref;
+  std::vector<AvoidanceSegment> walls;
+  detail::collectWallSegments(*snapshot, std::span(&seed, 1), {centre.x, centre.z}, 2.0f, walls);
+  // Within 2 m: the x = 0 edges of rows 0..2 and the z = 0 edges of columns 0..2.
+  CHECK(walls.size() == 6);
+  for (const AvoidanceSegment& wall : walls) {
+    CHECK(detail::distanceToSegmentM({centre.x, centre.z}, wall.aM, wall.bM) <= 2.0f);
+    CHECK((wall.aM.x == wall.bM.x ? wall.aM.x : wall.aM.z) == 0.0f);
+  }
+  walls.clear();
+  detail::collectWallSegments(*snapshot, std::span(&seed, 1), {centre.x, centre.z}, 1.0f, walls);
+  CHECK(walls.empty());
 }
 
 TEST_CASE("bad input gives a status, never a NaN", "[crowd][agents][bad_input]") {
