@@ -7,11 +7,12 @@
 #                             pair, wall, corridor, the 100-agent circle, 100 agents converging on
 #                             a point, determinism, [crowd][avoidance][scenario]
 #   crowd_agents_test         the Crowd's agents: generational ids, parameter validation, the feet
-#                             point on a two-storey mesh, bad input, a target on another island,
-#                             [crowd][agents]
+#                             point on a two-storey mesh, the wall segments near an agent, bad
+#                             input, a target on another island, [crowd][agents]
 #   crowd_walk_test           Crowds walking grid levels (crowd_fixture.cpp measures every tick):
 #                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
-#                             the overlap projection at a wall, determinism, [crowd][walk]
+#                             the overlap projection at a wall, a tile swap, a vehicle,
+#                             determinism, [crowd][walk]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
 nav_add_test(nav_tests_crowd
   SOURCES
