@@ -163,6 +163,27 @@ TEST_CASE("the overlap projection never pushes an agent through a wall", "[crowd
   CHECK(runner.report().maxOffMeshM <= kOffMeshBoundM);
 }
 
+TEST_CASE("on a ramp the feet follow the surface height", "[crowd][walk][surface]") {
+  GridLevel level = openLevel(12);
+  level.slopeYPerX = 0.2f;
+  auto mesh = nav::test::buildGridMesh(level);
+  Crowd crowd(*mesh);
+  const AgentId id = addAt(crowd, cellCenter(level, 1, 6));
+  REQUIRE(crowd.setTarget(id, cellCenter(level, 10, 6)) == CrowdStatus::Ok);
+  CrowdRunner runner(crowd, *mesh, &level, {id});
+  float maxHeightErrorM = 0;
+  while (crowd.agent(id).view.state != AgentState::Arrived && runner.report().ticks < 600) {
+    runner.step();
+    const Vec3 feet = crowd.agent(id).view.feetM;
+    maxHeightErrorM = std::max(maxHeightErrorM, std::abs(feet.y - level.floorY(feet.x)));
+  }
+  CAPTURE(maxHeightErrorM, runner.report().maxOffMeshM);
+  CHECK(crowd.agent(id).view.state == AgentState::Arrived);
+  CHECK(crowd.agent(id).view.feetM.y == Approx(level.floorY(10.5f)).margin(0.01));
+  CHECK(maxHeightErrorM <= 0.01f);
+  CHECK(runner.report().maxOffMeshM <= kOffMeshBoundM);
+}
+
 TEST_CASE("a tile swap mid-walk: the stale corridor is planned again and the agent arrives", "[crowd][walk][swap]") {
   const GridLevel level = openLevel(12);
   auto mesh = nav::test::buildGridMesh(level);
