@@ -3,6 +3,10 @@
 
 #include "test_paths.h"
 
+#include <unistd.h>
+
+#include <string>
+
 namespace nav::test {
 
 std::filesystem::path sourceDir() { return NAV_SOURCE_DIR; }
@@ -21,6 +25,10 @@ std::filesystem::path scratchDir(const std::string& testName) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+std::filesystem::path processScratchDir(const std::string& helperName) {
+  return scratchDir(helperName + "-" + std::to_string(::getpid()));
 }
 
 }  // namespace nav::test

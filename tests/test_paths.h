@@ -16,7 +16,11 @@ std::filesystem::path binaryDir();
 std::optional<std::filesystem::path> sharedDir();
 /// A bundled sample level, e.g. samplePath("courtyard.glb").
 std::filesystem::path samplePath(const std::string& name);
-/// A fresh empty folder under the build tree for one test's files.
+/// A fresh empty folder under the build tree for one test's files. ctest runs every test case
+/// in a process of its own, two at a time: a name must belong to one test case only.
 std::filesystem::path scratchDir(const std::string& testName);
+/// scratchDir() for a helper that several test cases share: the folder's name also holds this
+/// process's id, so that test processes running side by side never empty each other's folder.
+std::filesystem::path processScratchDir(const std::string& helperName);
 
 }  // namespace nav::test

@@ -98,10 +98,11 @@ bool navbakeWorks(std::string& why) {
     if (!std::filesystem::exists(navbakePath())) {
       problem = navbakePath().string() + " not built";
     } else {
-      const std::filesystem::path dir = scratchDir("robustness-probe");
+      const std::filesystem::path dir = processScratchDir("robustness-probe");
       writeText(dir / "floor.obj", "v -10 0 -10\nv 10 0 -10\nv 10 0 10\nv -10 0 10\nf 1 4 3\nf 1 3 2\n");
       const ToolRun run = runNavbake({(dir / "floor.obj").string(), "-o", (dir / "floor.nav").string(), "--quiet"}, dir);
       problem = run.exitCode == 0 ? "" : "navbake cannot bake a plain floor yet: " + run.err;
+      std::filesystem::remove_all(dir);
     }
   }
   why = *problem;

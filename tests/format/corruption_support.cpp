@@ -38,7 +38,7 @@ std::optional<std::vector<uint8_t>> bakedSampleNav(const std::string& level, std
   const std::filesystem::path input = samplePath(level);
   if (!std::filesystem::exists(navbake)) return skip("navbake not built");
   if (!std::filesystem::exists(input)) return skip(input.string() + " absent");
-  const std::filesystem::path dir = scratchDir("corruption-baked-" + level);
+  const std::filesystem::path dir = processScratchDir("corruption-baked-" + level);
   const std::filesystem::path output = dir / "level.nav";
   const std::string command = quoted(navbake) + " " + quoted(input) + " -o " + quoted(output) +
                               " --preset recast-demo --quiet > " + quoted(dir / "log.txt") + " 2>&1";
@@ -46,6 +46,7 @@ std::optional<std::vector<uint8_t>> bakedSampleNav(const std::string& level, std
     return skip("navbake could not bake " + level + " (pipeline not built yet?)");
   }
   Result<std::vector<uint8_t>> bytes = readFileBytes(output);
+  std::filesystem::remove_all(dir);
   if (!bytes.ok()) return skip(bytes.error().message);
   return std::move(bytes.value());
 }
