@@ -42,11 +42,13 @@ nav_target_warnings(navinspect)
 add_executable(navbench
   navbench/main.cpp
   navbench/bench_bake.cpp
+  navbench/bench_crowd.cpp
+  navbench/crowd_scenarios.cpp
   navbench/bench_hotswap.cpp
   navbench/bench_query.cpp
   navbench/recast_solo.cpp
 )
-target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime)
+target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime nav::crowd)
 nav_target_warnings(navbench)
 # Recast/Detour (Debian's librecast-dev, no CMake package of its own) for `navbench bake
 # --recast`, the side-by-side comparison with Recast's solo bake. Optional: without it navbench

@@ -14,6 +14,10 @@ Subcommand addBenchQuery(CLI::App& app);
 /// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: queries while tiles swap (bench_hotswap.cpp).
 Subcommand addBenchHotswap(CLI::App& app);
 
+/// `navbench crowd LEVEL.nav --scenario NAME --agents N [--ticks T] [--dt S] [--replay-out FILE] [--json]`:
+/// a crowd scenario's tick times, overlaps, arrivals (bench_crowd.cpp).
+Subcommand addBenchCrowd(CLI::App& app);
+
 /// `navbench bake LEVEL ...`: median bake time and per-stage times (bench_bake.cpp).
 Subcommand addBenchBake(CLI::App& app);
 

@@ -10,5 +10,6 @@ int main(int argc, char** argv) {
   subcommands.push_back(nav::cli::addBenchQuery(app));
   subcommands.push_back(nav::cli::addBenchHotswap(app));
   subcommands.push_back(nav::cli::addBenchBake(app));
+  subcommands.push_back(nav::cli::addBenchCrowd(app));
   return nav::cli::runTool("navbench", app, argc, argv, subcommands);
 }

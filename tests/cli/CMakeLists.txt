@@ -8,7 +8,9 @@
 #                 input, the output left untouched on failure, options and config precedence,
 #                 stats, progress, incremental; and the BakeConfig <-> JSON mapping it uses
 #   navbench_*    navbench bake: its JSON fields and timings, [cli][navbake][bench], and its
-#                 scheduling figures (--tile-size, slowest_tile_ms), [cli][bench][schedule]
+#                 scheduling figures (--tile-size, slowest_tile_ms), [cli][bench][schedule];
+#                 navbench crowd on the baked plaza: every scenario, the replay file, bad
+#                 input, [cli][bench][crowd]
 #   robustness_*  navbake on hostile input (docs/robustness.md), [cli][robustness]: assimp's
 #                 broken glTF files, empty, random and truncated files, NaN and degenerate
 #                 triangles, a partly usable level, SIGKILL at random moments over an existing
@@ -23,6 +25,7 @@ nav_add_test(nav_tests_cli
     navbake_options_test.cpp
     navbench_bake_test.cpp
     navbench_schedule_test.cpp
+    navbench_crowd_test.cpp
     robustness_process.cpp
     robustness_support.cpp
     robustness_assimp_test.cpp

@@ -38,6 +38,16 @@ int exitCodeOf(int status) { return (status != -1 && WIFEXITED(status)) ? WEXITS
 
 }  // namespace
 
+nlohmann::json runToolJson(const std::string& tool, const std::vector<std::string>& args,
+                           const std::filesystem::path& scratch) {
+  const ToolRun run = runTool(tool, args, scratch);
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exitCode == 0);
+  const nlohmann::json parsed = nlohmann::json::parse(run.out, nullptr, false);
+  REQUIRE_FALSE(parsed.is_discarded());
+  return parsed;
+}
+
 ToolRun runNavbake(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
   return runTool("navbake", args, scratch);
 }

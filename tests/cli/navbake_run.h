@@ -5,6 +5,8 @@
 ///
 /// Threading: one call at a time per scratch folder (output files are named per folder).
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@ struct ToolRun {
 /// Runs the built tool `tool` ("navbake", "navbench") with `args`; stdout and stderr are
 /// captured through files in `scratch`.
 ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const std::filesystem::path& scratch);
+/// runTool(tool, args, scratch), REQUIREs exit 0 and stdout that parses as JSON, and returns it.
+nlohmann::json runToolJson(const std::string& tool, const std::vector<std::string>& args,
+                           const std::filesystem::path& scratch);
 /// runTool("navbake", ...).
 ToolRun runNavbake(const std::vector<std::string>& args, const std::filesystem::path& scratch);
 

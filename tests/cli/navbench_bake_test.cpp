@@ -14,12 +14,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 json benchJson(const std::vector<std::string>& args, const fs::path& dir) {
-  const nav::test::ToolRun run = nav::test::runTool("navbench", args, dir);
-  INFO("stderr: " << run.err);
-  REQUIRE(run.exitCode == 0);
-  const json parsed = json::parse(run.out, nullptr, false);
-  REQUIRE_FALSE(parsed.is_discarded());
-  return parsed;
+  return nav::test::runToolJson("navbench", args, dir);
 }
 
 }  // namespace

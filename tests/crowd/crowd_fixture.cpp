@@ -9,6 +9,8 @@
 #include <bit>
 #include <cmath>
 
+#include "nav/crowd/crowd_metrics.h"
+
 namespace nav::crowd::test {
 
 CrowdRunner::CrowdRunner(Crowd& crowd, const runtime::NavMesh& mesh, const nav::test::GridLevel* level,
@@ -26,19 +28,10 @@ void CrowdRunner::step() {
 void CrowdRunner::measure() {
   std::vector<AgentView> views;
   for (AgentId id : ids_) views.push_back(crowd_.agent(id).view);
+  report_.maxPairPenetrationM = std::max(report_.maxPairPenetrationM, measureOverlaps(views, 0.0f).maxPenetrationM);
   for (size_t i = 0; i < views.size(); ++i) {
     const AgentView& a = views[i];
-    for (size_t j = i + 1; j < views.size(); ++j) {
-      const float dx = views[j].feetM.x - a.feetM.x, dz = views[j].feetM.z - a.feetM.z;
-      const float overlapM = a.params.radiusM + views[j].params.radiusM - std::sqrt(dx * dx + dz * dz);
-      report_.maxPairPenetrationM = std::max(report_.maxPairPenetrationM, overlapM);
-    }
-    const runtime::NearestPoly nearest = query_.findNearestPoly(a.feetM, {1, 1, 1}, {});
-    const float offM =
-        nearest.status == runtime::QueryStatus::Ok
-            ? std::hypot(nearest.point.x - a.feetM.x, nearest.point.y - a.feetM.y, nearest.point.z - a.feetM.z)
-            : 1e9f;
-    report_.maxOffMeshM = std::max(report_.maxOffMeshM, offM);
+    report_.maxOffMeshM = std::max(report_.maxOffMeshM, offMeshDistanceM(query_, a.feetM));
     if (level_ != nullptr) {
       const int cx = static_cast<int>(std::floor(a.feetM.x / level_->cellM));
       const int cz = static_cast<int>(std::floor(a.feetM.z / level_->cellM));

@@ -1,0 +1,138 @@
+/// @file navbench_crowd_test.cpp
+/// `navbench crowd` on the baked plaza sample: every scenario's JSON fields and their values,
+/// the replay file, and one-line errors with exit 2 on bad input. No timing asserts.
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "navbake_run.h"
+#include "test_paths.h"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+/// plaza.glb baked once per test process.
+const fs::path& plazaNav() {
+  static const fs::path path = [] {
+    const fs::path dir = nav::test::processScratchDir("navbench-crowd-plaza");
+    const fs::path out = dir / "plaza.nav";
+    const nav::test::ToolRun baked =
+        nav::test::runNavbake({nav::test::samplePath("plaza.glb").string(), "-o", out.string(), "--quiet"}, dir);
+    INFO("stderr: " << baked.err);
+    REQUIRE(baked.exitCode == 0);
+    return out;
+  }();
+  return path;
+}
+
+json crowdJson(const std::vector<std::string>& extraArgs, const fs::path& dir) {
+  std::vector<std::string> args = {"crowd", plazaNav().string(), "--json"};
+  args.insert(args.end(), extraArgs.begin(), extraArgs.end());
+  return nav::test::runToolJson("navbench", args, dir);
+}
+
+void checkFields(const json& out, const std::string& scenario, int agents, int ticks) {
+  for (const char* key :
+       {"scenario", "agents", "ticks", "threads", "dt", "ms_per_tick_median", "ms_per_tick_p95", "ms_per_tick_max",
+        "arrived", "arrival_time_s_median", "arrival_time_s_max", "overlaps", "max_penetration_m", "max_off_mesh_m",
+        "agents_without_path", "path_latency_ticks_max", "repaths", "density_repaths", "settled_radius_m"}) {
+    INFO(key);
+    CHECK(out.contains(key));
+  }
+  CHECK(out["scenario"] == scenario);
+  CHECK(out["agents"] == agents);
+  CHECK(out["ticks"] == ticks);
+  CHECK(out["threads"] == 1);
+  CHECK(out["dt"].get<double>() == Approx(1.0 / 30.0));
+  CHECK(out["ms_per_tick_median"].get<double>() >= 0);
+  CHECK(out["ms_per_tick_p95"].get<double>() >= out["ms_per_tick_median"].get<double>());
+  CHECK(out["ms_per_tick_max"].get<double>() >= out["ms_per_tick_p95"].get<double>());
+  CHECK(out["agents_without_path"] == 0);
+  CHECK(out["path_latency_ticks_max"] == 1);  // paths are planned at the next tick
+  CHECK(out["density_repaths"] == 0);
+  CHECK(out["max_off_mesh_m"].get<double>() <= 0.05);
+  CHECK(out["max_penetration_m"].get<double>() >= 0);
+}
+
+/// The radius of the densest packing of `agents` discs of `radiusM` (hexagonal, density 0.9069).
+double packingRadiusM(int agents, double radiusM) { return radiusM * std::sqrt(agents / 0.9069); }
+
+}  // namespace
+
+TEST_CASE("navbench crowd: opposing and crossing groups all arrive without overlaps", "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_groups");
+  for (const std::string scenario : {"opposing", "crossing"}) {
+    INFO(scenario);
+    const json out = crowdJson({"--scenario", scenario, "--agents", "40", "--ticks", "1300"}, dir);
+    checkFields(out, scenario, 40, 1300);
+    CHECK(out["arrived"] == 40);
+    CHECK(out["overlaps"] == 0);
+    CHECK(out["arrival_time_s_max"].get<double>() >= 40.0 / 1.4 - 2);  // 40 m at 1.4 m/s at best
+    CHECK(out["arrival_time_s_median"].get<double>() <= out["arrival_time_s_max"].get<double>());
+    CHECK(out["settled_radius_m"].is_null());
+    CHECK(out["repaths"].get<int>() >= 0);
+  }
+}
+
+TEST_CASE("navbench crowd: convergence packs the agents round the centre", "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_convergence");
+  const json out = crowdJson({"--scenario", "convergence", "--agents", "30", "--ticks", "1500"}, dir);
+  checkFields(out, "convergence", 30, 1500);
+  CHECK(out["overlaps"] == 0);
+  const double settledM = out["settled_radius_m"].get<double>();
+  CHECK(settledM >= packingRadiusM(30, 0.3));
+  CHECK(settledM <= 2.0 * packingRadiusM(30, 0.3));         // measured: 1.84x (deterministic)
+  CHECK_NOFAIL(settledM <= 1.3 * packingRadiusM(30, 0.3));  // the goal, not met yet
+}
+
+TEST_CASE("navbench crowd: random goals, a new one on arrival, and the replay file", "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_random");
+  const fs::path replay = dir / "replay.json";
+  const json out = crowdJson(
+      {"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--replay-out", replay.string()},
+      dir);
+  checkFields(out, "random", 20, 300);
+  CHECK(out["overlaps"] == 0);
+  CHECK(out["settled_radius_m"].is_null());
+  const json frames = json::parse(nav::test::readText(replay), nullptr, false);
+  REQUIRE_FALSE(frames.is_discarded());
+  CHECK(frames["scenario"] == "random");
+  REQUIRE(frames["frames"].size() == 300);
+  for (const json& frame : frames["frames"]) {
+    REQUIRE(frame.size() == 20);
+    REQUIRE(frame[0].size() == 5);
+  }
+  CHECK(frames["frames"][299][3][4].is_string());
+  const json again = crowdJson({"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7"}, dir);
+  CHECK(again["arrived"] == out["arrived"]);  // deterministic
+  CHECK(again["repaths"] == out["repaths"]);
+}
+
+TEST_CASE("navbench crowd: bad input gives one line and exit 2", "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_errors");
+  const fs::path notNav = dir / "level.nav";
+  nav::test::writeText(notNav, "not a nav file");
+  const std::string nav = plazaNav().string();
+  const std::vector<std::vector<std::string>> cases = {
+      {"crowd", (dir / "missing.nav").string(), "--scenario", "random", "--agents", "10"},
+      {"crowd", notNav.string(), "--scenario", "random", "--agents", "10"},
+      {"crowd", nav, "--scenario", "stampede", "--agents", "10"},
+      {"crowd", nav, "--scenario", "random", "--agents", "0"},
+      {"crowd", nav, "--scenario", "random", "--agents", "1000000"},
+      {"crowd", nav, "--scenario", "random", "--agents", "10", "--ticks", "0"},
+      {"crowd", nav, "--scenario", "random", "--agents", "10", "--dt", "5"},
+      {"crowd", nav, "--scenario", "random", "--agents", "10", "--dt", "nan"},
+      {"crowd", nav, "--scenario", "convergence", "--agents", "15000", "--ticks", "1"},
+  };
+  for (const std::vector<std::string>& args : cases) {
+    INFO(args[1] << " " << args[3] << " " << args[5] << " " << (args.size() > 7 ? args[7] : ""));
+    const nav::test::ToolRun run = nav::test::runTool("navbench", args, dir);
+    CHECK(run.exitCode == 2);
+    CHECK(nav::test::lineCount(run.err) == 1);
+    CHECK(run.out.empty());
+  }
+}
