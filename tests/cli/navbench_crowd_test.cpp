@@ -107,9 +107,25 @@ TEST_CASE("navbench crowd: random goals, a new one on arrival, and the replay fi
     REQUIRE(frame[0].size() == 5);
   }
   CHECK(frames["frames"][299][3][4].is_string());
-  const json again = crowdJson({"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7"}, dir);
-  CHECK(again["arrived"] == out["arrived"]);  // deterministic
+  const json again = crowdJson(
+      {"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--threads", "2", "--no-density"},
+      dir);
+  CHECK(again["arrived"] == out["arrived"]);  // deterministic, and the two flags change nothing yet
   CHECK(again["repaths"] == out["repaths"]);
+  CHECK(again["threads"] == 1);
+  CHECK(again["threads_requested"] == 2);
+  CHECK(again["density"] == false);
+  CHECK(again["density_repaths"] == 0);
+}
+
+TEST_CASE("navbench crowd: without --json a one-line summary", "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_summary");
+  const nav::test::ToolRun run = nav::test::runTool(
+      "navbench", {"crowd", plazaNav().string(), "--scenario", "crossing", "--agents", "8", "--ticks", "30"}, dir);
+  INFO("stderr: " << run.err);
+  CHECK(run.exitCode == 0);
+  CHECK(nav::test::lineCount(run.out) == 1);
+  CHECK(run.out.find("crossing, 8 agents, 30 ticks") == 0);
 }
 
 TEST_CASE("navbench crowd: bad input gives one line and exit 2", "[cli][bench][crowd]") {
