@@ -21,8 +21,10 @@
 namespace {
 
 /// A rolling grid floor of cellsPerSide^2 quads over sizeM x sizeM with a few boxes on it:
-/// 2 * cellsPerSide^2 ground triangles, so a side of 110 passes the 20,000 ray triangles from
-/// which a scene is built on the bake's own thread count (the shared multi-thread device).
+/// 2 * cellsPerSide^2 ground triangles. With 110 quads over 60 m (0.55 m each, larger than a
+/// recast-demo cell) nearly every triangle holds a ray sample point, so the 24,200 triangles pass
+/// the 20,000 ray triangles from which a scene is built on the bake's own thread count (the
+/// shared multi-thread device).
 nav::bake::InputMesh rollingFloor(int cellsPerSide, float sizeM) {
   nav::bake::InputMesh mesh;
   const float stepM = sizeM / float(cellsPerSide);
