@@ -1,6 +1,7 @@
 /// @file bench_crowd.cpp
 /// `navbench crowd LEVEL.nav --scenario convergence|opposing|crossing|random --agents N [--ticks T]
-/// [--dt S] [--threads K] [--seed S] [--no-density] [--replay-out FILE.json] [--json]`: runs a
+/// [--dt S] [--threads K] [--paths inline|service] [--seed S] [--no-density] [--replay-out FILE.json]
+/// [--json]`: runs a
 /// Crowd scenario (crowd_scenarios.h) for T ticks, times every update() and measures after every
 /// tick the pair overlaps, the distance from the mesh, arrivals and path latency. JSON (a
 /// contract: keys may be added, never renamed or dropped; docs/crowd.md, "navbench crowd").
@@ -36,7 +37,8 @@ struct BenchCrowdOptions {
   int agents = 0;
   int ticks = 600;
   double dtS = 1.0 / 30.0;
-  int threads = 0;  ///< 0 = the machine's cores
+  int threads = 0;               ///< 0 = the machine's cores
+  std::string paths = "inline";  ///< "inline": planned in the crowd's passes; "service": on a QueryService
   uint64_t seed = 1;
   bool noDensity = false;
   std::string replayPath;
@@ -168,7 +170,7 @@ nlohmann::ordered_json resultJson(const BenchCrowdOptions& options, CrowdRunStat
   nlohmann::ordered_json out = {{"scenario", options.scenario},
                                 {"agents", options.agents},
                                 {"ticks", options.ticks},
-                                {"threads", 1},
+                                {"threads", options.threads},
                                 {"dt", options.dtS},
                                 {"ms_per_tick_median", percentile(stats.tickMs, 0.5)},
                                 {"ms_per_tick_p95", percentile(stats.tickMs, 0.95)},
@@ -186,7 +188,8 @@ nlohmann::ordered_json resultJson(const BenchCrowdOptions& options, CrowdRunStat
                                 {"settled_radius_m", nullptr},
                                 {"threads_requested", options.threads},
                                 {"density", !options.noDensity},
-                                {"seed", options.seed}};
+                                {"seed", options.seed},
+                                {"paths", options.paths}};
   if (options.scenario == "convergence") out["settled_radius_m"] = settledRadiusM(last);
   return out;
 }
@@ -205,7 +208,13 @@ int runBenchCrowd(BenchCrowdOptions options) {
   const float radiusM = crowd::humanoidAgent().radiusM;
   Result<std::vector<CrowdTrip>> trips = scenarioTrips(options.scenario, options.agents, radiusM, random, query);
   if (!trips.ok()) return fail(kTool, makeError(ErrorKind::InvalidInput, options.path + ": " + trips.error().message));
-  crowd::Crowd crowd(*mesh.value());
+  crowd::CrowdConfig config;
+  config.threads = static_cast<uint32_t>(options.threads);
+  std::unique_ptr<runtime::QueryService> service;
+  if (options.paths == "service") {
+    service = std::make_unique<runtime::QueryService>(*mesh.value(), runtime::QueryServiceConfig{config.threads});
+  }
+  crowd::Crowd crowd = service ? crowd::Crowd(*service, *mesh.value(), config) : crowd::Crowd(*mesh.value(), config);
   Result<std::vector<AgentTrack>> placed = placeAgents(crowd, trips.value());
   if (!placed.ok())
     return fail(kTool, makeError(ErrorKind::InvalidInput, options.path + ": " + placed.error().message));
@@ -223,7 +232,7 @@ int runBenchCrowd(BenchCrowdOptions options) {
     const auto start = std::chrono::steady_clock::now();
     crowd.update(static_cast<float>(options.dtS));
     stats.tickMs.push_back(microsecondsBetween(start, std::chrono::steady_clock::now()) / 1000.0);
-    stats.pathsPlanned += crowd.lastStats().pathsPlanned;
+    stats.pathsPlanned += crowd.lastStats().pathsPlanned + crowd.lastStats().pathsRequested;
     views = measureTick(crowd, tracks, tick, options.dtS, stats, newGoals, query);
     replay.frame(views);
   }
@@ -257,8 +266,12 @@ Subcommand addBenchCrowd(CLI::App& app) {
   sub->add_option("--agents", options->agents, "number of agents")->required()->check(CLI::Range(1, kMaxAgents));
   sub->add_option("--ticks", options->ticks, "ticks to run (default 600)")->check(CLI::Range(1, 1000000));
   sub->add_option("--dt", options->dtS, "tick, seconds (default 1/30)")->check(CLI::Range(0.001, 1.0));
-  sub->add_option("--threads", options->threads, "threads (default: cores); the crowd uses 1 thread yet")
-      ->check(CLI::Range(0, 256));
+  sub->add_option("--threads", options->threads,
+                  "threads of the crowd's passes and of the path service (default: cores)")
+      ->check(CLI::Range(0, 64));
+  sub->add_option("--paths", options->paths,
+                  "inline (default: planned in the crowd's passes) or service (a QueryService)")
+      ->check(CLI::IsMember({"inline", "service"}));
   sub->add_option("--seed", options->seed, "seed of the random scenario (default 1)");
   sub->add_flag("--no-density", options->noDensity, "no density re-routing (the crowd has none yet: no effect)");
   sub->add_option("--replay-out", options->replayPath, "write every agent's position, heading and state per tick");

@@ -7,12 +7,14 @@ add_library(nav_crowd STATIC
   src/boundary.cpp
   src/crowd.cpp
   src/crowd_metrics.cpp
+  src/crowd_paths.cpp
   src/crowd_update.cpp
   src/half_planes.cpp
   src/linear_program.cpp
   src/separation.cpp
   src/steering.cpp
   src/surface_move.cpp
+  src/task_pool.cpp
 )
 add_library(nav::crowd ALIAS nav_crowd)
 set_target_properties(nav_crowd PROPERTIES EXPORT_NAME crowd)

@@ -46,13 +46,15 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
   CHECK(out["scenario"] == scenario);
   CHECK(out["agents"] == agents);
   CHECK(out["ticks"] == ticks);
-  CHECK(out["threads"] == 1);
+  CHECK(out["threads"].get<int>() >= 1);
+  CHECK(out["threads"] == out["threads_requested"]);
   CHECK(out["dt"].get<double>() == Approx(1.0 / 30.0));
   CHECK(out["ms_per_tick_median"].get<double>() >= 0);
   CHECK(out["ms_per_tick_p95"].get<double>() >= out["ms_per_tick_median"].get<double>());
   CHECK(out["ms_per_tick_max"].get<double>() >= out["ms_per_tick_p95"].get<double>());
   CHECK(out["agents_without_path"] == 0);
-  CHECK(out["path_latency_ticks_max"] == 1);  // paths are planned at the next tick
+  // Inline paths are planned at the next tick; the service's are applied a tick after that.
+  CHECK(out["path_latency_ticks_max"] == (out["paths"] == "service" ? 2 : 1));
   CHECK(out["density_repaths"] == 0);
   CHECK(out["max_off_mesh_m"].get<double>() <= 0.05);
   CHECK(out["max_penetration_m"].get<double>() >= 0);
@@ -75,6 +77,24 @@ TEST_CASE("navbench crowd: opposing and crossing groups all arrive without overl
     CHECK(out["arrival_time_s_median"].get<double>() <= out["arrival_time_s_max"].get<double>());
     CHECK(out["settled_radius_m"].is_null());
     CHECK(out["repaths"].get<int>() >= 0);
+  }
+}
+
+TEST_CASE("navbench crowd --paths service: paths from a QueryService, the same for 1 and 2 threads",
+          "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_service");
+  const json two = crowdJson(
+      {"--scenario", "opposing", "--agents", "40", "--ticks", "1300", "--paths", "service", "--threads", "2"}, dir);
+  checkFields(two, "opposing", 40, 1300);
+  CHECK(two["paths"] == "service");
+  CHECK(two["arrived"] == 40);
+  CHECK(two["overlaps"] == 0);
+  const json one = crowdJson(
+      {"--scenario", "opposing", "--agents", "40", "--ticks", "1300", "--paths", "service", "--threads", "1"}, dir);
+  CHECK(one["threads"] == 1);
+  for (const char* key : {"arrived", "arrival_time_s_median", "arrival_time_s_max", "repaths", "max_penetration_m"}) {
+    INFO(key);
+    CHECK(one[key] == two[key]);
   }
 }
 
@@ -108,12 +128,13 @@ TEST_CASE("navbench crowd: random goals, a new one on arrival, and the replay fi
   }
   CHECK(frames["frames"][299][3][4].is_string());
   const json again = crowdJson(
-      {"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--threads", "2", "--no-density"},
+      {"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--threads", "1", "--no-density"},
       dir);
-  CHECK(again["arrived"] == out["arrived"]);  // deterministic, and the two flags change nothing yet
+  CHECK(again["arrived"] == out["arrived"]);  // deterministic whatever the threads
   CHECK(again["repaths"] == out["repaths"]);
+  CHECK(again["max_penetration_m"] == out["max_penetration_m"]);
   CHECK(again["threads"] == 1);
-  CHECK(again["threads_requested"] == 2);
+  CHECK(again["threads_requested"] == 1);
   CHECK(again["density"] == false);
   CHECK(again["density_repaths"] == 0);
 }

@@ -13,6 +13,9 @@
 #                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
+#   crowd_threads_test        the passes on 1-4 threads and paths on QueryServices of 1-4 workers
+#                             give bit-identical agents; requests superseded, dropped, the fast
+#                             path mode, [crowd][threads] (the determinism cases [concurrency])
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   crowd_docs_test           docs/crowd.md's parameter tables match the defaults, [crowd][docs]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
@@ -24,6 +27,7 @@ nav_add_test(nav_tests_crowd
     crowd_fixture.cpp
     crowd_agents_test.cpp
     crowd_walk_test.cpp
+    crowd_threads_test.cpp
     crowd_docs_test.cpp
     crowd_metrics_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/runtime/service_fixture.cpp

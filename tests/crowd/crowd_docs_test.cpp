@@ -69,12 +69,15 @@ TEST_CASE("docs/crowd.md gives every crowd setting's default", "[crowd][docs]") 
       {"separationSlackM", config.separationSlackM},
       {"separationIterations", static_cast<float>(config.separationIterations)},
       {"arrivalDistanceM", config.arrivalDistanceM},
+      {"threads", static_cast<float>(config.threads)},
   };
   for (const auto& [name, value] : fields) {
     CAPTURE(name);
     REQUIRE(rows.count(name) == 1);
     CHECK(rows.at(name)[2] == number(value));
   }
+  REQUIRE(rows.count("deterministicPaths") == 1);
+  CHECK(rows.at("deterministicPaths")[2] == (config.deterministicPaths ? "true" : "false"));
 }
 
 }  // namespace

@@ -9,48 +9,96 @@
 namespace nav::crowd::detail {
 namespace {
 
-int64_t cellKey(int64_t cx, int64_t cz) { return (cx << 32) ^ (cz & 0xffffffffll); }
-int64_t cellCoord(float valueM, float cellSizeM) {
-  return static_cast<int64_t>(std::floor(std::clamp(valueM / cellSizeM, -1e9f, 1e9f)));
+/// Most cells the grid holds per agent (the cells grow beyond that).
+constexpr double kMaxCellsPerAgent = 4.0;
+/// Cells the grid may always hold, whatever the agent count.
+constexpr double kMinCells = 64.0;
+
+int32_t clampedCell(float offsetM, float cellSizeM, int32_t cells) {
+  const float cell = std::floor(offsetM / cellSizeM);
+  if (!(cell >= 0)) return 0;  // also NaN
+  return cell >= static_cast<float>(cells - 1) ? cells - 1 : static_cast<int32_t>(cell);
 }
 
 }  // namespace
 
-int64_t AgentGrid::cellOf(Vec2 pointM) const {
-  return cellKey(cellCoord(pointM.x, cellSizeM_), cellCoord(pointM.z, cellSizeM_));
-}
+int32_t AgentGrid::cellX(float xM) const { return clampedCell(xM - originXM_, cellSizeM_, cellsX_); }
+int32_t AgentGrid::cellZ(float zM) const { return clampedCell(zM - originZM_, cellSizeM_, cellsZ_); }
 
 void AgentGrid::build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM) {
-  cellSizeM_ = cellSizeM > 0 ? cellSizeM : 1.0f;
   positionsM_.assign(positionsM.begin(), positionsM.end());
-  entries_.clear();
-  for (uint32_t i = 0; i < positionsM.size(); ++i) {
-    if (present[i]) entries_.emplace_back(cellOf(positionsM[i]), i);
+  float minX = INFINITY, minZ = INFINITY, maxX = -INFINITY, maxZ = -INFINITY;
+  size_t count = 0;
+  for (size_t i = 0; i < positionsM.size(); ++i) {
+    if (!present[i]) continue;
+    minX = std::min(minX, positionsM[i].x), maxX = std::max(maxX, positionsM[i].x);
+    minZ = std::min(minZ, positionsM[i].z), maxZ = std::max(maxZ, positionsM[i].z);
+    ++count;
   }
-  std::sort(entries_.begin(), entries_.end());
+  cellsX_ = cellsZ_ = 0;
+  indices_.clear();
+  cellStart_.assign(1, 0);
+  if (count == 0) return;
+  cellSizeM_ = cellSizeM > 0 ? cellSizeM : 1.0f;
+  const double spanX = static_cast<double>(maxX) - minX, spanZ = static_cast<double>(maxZ) - minZ;
+  const double maxCells = std::max(kMinCells, kMaxCellsPerAgent * static_cast<double>(count));
+  const double cellsWanted = (spanX / cellSizeM_ + 1) * (spanZ / cellSizeM_ + 1);
+  if (cellsWanted > maxCells) cellSizeM_ = static_cast<float>(cellSizeM_ * std::sqrt(cellsWanted / maxCells));
+  originXM_ = minX, originZM_ = minZ;
+  cellsX_ = static_cast<int32_t>(spanX / cellSizeM_) + 1;
+  cellsZ_ = static_cast<int32_t>(spanZ / cellSizeM_) + 1;
+  cellStart_.assign(static_cast<size_t>(cellsX_) * static_cast<size_t>(cellsZ_) + 1, 0);
+  cellOf_.assign(positionsM.size(), 0);
+  for (size_t i = 0; i < positionsM.size(); ++i) {
+    if (!present[i]) continue;
+    cellOf_[i] = static_cast<uint32_t>(cellZ(positionsM[i].z) * cellsX_ + cellX(positionsM[i].x));
+    ++cellStart_[cellOf_[i] + 1];
+  }
+  for (size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+  indices_.resize(count);
+  fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (uint32_t i = 0; i < positionsM.size(); ++i) {
+    if (present[i]) indices_[fill_[cellOf_[i]]++] = i;
+  }
 }
 
-void AgentGrid::query(Vec2 centerM, float rangeM, uint32_t self, size_t maxCount, std::vector<uint32_t>& out) const {
+void AgentGrid::query(Vec2 centerM, float rangeM, uint32_t self, size_t maxCount, std::vector<uint32_t>& out,
+                      Scratch& scratch) const {
   out.clear();
-  scratch_.clear();
-  const int64_t x0 = cellCoord(centerM.x - rangeM, cellSizeM_), x1 = cellCoord(centerM.x + rangeM, cellSizeM_);
-  const int64_t z0 = cellCoord(centerM.z - rangeM, cellSizeM_), z1 = cellCoord(centerM.z + rangeM, cellSizeM_);
-  for (int64_t cx = x0; cx <= x1; ++cx) {
-    for (int64_t cz = z0; cz <= z1; ++cz) {
-      const int64_t key = cellKey(cx, cz);
-      auto it = std::lower_bound(entries_.begin(), entries_.end(), std::pair<int64_t, uint32_t>{key, 0});
-      for (; it != entries_.end() && it->first == key; ++it) {
-        if (it->second == self) continue;
-        const Vec2 p = positionsM_[it->second];
-        const float dx = p.x - centerM.x, dz = p.z - centerM.z;
-        const float distanceM = std::sqrt(dx * dx + dz * dz);
-        if (distanceM <= rangeM) scratch_.emplace_back(distanceM, it->second);
-      }
-    }
+  scratch.clear();
+  if (maxCount == 0 || cellsX_ == 0 || !(rangeM >= 0)) return;
+  const float rangeSqM2 = rangeM * rangeM * 1.0001f + 1e-6f;  // the sqrt test below decides
+  const auto consider = [&](uint32_t index) {
+    if (index == self) return;
+    const Vec2 p = positionsM_[index];
+    const float dx = p.x - centerM.x, dz = p.z - centerM.z;
+    const float distanceSqM2 = dx * dx + dz * dz;
+    if (distanceSqM2 > rangeSqM2) return;
+    const std::pair<float, uint32_t> candidate{std::sqrt(distanceSqM2), index};
+    if (candidate.first > rangeM) return;
+    if (scratch.size() == maxCount && !(candidate < scratch.back())) return;
+    // Insertion into the sorted list of the nearest maxCount (a handful: a linear shift is fastest).
+    if (scratch.size() < maxCount) scratch.push_back(candidate);
+    size_t k = scratch.size() - 1;
+    for (; k > 0 && candidate < scratch[k - 1]; --k) scratch[k] = scratch[k - 1];
+    scratch[k] = candidate;
+  };
+  // Rings of cells round the centre's cell, nearest first; after ring r every agent nearer than
+  // the block's nearest edge has been seen, so the search stops once the maxCount-th nearest is
+  // nearer than that, or the block holds the whole range.
+  const int32_t cx = cellX(centerM.x), cz = cellZ(centerM.z);
+  const int32_t maxRing = static_cast<int32_t>(std::ceil(rangeM / cellSizeM_)) + 1;
+  for (int32_t ring = 0; ring <= maxRing; ++ring) {
+    forEachRingCell(cx, cz, ring, [&](size_t cell) {
+      for (uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) consider(indices_[k]);
+    });
+    const float seenM = std::min(std::min(centerM.x - (originXM_ + static_cast<float>(cx - ring) * cellSizeM_),
+                                          originXM_ + static_cast<float>(cx + ring + 1) * cellSizeM_ - centerM.x),
+                                 std::min(centerM.z - (originZM_ + static_cast<float>(cz - ring) * cellSizeM_),
+                                          originZM_ + static_cast<float>(cz + ring + 1) * cellSizeM_ - centerM.z));
+    if (seenM > rangeM || (scratch.size() == maxCount && scratch.back().first < seenM)) break;
   }
-  std::sort(scratch_.begin(), scratch_.end());
-  if (scratch_.size() > maxCount) scratch_.resize(maxCount);
-  for (const auto& [distanceM, index] : scratch_) out.push_back(index);
+  for (const auto& [distanceM, index] : scratch) out.push_back(index);
 }
 
 }  // namespace nav::crowd::detail

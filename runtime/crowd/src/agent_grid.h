@@ -1,9 +1,12 @@
 #pragma once
 /// @file agent_grid.h
-/// A uniform grid of agent positions in XZ for neighbour queries. Built from scratch each time
-/// it is needed; cells are found by binary search in a sorted array (no hashing, so the order of
-/// every result is deterministic). Threading: const queries are safe from any thread.
+/// A uniform grid of agent positions in XZ for neighbour queries, rebuilt from scratch when
+/// needed: a counting sort of the agents into the cells of their bounding box (each cell's
+/// agents in index order), so every result's order is deterministic.
+/// Threading: build() from one thread; const queries are safe from any number of threads at
+/// once (each with its own scratch).
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -16,18 +19,62 @@ namespace nav::crowd::detail {
 /// Agent indices bucketed by grid cell.
 class AgentGrid {
  public:
-  /// Buckets `positionsM[i]` (index i) into square cells of `cellSizeM` (> 0).
+  /// Scratch of one query(): (distance, index) candidates.
+  using Scratch = std::vector<std::pair<float, uint32_t>>;
+
+  /// Buckets `positionsM[i]` (index i, where present[i] != 0) into square cells of about
+  /// `cellSizeM` (> 0); the cells grow when the agents' bounding box would need more than a few
+  /// cells an agent.
   void build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM);
   /// Indices of the agents within `rangeM` of `centerM` (centre to centre), except `self`,
-  /// nearest first, ties by index, at most `maxCount`.
-  void query(Vec2 centerM, float rangeM, uint32_t self, size_t maxCount, std::vector<uint32_t>& out) const;
+  /// nearest first, ties by index, at most `maxCount`. Searches rings of cells outwards and
+  /// stops as soon as no unseen agent can be nearer than the maxCount-th found.
+  void query(Vec2 centerM, float rangeM, uint32_t self, size_t maxCount, std::vector<uint32_t>& out,
+             Scratch& scratch) const;
+  /// Calls fn(index) for every agent in the cells that touch the square of half size `rangeM`
+  /// round `centerM` (a superset of those within rangeM), cell by cell, in index order in a cell.
+  template <class Fn>
+  void forEachCandidate(Vec2 centerM, float rangeM, Fn&& fn) const;
 
  private:
-  int64_t cellOf(Vec2 pointM) const;
-  std::vector<std::pair<int64_t, uint32_t>> entries_;  // (cell key, agent index), sorted
+  int32_t cellX(float xM) const;
+  int32_t cellZ(float zM) const;
+  /// Calls fn(cell) for the cells of the grid whose Chebyshev distance from (cx, cz) is `ring`.
+  template <class Fn>
+  void forEachRingCell(int32_t cx, int32_t cz, int32_t ring, Fn&& fn) const;
+
   std::vector<Vec2> positionsM_;
+  std::vector<uint32_t> cellStart_;  // cellsX_ * cellsZ_ + 1 offsets into indices_
+  std::vector<uint32_t> indices_;    // agent indices, by cell then index
+  std::vector<uint32_t> cellOf_;     // build() scratch: each agent's cell
+  std::vector<uint32_t> fill_;       // build() scratch: next free entry of each cell
+  float originXM_ = 0, originZM_ = 0;
   float cellSizeM_ = 1.0f;
-  mutable std::vector<std::pair<float, uint32_t>> scratch_;
+  int32_t cellsX_ = 0, cellsZ_ = 0;
 };
+
+template <class Fn>
+void AgentGrid::forEachCandidate(Vec2 centerM, float rangeM, Fn&& fn) const {
+  if (cellsX_ == 0) return;
+  const int32_t x0 = cellX(centerM.x - rangeM), x1 = cellX(centerM.x + rangeM);
+  const int32_t z0 = cellZ(centerM.z - rangeM), z1 = cellZ(centerM.z + rangeM);
+  for (int32_t cz = z0; cz <= z1; ++cz) {
+    for (int32_t cx = x0; cx <= x1; ++cx) {
+      const size_t cell = static_cast<size_t>(cz) * static_cast<size_t>(cellsX_) + static_cast<size_t>(cx);
+      for (uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) fn(indices_[k]);
+    }
+  }
+}
+
+template <class Fn>
+void AgentGrid::forEachRingCell(int32_t cx, int32_t cz, int32_t ring, Fn&& fn) const {
+  const auto visit = [&](int32_t x, int32_t z) {
+    if (x >= 0 && x < cellsX_ && z >= 0 && z < cellsZ_)
+      fn(static_cast<size_t>(z) * static_cast<size_t>(cellsX_) + static_cast<size_t>(x));
+  };
+  if (ring == 0) return visit(cx, cz);
+  for (int32_t x = cx - ring; x <= cx + ring; ++x) visit(x, cz - ring), visit(x, cz + ring);
+  for (int32_t z = cz - ring + 1; z <= cz + ring - 1; ++z) visit(cx - ring, z), visit(cx + ring, z);
+}
 
 }  // namespace nav::crowd::detail

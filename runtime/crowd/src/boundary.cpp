@@ -32,7 +32,7 @@ struct Visitor {
   Vec2 centerM;
   float rangeM;
   std::vector<AvoidanceSegment>& out;
-  std::vector<runtime::PolyRef> visited;
+  std::vector<runtime::PolyRef>& visited;
 
   bool seen(runtime::PolyRef ref) const { return std::find(visited.begin(), visited.end(), ref) != visited.end(); }
 
@@ -70,7 +70,14 @@ float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM) {
 
 void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
                          float rangeM, std::vector<AvoidanceSegment>& out) {
-  Visitor visitor{snapshot, centerM, rangeM, out, {}};
+  std::vector<runtime::PolyRef> visited;
+  collectWallSegments(snapshot, seeds, centerM, rangeM, out, visited);
+}
+
+void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
+                         float rangeM, std::vector<AvoidanceSegment>& out, std::vector<runtime::PolyRef>& visited) {
+  visited.clear();
+  Visitor visitor{snapshot, centerM, rangeM, out, visited};
   for (runtime::PolyRef seed : seeds) {
     if (snapshot.isValid(seed) && !visitor.seen(seed)) visitor.visited.push_back(seed);
   }

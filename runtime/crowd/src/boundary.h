@@ -19,6 +19,10 @@ namespace nav::crowd::detail {
 /// polygon is visited once, in a deterministic order.
 void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
                          float rangeM, std::vector<AvoidanceSegment>& out);
+/// collectWallSegments with the caller's scratch for the visited polygons (no allocation once
+/// `visited` has grown).
+void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runtime::PolyRef> seeds, Vec2 centerM,
+                         float rangeM, std::vector<AvoidanceSegment>& out, std::vector<runtime::PolyRef>& visited);
 
 /// Distance from `pointM` to the segment a-b in XZ, metres.
 float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM);

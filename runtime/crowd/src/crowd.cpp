@@ -3,7 +3,9 @@
 /// passes are in crowd_update.cpp.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "crowd_impl.h"
 
@@ -17,6 +19,20 @@ float feetSearchHalfHeightM(const AgentParams& params) { return std::min(params.
 
 /// The box in which a target is put on the mesh.
 constexpr Vec3 kTargetHalfExtentsM{2.0f, 4.0f, 2.0f};
+/// Most threads a crowd's pool starts.
+constexpr uint32_t kMaxThreads = 64;
+
+uint32_t resolveThreads(uint32_t threads) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  return std::min(threads, kMaxThreads);
+}
+
+/// A base for the service agent ids of each new crowd, so that crowds sharing a service never
+/// supersede each other's requests.
+uint64_t nextServiceIdBase() {
+  static std::atomic<uint64_t> crowds{0};
+  return (crowds.fetch_add(1) + 1) << 32;
+}
 
 }  // namespace
 
@@ -28,9 +44,26 @@ CrowdAgent* Crowd::Impl::find(AgentId id) {
 
 const CrowdAgent* Crowd::Impl::find(AgentId id) const { return const_cast<Impl*>(this)->find(id); }
 
-Crowd::Crowd(const runtime::NavMesh& mesh, const CrowdConfig& config) : impl_(std::make_unique<Impl>(mesh, config)) {}
+Crowd::Impl::Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig, runtime::QueryService* service)
+    : query(mesh), config(crowdConfig), paths(service), serviceIdBase(nextServiceIdBase()),
+      pool(resolveThreads(crowdConfig.threads)) {
+  for (uint32_t worker = 0; worker < pool.threadCount(); ++worker)
+    workers.push_back(std::make_unique<WorkerScratch>(mesh, worker));
+}
 
-Crowd::~Crowd() = default;
+Crowd::Crowd(const runtime::NavMesh& mesh, const CrowdConfig& config)
+    : impl_(std::make_unique<Impl>(mesh, config, nullptr)) {}
+
+Crowd::Crowd(runtime::QueryService& paths, const runtime::NavMesh& mesh, const CrowdConfig& config)
+    : impl_(std::make_unique<Impl>(mesh, config, &paths)) {}
+
+Crowd::~Crowd() {
+  for (CrowdAgent& agent : impl_->agents) impl_->dropPending(agent);
+}
+
+uint32_t Crowd::threadCount() const noexcept { return impl_->pool.threadCount(); }
+
+bool Crowd::pathsOnService() const noexcept { return impl_->paths != nullptr; }
 
 AddAgentResult Crowd::addAgent(const Vec3& pivotM, float pivotHeightAboveFeetM, const AgentParams& params) {
   AddAgentResult result;
@@ -74,6 +107,7 @@ CrowdStatus Crowd::removeAgent(AgentId id) {
   if (agent == nullptr) return CrowdStatus::StaleId;
   agent->alive = false;
   agent->corridor.clear();
+  impl_->dropPending(*agent);
   impl_->freeSlots.push_back(id.index);
   --impl_->liveCount;
   return CrowdStatus::Ok;
@@ -86,6 +120,7 @@ CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
   const runtime::NearestPoly nearest = impl_->query.findNearestPoly(targetM, kTargetHalfExtentsM, agent->params.filter);
   if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
   agent->hasTarget = true;
+  ++agent->targetSerial;
   agent->targetM = nearest.point;
   agent->targetPoly = nearest.ref;
   agent->needsPath = true;
@@ -97,6 +132,8 @@ CrowdStatus Crowd::clearTarget(AgentId id) {
   CrowdAgent* agent = impl_->find(id);
   if (agent == nullptr) return CrowdStatus::StaleId;
   agent->hasTarget = false;
+  ++agent->targetSerial;
+  impl_->dropPending(*agent);
   agent->needsPath = false;
   agent->pathPartial = false;
   agent->corridor.clear();

@@ -1,17 +1,32 @@
 #pragma once
 /// @file crowd_impl.h
-/// The Crowd's state: agent slots, the crowd's NavQuery, and scratch buffers reused every tick.
-/// Threading: owned by one Crowd, used from its thread only.
+/// The Crowd's state: agent slots, the per-thread scratch of the passes (a NavQuery each), the
+/// pass pool, and the path requests in flight on a QueryService.
+/// Threading: owned by one Crowd. The passes run on `pool`: an agent's step writes only that
+/// agent's slot and reads the other agents through the arrays rebuildGrid() filled, so the
+/// result does not depend on which thread ran which agent.
 
 #include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "agent_grid.h"
 #include "nav/crowd/avoidance.h"
 #include "nav/crowd/crowd.h"
 #include "nav/runtime/nav_query.h"
+#include "nav/runtime/query_service.h"
+#include "task_pool.h"
 
 namespace nav::crowd {
+
+/// A path request of one agent in flight on the QueryService.
+struct PendingPathRequest {
+  runtime::PathTicket ticket;
+  std::future<runtime::PathResponse> response;
+  uint32_t targetSerial = 0;  // the agent's targetSerial when it was submitted
+};
 
 /// One agent slot.
 struct CrowdAgent {
@@ -24,47 +39,99 @@ struct CrowdAgent {
   float headingRad = 0;
   AgentState state = AgentState::Idle;
   bool hasTarget = false;
-  Vec3 targetM;  // on the mesh
+  uint32_t targetSerial = 0;  // bumped by setTarget and clearTarget: older requests are dropped
+  Vec3 targetM;               // on the mesh
   runtime::PolyRef targetPoly;
   std::vector<runtime::PolyRef> corridor;  // corridor[0] is the agent's polygon once planned
   bool pathPartial = false;
   bool needsPath = false;
+  bool wantsPath = false;  // planning decided this tick: a path is due
   float sinceRepathS = 0;
-  Vec2 desiredMps;  // pass 1's result: path following with the limits
-  Vec2 chosenMps;   // pass 1's result: after avoidance
+  std::optional<PendingPathRequest> pending;  // on the QueryService
+  Vec2 desiredMps;                            // pass 1's result: path following with the limits
+  Vec2 chosenMps;                             // pass 1's result: after avoidance
 };
 
-struct Crowd::Impl {
-  explicit Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig) : query(mesh), config(crowdConfig) {}
-
+/// What one thread of the passes works with.
+struct WorkerScratch {
+  WorkerScratch(const runtime::NavMesh& mesh, uint32_t workerIndex) : query(mesh), index(workerIndex) {}
   runtime::NavQuery query;
-  CrowdConfig config;
-  std::vector<CrowdAgent> agents;
-  std::vector<uint32_t> freeSlots;  // removed slots, reused last removed first
-  size_t liveCount = 0;
-  detail::AgentGrid grid;
-  // Scratch reused every tick.
+  uint32_t index = 0;  // of the worker in the pool
   std::vector<runtime::PathCorner> corners;
   std::vector<runtime::PolyRef> crossed;
   std::vector<uint32_t> neighbourIndices;
+  detail::AgentGrid::Scratch gridScratch;
   std::vector<AvoidanceAgent> neighbours;
   std::vector<AvoidanceSegment> segments;
+  std::vector<runtime::PolyRef> visitedPolys;               // wall search scratch
+  uint32_t pathsPlanned = 0;                                // findPath calls of this tick
+  std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: pairs (i < j) found
+  float deepestOverlapM = 0;                                // separation: deepest overlap seen
+};
+
+struct Crowd::Impl {
+  Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig, runtime::QueryService* service);
+
+  runtime::NavQuery query;  // the caller's thread: addAgent, setTarget
+  CrowdConfig config;
+  runtime::QueryService* paths = nullptr;  // null: paths are planned inline, in the passes
+  uint64_t serviceIdBase = 0;              // service agent ids: serviceIdBase + slot + 1
+  std::vector<CrowdAgent> agents;
+  std::vector<uint32_t> freeSlots;  // removed slots, reused last removed first
+  size_t liveCount = 0;
+  detail::TaskPool pool;
+  std::vector<std::unique_ptr<WorkerScratch>> workers;  // one a pool thread
+  detail::AgentGrid grid;
+  // The agents as the current pass reads them (rebuildGrid), by slot.
   std::vector<Vec2> positions;
-  std::vector<uint8_t> present;  // 1 for a live slot
+  std::vector<Vec2> velocities;
+  std::vector<uint8_t> present;                             // 1 for a live slot
+  std::vector<uint32_t> liveSlots;                          // live slots in order: what the passes iterate
+  std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: all workers' pairs
 
   /// The live agent `id` names, or null.
   CrowdAgent* find(AgentId id);
   const CrowdAgent* find(AgentId id) const;
+  /// Runs fn(agent, slot, scratch) for every live agent on the pool.
+  template <class Fn>
+  void forEachAgent(Fn&& fn);
 
-  // The update passes (crowd_update.cpp).
+  // The update passes (crowd_update.cpp, crowd_paths.cpp).
+  void applyPaths(CrowdStats& stats);
   void planPaths(float dtS, CrowdStats& stats);
-  void steer(CrowdAgent& agent, float dtS);
-  void avoid(uint32_t index, float dtS);
-  void move(CrowdAgent& agent, float dtS);
+  void decidePath(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
+  void planInline(CrowdAgent& agent, WorkerScratch& scratch);
+  void submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
+  void dropPending(CrowdAgent& agent);
+  void steer(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
+  void avoid(uint32_t index, WorkerScratch& scratch, float dtS);
+  void move(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
   void fixCorridor(CrowdAgent& agent);
   void rebuildGrid();
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);
+  void findOverlaps(uint32_t i, float maxRadiusM, WorkerScratch& scratch);
+  bool pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch);
 };
+
+/// Puts a point whose polygon went stale (a tile swap) back on the mesh (false: none near).
+bool refindOnMesh(runtime::NavQuery& query, const runtime::QueryFilter& filter, Vec3& pointM, runtime::PolyRef& poly);
+
+/// Agents a chunk of a pass holds.
+inline constexpr uint32_t kAgentsPerChunk = 32;
+
+template <class Fn>
+void Crowd::Impl::forEachAgent(Fn&& fn) {
+  liveSlots.clear();
+  for (uint32_t i = 0; i < agents.size(); ++i) {
+    if (agents[i].alive) liveSlots.push_back(i);
+  }
+  pool.run(static_cast<uint32_t>(liveSlots.size()), kAgentsPerChunk,
+           [&](uint32_t begin, uint32_t end, uint32_t worker) {
+             WorkerScratch& scratch = *workers[worker];
+             runtime::SnapshotHold hold(scratch.query);
+             for (uint32_t k = begin; k < end; ++k) fn(agents[liveSlots[k]], liveSlots[k], scratch);
+           });
+}
 
 }  // namespace nav::crowd

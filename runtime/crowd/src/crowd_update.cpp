@@ -1,7 +1,8 @@
 /// @file crowd_update.cpp
-/// Crowd::update: path planning at the tick boundary, pass 1 (every agent's desired and
-/// avoidance velocity from the state at the start of the tick, nothing moves), pass 2 (moves
-/// along the surface and corridor fix-up, in agent order), then the overlap projection.
+/// Crowd::update: paths at the tick boundary (crowd_paths.cpp), pass 1 (every agent's desired
+/// and avoidance velocity from the state at the start of the tick, nothing moves), pass 2 (moves
+/// along the surface and corridor fix-up), then the overlap projection (separation.cpp). Passes
+/// 1 and 2 run on the crowd's pool, an agent at a time, each agent writing only its own slot.
 
 #include <algorithm>
 #include <cmath>
@@ -20,92 +21,55 @@ constexpr size_t kCornerWindow = 8;
 constexpr size_t kWallSeedPolys = 4;
 /// How much farther than its radius an agent keeps from the wall vertex a path turns round, metres.
 constexpr float kCornerMarginM = 0.1f;
+/// Cell of the neighbour grid, metres: about the spacing of the tenth neighbour in a dense crowd,
+/// so that the ring search (AgentGrid::query) stops after a ring or two.
+constexpr float kGridCellM = 1.5f;
 /// An agent pushed this far from its target after arriving walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
 
 float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
-bool corridorValid(runtime::NavQuery& query, const std::vector<runtime::PolyRef>& corridor) {
-  return std::all_of(corridor.begin(), corridor.end(), [&](runtime::PolyRef ref) { return query.isValid(ref); });
-}
-
-/// Puts a point whose polygon went stale (a tile swap) back on the mesh.
-bool refind(runtime::NavQuery& query, const runtime::QueryFilter& filter, Vec3& pointM, runtime::PolyRef& poly) {
-  const runtime::NearestPoly nearest = query.findNearestPoly(pointM, {1.0f, 1.0f, 1.0f}, filter);
-  if (nearest.status != runtime::QueryStatus::Ok) return false;
-  pointM = nearest.point;
-  poly = nearest.ref;
-  return true;
-}
-
 }  // namespace
 
 CrowdStatus Crowd::update(float dtS) {
   if (!std::isfinite(dtS) || dtS <= 0 || dtS > 1.0f) return CrowdStatus::InvalidInput;
   stats_ = {};
-  runtime::SnapshotHold hold(impl_->query);
+  impl_->applyPaths(stats_);
   impl_->planPaths(dtS, stats_);
   impl_->rebuildGrid();
-  for (CrowdAgent& agent : impl_->agents) {
-    if (agent.alive) impl_->steer(agent, dtS);
-  }
-  for (uint32_t i = 0; i < impl_->agents.size(); ++i) {
-    if (impl_->agents[i].alive) impl_->avoid(i, dtS);
-  }
-  for (CrowdAgent& agent : impl_->agents) {
-    if (agent.alive) impl_->move(agent, dtS);
-  }
+  impl_->forEachAgent([&](CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
+    impl_->steer(agent, scratch, dtS);
+    impl_->avoid(slot, scratch, dtS);
+  });
+  impl_->forEachAgent([&](CrowdAgent& agent, uint32_t, WorkerScratch& scratch) { impl_->move(agent, scratch, dtS); });
   impl_->separate(stats_);
   return CrowdStatus::Ok;
 }
 
-void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
-  for (CrowdAgent& agent : agents) {
-    if (!agent.alive) continue;
-    if (!query.isValid(agent.poly)) refind(query, agent.params.filter, agent.feetM, agent.poly);
-    if (!agent.hasTarget) continue;
-    agent.sinceRepathS += dtS;
-    if (!query.isValid(agent.targetPoly) && !refind(query, agent.params.filter, agent.targetM, agent.targetPoly)) {
-      continue;
-    }
-    const bool due = agent.state != AgentState::Arrived && agent.sinceRepathS >= agent.params.repathIntervalS;
-    if (!agent.needsPath && !due && corridorValid(query, agent.corridor)) continue;
-    const runtime::PathResult path =
-        query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM, agent.params.filter, agent.corridor);
-    ++stats.pathsPlanned;
-    agent.needsPath = false;
-    agent.sinceRepathS = 0;
-    if (!runtime::hasResult(path.status)) {
-      agent.corridor.clear();
-      agent.state = AgentState::Waiting;
-      continue;
-    }
-    agent.pathPartial = !path.complete();
-    if (agent.state != AgentState::Arrived) agent.state = AgentState::Moving;
-  }
-}
-
 void Crowd::Impl::rebuildGrid() {
   positions.resize(agents.size());
+  velocities.resize(agents.size());
   present.resize(agents.size());
   for (size_t i = 0; i < agents.size(); ++i) {
     positions[i] = xz(agents[i].feetM);
+    velocities[i] = agents[i].velocityMps;
     present[i] = agents[i].alive ? 1 : 0;
   }
-  grid.build(positions, present, std::max(config.neighbourRangeM, 0.5f));
+  grid.build(positions, present, kGridCellM);
 }
 
-void Crowd::Impl::steer(CrowdAgent& agent, float dtS) {
+void Crowd::Impl::steer(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
   agent.desiredMps = {};
   const bool following = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
   if (!agent.hasTarget || !following || agent.corridor.empty()) {
     agent.desiredMps = detail::limitVelocity(agent.velocityMps, {}, agent.params, dtS, agent.headingRad);
     return;
   }
+  std::vector<runtime::PathCorner>& corners = scratch.corners;
   corners.resize(kCornerWindow);
-  const runtime::StraightPathResult straight =
-      query.findStraightPath(agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(corners));
+  const runtime::StraightPathResult straight = scratch.query.findStraightPath(
+      agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(corners));
   const size_t count = runtime::hasResult(straight.status) ? straight.cornerCount : 0;
   detail::SteerTarget target =
       detail::pickCorner(std::span(corners.data(), count), xz(agent.feetM), agent.params.pickNextWaypointDistanceM,
@@ -121,13 +85,16 @@ void Crowd::Impl::steer(CrowdAgent& agent, float dtS) {
   agent.desiredMps = detail::limitVelocity(agent.velocityMps, wanted, agent.params, dtS, agent.headingRad);
 }
 
-void Crowd::Impl::avoid(uint32_t index, float dtS) {
+void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
   CrowdAgent& agent = agents[index];
-  const Vec2 positionM = xz(agent.feetM);
-  grid.query(positionM, config.neighbourRangeM, index, config.maxNeighbours, neighbourIndices);
+  const Vec2 positionM = positions[index];
+  std::vector<AvoidanceAgent>& neighbours = scratch.neighbours;
+  std::vector<AvoidanceSegment>& segments = scratch.segments;
+  grid.query(positionM, config.neighbourRangeM, index, config.maxNeighbours, scratch.neighbourIndices,
+             scratch.gridScratch);
   neighbours.clear();
-  for (uint32_t j : neighbourIndices) {
-    neighbours.push_back({positions[j], agents[j].velocityMps, agents[j].params.radiusM});
+  for (uint32_t j : scratch.neighbourIndices) {
+    neighbours.push_back({positions[j], velocities[j], agents[j].params.radiusM});
   }
   segments.clear();
   runtime::PolyRef seeds[1 + kWallSeedPolys];
@@ -139,20 +106,22 @@ void Crowd::Impl::avoid(uint32_t index, float dtS) {
   params.maxSpeedMps = agent.params.maxSpeedMps;
   const float wallRangeM =
       agent.params.radiusM * 2 + agent.params.maxSpeedMps * std::max(params.obstacleTimeHorizonS, dtS);
-  if (const runtime::Snapshot* snapshot = query.snapshot()) {
-    detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, wallRangeM, segments);
+  if (const runtime::Snapshot* snapshot = scratch.query.snapshot()) {
+    detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, wallRangeM, segments,
+                                scratch.visitedPolys);
   }
   const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM};
   agent.chosenMps = avoidanceVelocity(self, neighbours, segments, agent.desiredMps, params, dtS);
 }
 
-void Crowd::Impl::move(CrowdAgent& agent, float dtS) {
+void Crowd::Impl::move(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
+  runtime::NavQuery& workerQuery = scratch.query;
   const Vec3 startM = agent.feetM;
   const Vec3 goalM{startM.x + agent.chosenMps.x * dtS, startM.y, startM.z + agent.chosenMps.z * dtS};
   const detail::SurfacePosition moved =
-      detail::moveOnSurface(query, agent.params.filter, agent.poly, startM, goalM, crossed);
+      detail::moveOnSurface(workerQuery, agent.params.filter, agent.poly, startM, goalM, scratch.crossed);
   if (!moved.ok) {
-    refind(query, agent.params.filter, agent.feetM, agent.poly);
+    refindOnMesh(workerQuery, agent.params.filter, agent.feetM, agent.poly);
     agent.velocityMps = {};
     return;
   }

@@ -2,8 +2,10 @@
 /// The overlap projection after the moves: every pair overlapping by more than
 /// CrowdConfig::separationSlackM is pushed apart until it touches, each agent moving half along
 /// the line between their centres, clamped on the mesh (a surface move, so a wall can stop one
-/// of them). Pairs are taken in index order (i < j) and each push applies at once
-/// (Gauss-Seidel), a few iterations a tick: deterministic.
+/// of them). An iteration finds the overlapping pairs on the pool (read-only), sorts them by
+/// (i, j) and pushes them in that order on the caller's thread, each push applied at once
+/// (Gauss-Seidel, the overlap measured again when the pair's turn comes); a few iterations a
+/// tick. Deterministic whatever the thread count.
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +18,12 @@ namespace {
 
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
+/// Overlap of two discs at `a` and `b` whose radii sum to `radiusSumM`, metres (< 0: apart).
+float overlapM(Vec2 a, Vec2 b, float radiusSumM) {
+  const float dx = b.x - a.x, dz = b.z - a.z;
+  return radiusSumM - std::sqrt(dx * dx + dz * dz);
+}
+
 }  // namespace
 
 void Crowd::Impl::separate(CrowdStats& stats) {
@@ -23,39 +31,55 @@ void Crowd::Impl::separate(CrowdStats& stats) {
   for (const CrowdAgent& agent : agents) {
     if (agent.alive) maxRadiusM = std::max(maxRadiusM, agent.params.radiusM);
   }
+  WorkerScratch& caller = *workers[0];
   for (uint32_t iteration = 0; iteration < config.separationIterations; ++iteration) {
     rebuildGrid();
-    bool pushed = false;
-    for (uint32_t i = 0; i < agents.size(); ++i) {
-      if (!agents[i].alive) continue;
-      const float rangeM = agents[i].params.radiusM + maxRadiusM + config.separationSlackM;
-      grid.query(xz(agents[i].feetM), rangeM + 0.5f, i, agents.size(), neighbourIndices);
-      std::sort(neighbourIndices.begin(), neighbourIndices.end());
-      for (uint32_t j : neighbourIndices) {
-        if (j <= i) continue;
-        CrowdAgent& a = agents[i];
-        CrowdAgent& b = agents[j];
-        const float dx = b.feetM.x - a.feetM.x, dz = b.feetM.z - a.feetM.z;
-        const float distanceM = std::sqrt(dx * dx + dz * dz);
-        const float overlapM = a.params.radiusM + b.params.radiusM - distanceM;
-        if (iteration == 0) stats.maxOverlapBeforeSeparationM = std::max(stats.maxOverlapBeforeSeparationM, overlapM);
-        if (overlapM <= config.separationSlackM) continue;
-        const float nx = distanceM > 1e-6f ? dx / distanceM : 1.0f, nz = distanceM > 1e-6f ? dz / distanceM : 0.0f;
-        const float halfM = overlapM * 0.5f;
-        for (auto [agent, sign] : {std::pair{&a, -1.0f}, std::pair{&b, 1.0f}}) {
-          const Vec3 goalM{agent->feetM.x + sign * nx * halfM, agent->feetM.y, agent->feetM.z + sign * nz * halfM};
-          const detail::SurfacePosition moved =
-              detail::moveOnSurface(query, agent->params.filter, agent->poly, agent->feetM, goalM, crossed);
-          if (!moved.ok) continue;
-          agent->feetM = moved.pointM;
-          agent->poly = moved.poly;
-        }
-        ++stats.separatedPairs;
-        pushed = true;
-      }
+    for (auto& scratch : workers) scratch->overlapPairs.clear(), scratch->deepestOverlapM = 0;
+    forEachAgent([&](CrowdAgent&, uint32_t i, WorkerScratch& scratch) { findOverlaps(i, maxRadiusM, scratch); });
+    overlapPairs.clear();
+    for (auto& scratch : workers) {
+      overlapPairs.insert(overlapPairs.end(), scratch->overlapPairs.begin(), scratch->overlapPairs.end());
+      if (iteration == 0)
+        stats.maxOverlapBeforeSeparationM = std::max(stats.maxOverlapBeforeSeparationM, scratch->deepestOverlapM);
     }
-    if (!pushed) break;
+    if (overlapPairs.empty()) break;
+    std::sort(overlapPairs.begin(), overlapPairs.end());
+    runtime::SnapshotHold hold(caller.query);
+    for (const auto& [i, j] : overlapPairs) {
+      if (pushApart(i, j, caller)) ++stats.separatedPairs;
+    }
   }
+}
+
+void Crowd::Impl::findOverlaps(uint32_t i, float maxRadiusM, WorkerScratch& scratch) {
+  const float radiusM = agents[i].params.radiusM;
+  const Vec2 centerM = positions[i];
+  grid.forEachCandidate(centerM, radiusM + maxRadiusM + config.separationSlackM, [&](uint32_t j) {
+    if (j <= i) return;
+    const float depthM = overlapM(centerM, positions[j], radiusM + agents[j].params.radiusM);
+    scratch.deepestOverlapM = std::max(scratch.deepestOverlapM, depthM);
+    if (depthM > config.separationSlackM) scratch.overlapPairs.emplace_back(i, j);
+  });
+}
+
+bool Crowd::Impl::pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch) {
+  CrowdAgent& a = agents[i];
+  CrowdAgent& b = agents[j];
+  const float dx = b.feetM.x - a.feetM.x, dz = b.feetM.z - a.feetM.z;
+  const float distanceM = std::sqrt(dx * dx + dz * dz);
+  const float depthM = overlapM(xz(a.feetM), xz(b.feetM), a.params.radiusM + b.params.radiusM);
+  if (depthM <= config.separationSlackM) return false;
+  const float nx = distanceM > 1e-6f ? dx / distanceM : 1.0f, nz = distanceM > 1e-6f ? dz / distanceM : 0.0f;
+  const float halfM = depthM * 0.5f;
+  for (auto [agent, sign] : {std::pair{&a, -1.0f}, std::pair{&b, 1.0f}}) {
+    const Vec3 goalM{agent->feetM.x + sign * nx * halfM, agent->feetM.y, agent->feetM.z + sign * nz * halfM};
+    const detail::SurfacePosition moved =
+        detail::moveOnSurface(scratch.query, agent->params.filter, agent->poly, agent->feetM, goalM, scratch.crossed);
+    if (!moved.ok) continue;
+    agent->feetM = moved.pointM;
+    agent->poly = moved.poly;
+  }
+  return true;
 }
 
 }  // namespace nav::crowd

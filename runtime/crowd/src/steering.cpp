@@ -75,13 +75,13 @@ Vec2 desiredVelocity(const SteerTarget& target, Vec2 positionM, const AgentParam
 
 Vec2 limitVelocity(Vec2 currentMps, Vec2 desiredMps, const AgentParams& params, float dtS, float& headingRad) {
   const float desiredSpeedMps = length(desiredMps);
+  const float wantedRad = std::atan2(desiredMps.z, desiredMps.x);
   if (desiredSpeedMps > 1e-4f) {
     const float maxTurnRad = params.maxTurnRateDegPerS * std::numbers::pi_v<float> / 180.0f * dtS;
-    const float wantedRad = std::atan2(desiredMps.z, desiredMps.x);
     const float deltaRad = wrapAngle(wantedRad - headingRad);
     headingRad = wrapAngle(headingRad + std::clamp(deltaRad, -maxTurnRad, maxTurnRad));
   }
-  const float alignment = std::max(std::cos(wrapAngle(std::atan2(desiredMps.z, desiredMps.x) - headingRad)), 0.0f);
+  const float alignment = std::max(std::cos(wrapAngle(wantedRad - headingRad)), 0.0f);
   const float targetSpeedMps = desiredSpeedMps > 1e-4f ? desiredSpeedMps * alignment : 0.0f;
   const float maxChangeMps = params.maxAccelerationMps2 * dtS;
   const float speedMps =

@@ -8,10 +8,15 @@
 ///
 /// Threading: a Crowd is driven from one thread. Every member function, including the readers
 /// (agent(), agentCount()), must be called from that thread or be otherwise serialised with
-/// update(); what agent() returns is a copy, valid between ticks. The NavMesh may be changed
-/// (tiles swapped) from other threads at any time: the crowd's own NavQuery reads snapshots as
-/// NavQuery does, and corridors with stale refs are planned again. Deterministic: the same calls
-/// with the same arguments give bit-identical agent states.
+/// update(); what agent() returns is a copy, valid between ticks. update() runs its passes on
+/// the crowd's own pool of CrowdConfig::threads threads (the caller's among them) and returns
+/// when they are done. Paths are planned inline in those passes, or asynchronously on a
+/// QueryService given at construction: a request submitted at one tick is applied at the start of
+/// the next. The NavMesh may be changed (tiles swapped) from other threads at any time: the
+/// crowd's NavQuerys read snapshots as NavQuery does, and corridors with stale refs are planned
+/// again. Deterministic: the same calls with the same arguments give bit-identical agent states,
+/// whatever the thread count and the service's worker count (unless
+/// CrowdConfig::deterministicPaths is off), as long as the mesh is changed only between updates.
 
 #include <cstdint>
 #include <memory>
@@ -22,6 +27,7 @@
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/poly_ref.h"
 #include "nav/runtime/query_filter.h"
+#include "nav/runtime/query_service.h"
 
 namespace nav::crowd {
 
@@ -108,13 +114,21 @@ struct CrowdConfig {
   uint32_t maxNeighbours = 10;        ///< neighbours an agent avoids, nearest first
   float neighbourRangeM = 4.0f;       ///< farthest neighbour, centre to centre, metres
   float separationSlackM = 0.02f;     ///< pairs overlapping by more are pushed apart after moving
-  uint32_t separationIterations = 4;  ///< passes of the pairwise projection a tick
+  uint32_t separationIterations = 8;  ///< passes of the pairwise projection a tick
   float arrivalDistanceM = 0.05f;     ///< an agent this close to its target has arrived, metres
+  uint32_t threads = 0;               ///< threads of the passes, the caller's included: 0 = one a core
+  /// Paths on a QueryService: true, a request submitted at one tick is applied at the start of
+  /// the next, update() waiting for it if need be (deterministic); false, a response is applied at
+  /// the first tick that finds it ready (update() never waits; the timing decides the result).
+  bool deterministicPaths = true;
 };
 
 /// Counters of the last update(), for tests and tuning.
 struct CrowdStats {
-  uint32_t pathsPlanned = 0;              ///< findPath calls
+  uint32_t pathsPlanned = 0;              ///< paths planned inline (findPath calls)
+  uint32_t pathsRequested = 0;            ///< path requests submitted to the QueryService
+  uint32_t pathsApplied = 0;              ///< QueryService responses applied to agents
+  uint32_t pathsPending = 0;              ///< requests still in flight when update() returned
   uint32_t separatedPairs = 0;            ///< pair projections applied
   float maxOverlapBeforeSeparationM = 0;  ///< deepest pair overlap after moving, before separating
 };
@@ -122,8 +136,12 @@ struct CrowdStats {
 /// Agents on one NavMesh (which must outlive the crowd).
 class Crowd {
  public:
-  /// A crowd on `mesh`.
+  /// A crowd on `mesh` whose paths are planned inline, in update()'s passes.
   explicit Crowd(const runtime::NavMesh& mesh, const CrowdConfig& config = {});
+  /// A crowd on `mesh` whose paths are planned on `paths` (a service over the same mesh, which
+  /// must outlive the crowd); requests carry agent ids, so a newer request of an agent supersedes
+  /// its pending one.
+  Crowd(runtime::QueryService& paths, const runtime::NavMesh& mesh, const CrowdConfig& config = {});
   ~Crowd();
   Crowd(const Crowd&) = delete;
   Crowd& operator=(const Crowd&) = delete;
@@ -152,6 +170,10 @@ class Crowd {
   std::vector<AgentId> agentIds() const;
   /// Counters of the last update().
   const CrowdStats& lastStats() const noexcept { return stats_; }
+  /// Threads update() runs its passes on, the caller's included (CrowdConfig::threads resolved).
+  uint32_t threadCount() const noexcept;
+  /// True when paths are planned on a QueryService.
+  bool pathsOnService() const noexcept;
 
  private:
   struct Impl;
