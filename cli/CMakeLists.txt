@@ -43,29 +43,33 @@ add_executable(navbench
   navbench/main.cpp
   navbench/bench_bake.cpp
   navbench/bench_crowd.cpp
+  navbench/crowd_report.cpp
   navbench/crowd_scenarios.cpp
+  navbench/detour_crowd.cpp
   navbench/bench_hotswap.cpp
   navbench/bench_query.cpp
   navbench/recast_solo.cpp
 )
 target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime nav::crowd)
 nav_target_warnings(navbench)
-# Recast/Detour (Debian's librecast-dev, no CMake package of its own) for `navbench bake
-# --recast`, the side-by-side comparison with Recast's solo bake. Optional: without it navbench
-# builds and --recast says what to install.
+# Recast/Detour/DetourCrowd (Debian's librecast-dev, no CMake package of its own) for `navbench
+# bake --recast`, the side-by-side comparison with Recast's solo bake, and `navbench crowd
+# --engine detour`, DetourCrowd on the same scenarios. Optional: without it navbench builds and
+# both say what to install.
 option(NAV_WITH_RECAST "build navbench bake --recast when librecast-dev is installed" ON)
 if(NAV_WITH_RECAST)
   find_path(NAV_RECAST_INCLUDE_DIR Recast.h PATH_SUFFIXES recastnavigation)
   find_library(NAV_RECAST_LIBRARY Recast)
   find_library(NAV_DETOUR_LIBRARY Detour)
+  find_library(NAV_DETOUR_CROWD_LIBRARY DetourCrowd)
 endif()
 set(NAV_HAVE_RECAST OFF)
 set(NAV_HAVE_RECAST OFF PARENT_SCOPE)
-if(NAV_WITH_RECAST AND NAV_RECAST_INCLUDE_DIR AND NAV_RECAST_LIBRARY AND NAV_DETOUR_LIBRARY)
+if(NAV_WITH_RECAST AND NAV_RECAST_INCLUDE_DIR AND NAV_RECAST_LIBRARY AND NAV_DETOUR_LIBRARY AND NAV_DETOUR_CROWD_LIBRARY)
   set(NAV_HAVE_RECAST ON)
   set(NAV_HAVE_RECAST ON PARENT_SCOPE)
   target_include_directories(navbench SYSTEM PRIVATE ${NAV_RECAST_INCLUDE_DIR})
-  target_link_libraries(navbench PRIVATE ${NAV_RECAST_LIBRARY} ${NAV_DETOUR_LIBRARY})
+  target_link_libraries(navbench PRIVATE ${NAV_RECAST_LIBRARY} ${NAV_DETOUR_CROWD_LIBRARY} ${NAV_DETOUR_LIBRARY})
   # The package version goes into the report: Debian's build is older than the reference's.
   execute_process(COMMAND dpkg-query -W -f=\${Version} librecast-dev OUTPUT_VARIABLE NAV_RECAST_VERSION
                   ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -73,9 +77,9 @@ if(NAV_WITH_RECAST AND NAV_RECAST_INCLUDE_DIR AND NAV_RECAST_LIBRARY AND NAV_DET
     set(NAV_RECAST_VERSION "unknown version")
   endif()
   target_compile_definitions(navbench PRIVATE NAV_HAVE_RECAST=1 NAV_RECAST_VERSION="${NAV_RECAST_VERSION}")
-  message(STATUS "navbench: Recast/Detour found (${NAV_RECAST_LIBRARY}): navbench bake --recast available")
+  message(STATUS "navbench: Recast/Detour found (${NAV_RECAST_LIBRARY}): navbench bake --recast and crowd --engine detour available")
 else()
-  message(STATUS "navbench: librecast-dev not found: navbench bake --recast unavailable")
+  message(STATUS "navbench: librecast-dev not found: navbench bake --recast and crowd --engine detour unavailable")
 endif()
 
 install(TARGETS navbake navinspect navbench RUNTIME DESTINATION bin)

@@ -9,6 +9,7 @@
 
 #if NAV_HAVE_RECAST
 #include <DetourAlloc.h>
+#include <DetourNavMesh.h>
 #include <DetourNavMeshBuilder.h>
 #include <Recast.h>
 
@@ -119,9 +120,20 @@ Error stepFailed(const char* step) {
   return makeError(ErrorKind::Internal, std::string("recast: ") + step + " failed");
 }
 
-/// Detour's navmesh data from the polygon and detail meshes (RecastDemo's last step); freed
-/// at once, only its cost counts.
-bool createDetourData(const rcConfig& cfg, const BakeConfig& config, rcPolyMesh& pmesh, const rcPolyMeshDetail& dmesh) {
+/// Detour's navmesh data, allocated by Detour and freed with dtFree.
+struct DetourDataFree {
+  void operator()(unsigned char* data) const { dtFree(data); }
+};
+/// One tile's navmesh data as dtCreateNavMeshData wrote it.
+struct DetourBlob {
+  std::unique_ptr<unsigned char, DetourDataFree> data;
+  int sizeBytes = 0;
+};
+
+/// Detour's navmesh data from the polygon and detail meshes (RecastDemo's last step); an empty
+/// blob when dtCreateNavMeshData fails.
+DetourBlob createDetourData(const rcConfig& cfg, const BakeConfig& config, rcPolyMesh& pmesh,
+                            const rcPolyMeshDetail& dmesh) {
   std::vector<unsigned short> flags(static_cast<size_t>(pmesh.npolys));
   for (int p = 0; p < pmesh.npolys; ++p) flags[static_cast<size_t>(p)] = pmesh.areas[p] == RC_WALKABLE_AREA ? 1 : 0;
   dtNavMeshCreateParams params{};
@@ -147,18 +159,13 @@ bool createDetourData(const rcConfig& cfg, const BakeConfig& config, rcPolyMesh&
   params.buildBvTree = true;
   unsigned char* data = nullptr;
   int size = 0;
-  if (!dtCreateNavMeshData(&params, &data, &size)) return false;
-  dtFree(data);
-  return true;
+  if (!dtCreateNavMeshData(&params, &data, &size)) return {};
+  return {std::unique_ptr<unsigned char, DetourDataFree>(data), size};
 }
 
-}  // namespace
-
-bool recastAvailable() { return true; }
-
-std::string recastLibrary() { return std::string("librecast-dev ") + NAV_RECAST_VERSION; }
-
-Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh& mesh, const BakeConfig& config) {
+/// Recast's solo bake of `mesh`; the navmesh data goes to `keep` when given, else it is freed
+/// inside the timed part (only its cost counts).
+Result<RecastSoloResult> soloBake(const bake::InputMesh& mesh, const BakeConfig& config, DetourBlob* keep) {
   const rcConfig cfg = recastConfig(mesh, config);
   const auto* verts = reinterpret_cast<const float*>(mesh.verts.data());
   const auto* tris = reinterpret_cast<const int*>(mesh.indices.data());
@@ -205,7 +212,11 @@ Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh& mesh, const BakeC
   }
   chf.reset();
   contours.reset();
-  if (pmesh->npolys > 0 && !createDetourData(cfg, config, *pmesh, *dmesh)) return stepFailed("dtCreateNavMeshData");
+  if (pmesh->npolys > 0) {
+    DetourBlob blob = createDetourData(cfg, config, *pmesh, *dmesh);
+    if (!blob.data) return stepFailed("dtCreateNavMeshData");
+    if (keep != nullptr) *keep = std::move(blob);
+  }
   const double bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   RecastSoloResult result;
@@ -219,6 +230,34 @@ Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh& mesh, const BakeC
   return result;
 }
 
+}  // namespace
+
+bool recastAvailable() { return true; }
+
+std::string recastLibrary() { return std::string("librecast-dev ") + NAV_RECAST_VERSION; }
+
+Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh& mesh, const BakeConfig& config) {
+  return soloBake(mesh, config, nullptr);
+}
+
+void DetourNavMeshFree::operator()(dtNavMesh* mesh) const { dtFreeNavMesh(mesh); }
+
+Result<DetourNavMeshPtr> bakeRecastNavMesh(const bake::InputMesh& mesh, const BakeConfig& config,
+                                           RecastSoloResult* solo) {
+  DetourBlob blob;
+  Result<RecastSoloResult> baked = soloBake(mesh, config, &blob);
+  if (!baked.ok()) return baked.error();
+  if (!blob.data) return makeError(ErrorKind::InvalidInput, "recast: the solo bake made no walkable polygon");
+  DetourNavMeshPtr navMesh(dtAllocNavMesh());
+  if (!navMesh) return stepFailed("dtAllocNavMesh");
+  // With DT_TILE_FREE_DATA the navmesh owns the data from here on, also when init fails.
+  if (dtStatusFailed(navMesh->init(blob.data.release(), blob.sizeBytes, DT_TILE_FREE_DATA))) {
+    return stepFailed("dtNavMesh::init");
+  }
+  if (solo != nullptr) *solo = baked.value();
+  return navMesh;
+}
+
 #else  // built without librecast-dev
 
 bool recastAvailable() { return false; }
@@ -228,6 +267,13 @@ std::string recastLibrary() { return ""; }
 Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh&, const BakeConfig&) {
   return makeError(ErrorKind::InvalidInput,
                    "--recast: navbench was built without Recast/Detour (install librecast-dev and rebuild)");
+}
+
+void DetourNavMeshFree::operator()(dtNavMesh*) const {}
+
+Result<DetourNavMeshPtr> bakeRecastNavMesh(const bake::InputMesh&, const BakeConfig&, RecastSoloResult*) {
+  return makeError(ErrorKind::InvalidInput,
+                   "navbench was built without Recast/Detour (install librecast-dev and rebuild)");
 }
 
 #endif

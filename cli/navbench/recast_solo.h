@@ -11,11 +11,14 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "nav/bake/input_mesh.h"
 #include "nav/format/bake_config.h"
 #include "nav/format/result.h"
+
+class dtNavMesh;  // Detour's navmesh (DetourNavMesh.h); declared here so the header needs no Recast
 
 namespace nav::cli {
 
@@ -44,5 +47,21 @@ std::string recastLibrary();
 /// Triangles with area kAreaNull are solid but not walkable, the others are marked walkable by
 /// slope as rcMarkWalkableTriangles does. Errors: not built with Recast, or a Recast step failed.
 Result<RecastSoloResult> bakeRecastSolo(const bake::InputMesh& mesh, const BakeConfig& config);
+
+/// Frees a dtNavMesh with Detour's own dtFreeNavMesh.
+struct DetourNavMeshFree {
+  /// Frees `mesh` (null is fine).
+  void operator()(dtNavMesh* mesh) const;
+};
+/// An owned Detour navmesh.
+using DetourNavMeshPtr = std::unique_ptr<dtNavMesh, DetourNavMeshFree>;
+
+/// Recast's solo bake with its result kept: the same steps and config mapping as bakeRecastSolo,
+/// then the navmesh data loaded into a one-tile dtNavMesh (polygon flags 1 on walkable polygons,
+/// as the bake writes them). `solo`, when given, gets the bake's figures (its bakeMs excludes
+/// the navmesh's creation). Errors: not built with Recast, a Recast step failed, no polygon, or
+/// dtNavMesh::init failed.
+Result<DetourNavMeshPtr> bakeRecastNavMesh(const bake::InputMesh& mesh, const BakeConfig& config,
+                                           RecastSoloResult* solo = nullptr);
 
 }  // namespace nav::cli
