@@ -10,7 +10,8 @@
 #   navbench_*    navbench bake: its JSON fields and timings, [cli][navbake][bench], and its
 #                 scheduling figures (--tile-size, slowest_tile_ms), [cli][bench][schedule];
 #                 navbench crowd on the baked plaza: every scenario, the replay file, bad
-#                 input, [cli][bench][crowd]
+#                 input, [cli][bench][crowd]; the same with --engine detour (DetourCrowd on
+#                 Recast's navmesh of plaza.glb) and its errors, [cli][bench][crowd][detour]
 #   robustness_*  navbake on hostile input (docs/robustness.md), [cli][robustness]: assimp's
 #                 broken glTF files, empty, random and truncated files, NaN and degenerate
 #                 triangles, a partly usable level, SIGKILL at random moments over an existing
@@ -26,6 +27,7 @@ nav_add_test(nav_tests_cli
     navbench_bake_test.cpp
     navbench_schedule_test.cpp
     navbench_crowd_test.cpp
+    navbench_crowd_detour_test.cpp
     robustness_process.cpp
     robustness_support.cpp
     robustness_assimp_test.cpp
@@ -39,7 +41,8 @@ foreach(tool navbake navbench navinspect)
   endif()
 endforeach()
 # navbench was built with Recast/Detour (cli/CMakeLists.txt found librecast-dev): the --recast
-# test checks the comparison; without it, the test checks the one-line error instead.
+# and --engine detour tests check the comparison; without it, they check the one-line error
+# instead (and skip the DetourCrowd runs with a warning).
 if(NAV_HAVE_RECAST)
   target_compile_definitions(nav_tests_cli PRIVATE NAV_EXPECT_RECAST=1)
 endif()

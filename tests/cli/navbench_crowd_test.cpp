@@ -43,6 +43,7 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
     INFO(key);
     CHECK(out.contains(key));
   }
+  CHECK(out["engine"] == "navbake");  // the default engine
   CHECK(out["scenario"] == scenario);
   CHECK(out["agents"] == agents);
   CHECK(out["ticks"] == ticks);
@@ -56,6 +57,7 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
   CHECK(out["density_repaths"] == 0);
   CHECK(out["max_off_mesh_m"].get<double>() <= 0.05);
   CHECK(out["max_penetration_m"].get<double>() >= 0);
+  CHECK(out["arrived_within_radius"].get<int>() >= 0);
 }
 
 /// The radius of the densest packing of `agents` discs of `radiusM` (hexagonal, density 0.9069).
