@@ -14,8 +14,9 @@ Subcommand addBenchQuery(CLI::App& app);
 /// `navbench hotswap A.nav --with B.nav [--threads N] [--seconds S] [--json]`: queries while tiles swap (bench_hotswap.cpp).
 Subcommand addBenchHotswap(CLI::App& app);
 
-/// `navbench crowd LEVEL.nav --scenario NAME --agents N [--ticks T] [--dt S] [--replay-out FILE] [--json]`:
-/// a crowd scenario's tick times, overlaps, arrivals (bench_crowd.cpp).
+/// `navbench crowd LEVEL.nav --scenario NAME --agents N [--ticks T] [--dt S] [--engine navbake|detour]
+/// [--level LEVEL.glb] [--replay-out FILE] [--json]`: a crowd scenario's tick times, overlaps, arrivals,
+/// in the navbake Crowd or DetourCrowd (bench_crowd.cpp, detour_crowd.h).
 Subcommand addBenchCrowd(CLI::App& app);
 
 /// `navbench bake LEVEL ...`: median bake time and per-stage times (bench_bake.cpp).
