@@ -25,6 +25,14 @@ int32_t clampedCell(float offsetM, float cellSizeM, int32_t cells) {
 int32_t AgentGrid::cellX(float xM) const { return clampedCell(xM - originXM_, cellSizeM_, cellsX_); }
 int32_t AgentGrid::cellZ(float zM) const { return clampedCell(zM - originZM_, cellSizeM_, cellsZ_); }
 
+float AgentGrid::cellSizeFor(size_t count, double areaM2, size_t neighbours, float rangeM) {
+  const float largestM = std::max(rangeM * 0.5f, 0.75f);
+  if (count == 0 || !(areaM2 > 0)) return largestM;
+  const double densityPerM2 = static_cast<double>(count) / areaM2;
+  const double nearestM = std::sqrt(static_cast<double>(std::max<size_t>(neighbours, 1)) / (3.14159265 * densityPerM2));
+  return std::clamp(static_cast<float>(nearestM * 0.5), 0.75f, largestM);
+}
+
 void AgentGrid::build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM) {
   positionsM_.assign(positionsM.begin(), positionsM.end());
   float minX = INFINITY, minZ = INFINITY, maxX = -INFINITY, maxZ = -INFINITY;

@@ -26,15 +26,15 @@ class AgentGrid {
   /// `cellSizeM` (> 0); the cells grow when the agents' bounding box would need more than a few
   /// cells an agent.
   void build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM);
+  /// The cell size for queries of `neighbours` nearest within `rangeM` among `count` agents
+  /// spread over `areaM2`: half the expected distance of the neighbours-th nearest, within
+  /// [0.75 m, rangeM / 2], so that a query searches about two rings of cells.
+  static float cellSizeFor(size_t count, double areaM2, size_t neighbours, float rangeM);
   /// Indices of the agents within `rangeM` of `centerM` (centre to centre), except `self`,
   /// nearest first, ties by index, at most `maxCount`. Searches rings of cells outwards and
   /// stops as soon as no unseen agent can be nearer than the maxCount-th found.
   void query(Vec2 centerM, float rangeM, uint32_t self, size_t maxCount, std::vector<uint32_t>& out,
              Scratch& scratch) const;
-  /// Calls fn(index) for every agent in the cells that touch the square of half size `rangeM`
-  /// round `centerM` (a superset of those within rangeM), cell by cell, in index order in a cell.
-  template <class Fn>
-  void forEachCandidate(Vec2 centerM, float rangeM, Fn&& fn) const;
 
  private:
   int32_t cellX(float xM) const;
@@ -52,19 +52,6 @@ class AgentGrid {
   float cellSizeM_ = 1.0f;
   int32_t cellsX_ = 0, cellsZ_ = 0;
 };
-
-template <class Fn>
-void AgentGrid::forEachCandidate(Vec2 centerM, float rangeM, Fn&& fn) const {
-  if (cellsX_ == 0) return;
-  const int32_t x0 = cellX(centerM.x - rangeM), x1 = cellX(centerM.x + rangeM);
-  const int32_t z0 = cellZ(centerM.z - rangeM), z1 = cellZ(centerM.z + rangeM);
-  for (int32_t cz = z0; cz <= z1; ++cz) {
-    for (int32_t cx = x0; cx <= x1; ++cx) {
-      const size_t cell = static_cast<size_t>(cz) * static_cast<size_t>(cellsX_) + static_cast<size_t>(cx);
-      for (uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) fn(indices_[k]);
-    }
-  }
-}
 
 template <class Fn>
 void AgentGrid::forEachRingCell(int32_t cx, int32_t cz, int32_t ring, Fn&& fn) const {

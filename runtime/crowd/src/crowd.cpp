@@ -121,6 +121,7 @@ CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
   if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
   agent->hasTarget = true;
   ++agent->targetSerial;
+  agent->cornersStale = true;
   agent->targetM = nearest.point;
   agent->targetPoly = nearest.ref;
   agent->needsPath = true;

@@ -48,8 +48,26 @@ struct CrowdAgent {
   bool wantsPath = false;  // planning decided this tick: a path is due
   float sinceRepathS = 0;
   std::optional<PendingPathRequest> pending;  // on the QueryService
-  Vec2 desiredMps;                            // pass 1's result: path following with the limits
-  Vec2 chosenMps;                             // pass 1's result: after avoidance
+  // The straight path's corners after the agent's position (the start corner dropped), planned
+  // on `cornersPoly`; planned again when stale, when the agent is on another polygon, and every
+  // kCornerRefreshTicks ticks (staggered by slot).
+  std::vector<runtime::PathCorner> corners;
+  runtime::PolyRef cornersPoly;
+  bool cornersStale = true;
+  bool cornersTruncated = false;  // the straight path had more corners than the window
+  // The wall edges within the avoidance range + kWallMarginM of wallsCenterM, searched from
+  // `wallsPoly`; searched again when stale, on another polygon, farther than the margin, and
+  // every kWallRefreshTicks ticks (staggered by slot).
+  std::vector<AvoidanceSegment> walls;
+  Vec2 wallsCenterM;
+  runtime::PolyRef wallsPoly;
+  bool wallsStale = true;
+  // The slots of the neighbour candidates (AgentGrid::query, crowd_update.cpp), searched again
+  // every kNeighbourRefreshTicks ticks (staggered by slot) or when stale (a new agent).
+  std::vector<uint32_t> neighbourSlots;
+  bool neighboursStale = true;
+  Vec2 desiredMps;  // pass 1's result: path following with the limits
+  Vec2 chosenMps;   // pass 1's result: after avoidance
 };
 
 /// What one thread of the passes works with.
@@ -59,7 +77,6 @@ struct WorkerScratch {
   uint32_t index = 0;  // of the worker in the pool
   std::vector<runtime::PathCorner> corners;
   std::vector<runtime::PolyRef> crossed;
-  std::vector<uint32_t> neighbourIndices;
   detail::AgentGrid::Scratch gridScratch;
   std::vector<AvoidanceAgent> neighbours;
   std::vector<AvoidanceSegment> segments;
@@ -79,6 +96,7 @@ struct Crowd::Impl {
   std::vector<CrowdAgent> agents;
   std::vector<uint32_t> freeSlots;  // removed slots, reused last removed first
   size_t liveCount = 0;
+  uint64_t tick = 0;  // update() calls that ran
   detail::TaskPool pool;
   std::vector<std::unique_ptr<WorkerScratch>> workers;  // one a pool thread
   detail::AgentGrid grid;
@@ -103,14 +121,17 @@ struct Crowd::Impl {
   void planInline(CrowdAgent& agent, WorkerScratch& scratch);
   void submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
   void dropPending(CrowdAgent& agent);
-  void steer(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
+  void steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS);
+  void refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch);
+  void refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM);
   void avoid(uint32_t index, WorkerScratch& scratch, float dtS);
+  void nearestNeighbours(const CrowdAgent& agent, Vec2 positionM, WorkerScratch& scratch) const;
   void move(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
   void fixCorridor(CrowdAgent& agent);
   void rebuildGrid();
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);
-  void findOverlaps(uint32_t i, float maxRadiusM, WorkerScratch& scratch);
+  void findOverlaps(uint32_t i, WorkerScratch& scratch);
   bool pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch);
 };
 

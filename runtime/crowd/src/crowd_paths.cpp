@@ -21,6 +21,8 @@ bool corridorValid(runtime::NavQuery& query, const std::vector<runtime::PolyRef>
 /// The agent takes a planned corridor (or, without one, waits).
 void takePath(CrowdAgent& agent, bool hasCorridor, bool complete) {
   agent.needsPath = false;
+  agent.cornersStale = true;
+  agent.wallsStale = true;
   agent.sinceRepathS = 0;
   if (!hasCorridor) {
     agent.corridor.clear();

@@ -17,13 +17,25 @@ namespace {
 
 /// Corners of the straight path looked at each tick.
 constexpr size_t kCornerWindow = 8;
+/// Ticks an agent's straight path is kept while it stays on one polygon (the refreshes of the
+/// agents are spread over these ticks by slot).
+constexpr uint64_t kCornerRefreshTicks = 4;
 /// Corridor polygons (after the agent's own) that seed the wall search.
 constexpr size_t kWallSeedPolys = 4;
+/// The wall search reaches this much farther than the avoidance needs, and its segments serve
+/// while the agent stays within it of where they were searched (and on the same polygon), metres.
+constexpr float kWallMarginM = 0.5f;
+/// Ticks an agent's neighbour candidates are kept (staggered by slot). The candidates are the
+/// maxNeighbours + kSpareNeighbours nearest within neighbourRangeM + kNeighbourMarginM; every
+/// tick the maxNeighbours nearest of them within neighbourRangeM are avoided, at their current
+/// positions and velocities.
+constexpr uint64_t kNeighbourRefreshTicks = 2;
+constexpr uint32_t kSpareNeighbours = 6;
+constexpr float kNeighbourMarginM = 0.5f;
+/// Ticks the wall segments are kept at most (staggered by slot).
+constexpr uint64_t kWallRefreshTicks = 4;
 /// How much farther than its radius an agent keeps from the wall vertex a path turns round, metres.
 constexpr float kCornerMarginM = 0.1f;
-/// Cell of the neighbour grid, metres: about the spacing of the tenth neighbour in a dense crowd,
-/// so that the ring search (AgentGrid::query) stops after a ring or two.
-constexpr float kGridCellM = 1.5f;
 /// An agent pushed this far from its target after arriving walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
 
@@ -39,11 +51,12 @@ CrowdStatus Crowd::update(float dtS) {
   impl_->planPaths(dtS, stats_);
   impl_->rebuildGrid();
   impl_->forEachAgent([&](CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
-    impl_->steer(agent, scratch, dtS);
+    impl_->steer(agent, slot, scratch, dtS);
     impl_->avoid(slot, scratch, dtS);
   });
   impl_->forEachAgent([&](CrowdAgent& agent, uint32_t, WorkerScratch& scratch) { impl_->move(agent, scratch, dtS); });
   impl_->separate(stats_);
+  ++impl_->tick;
   return CrowdStatus::Ok;
 }
 
@@ -51,30 +64,47 @@ void Crowd::Impl::rebuildGrid() {
   positions.resize(agents.size());
   velocities.resize(agents.size());
   present.resize(agents.size());
+  Vec2 lowM{INFINITY, INFINITY}, highM{-INFINITY, -INFINITY};
   for (size_t i = 0; i < agents.size(); ++i) {
     positions[i] = xz(agents[i].feetM);
     velocities[i] = agents[i].velocityMps;
     present[i] = agents[i].alive ? 1 : 0;
+    if (!agents[i].alive) continue;
+    lowM = {std::min(lowM.x, positions[i].x), std::min(lowM.z, positions[i].z)};
+    highM = {std::max(highM.x, positions[i].x), std::max(highM.z, positions[i].z)};
   }
-  grid.build(positions, present, kGridCellM);
+  const double areaM2 = liveCount > 0 ? (static_cast<double>(highM.x) - lowM.x + 1.0) * (highM.z - lowM.z + 1.0) : 0;
+  grid.build(positions, present,
+             detail::AgentGrid::cellSizeFor(liveCount, areaM2, config.maxNeighbours, config.neighbourRangeM));
 }
 
-void Crowd::Impl::steer(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
+void Crowd::Impl::refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
+  const bool due = (tick + slot) % kCornerRefreshTicks == 0;
+  if (!agent.cornersStale && !due && agent.cornersPoly == agent.poly) return;
+  std::vector<runtime::PathCorner>& found = scratch.corners;
+  found.resize(kCornerWindow);
+  const runtime::StraightPathResult straight =
+      scratch.query.findStraightPath(agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(found));
+  const size_t count = runtime::hasResult(straight.status) ? straight.cornerCount : 0;
+  const size_t first = count > 1 && (found[0].flags & runtime::kCornerStart) != 0 ? 1 : 0;  // keep a lone corner
+  agent.corners.assign(found.begin() + static_cast<std::ptrdiff_t>(first),
+                       found.begin() + static_cast<std::ptrdiff_t>(std::max(count, first)));
+  agent.cornersTruncated = straight.cornersNeeded > count;
+  agent.cornersPoly = agent.poly;
+  agent.cornersStale = false;
+}
+
+void Crowd::Impl::steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS) {
   agent.desiredMps = {};
   const bool following = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
   if (!agent.hasTarget || !following || agent.corridor.empty()) {
     agent.desiredMps = detail::limitVelocity(agent.velocityMps, {}, agent.params, dtS, agent.headingRad);
     return;
   }
-  std::vector<runtime::PathCorner>& corners = scratch.corners;
-  corners.resize(kCornerWindow);
-  const runtime::StraightPathResult straight = scratch.query.findStraightPath(
-      agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(corners));
-  const size_t count = runtime::hasResult(straight.status) ? straight.cornerCount : 0;
-  detail::SteerTarget target =
-      detail::pickCorner(std::span(corners.data(), count), xz(agent.feetM), agent.params.pickNextWaypointDistanceM,
-                         agent.params.radiusM + kCornerMarginM);
-  if (straight.cornersNeeded > count) target.remainingM = 1e9f;
+  refreshCorners(agent, slot, scratch);
+  detail::SteerTarget target = detail::pickCorner(
+      agent.corners, xz(agent.feetM), agent.params.pickNextWaypointDistanceM, agent.params.radiusM + kCornerMarginM);
+  if (agent.cornersTruncated) target.remainingM = 1e9f;
   if (target.valid && target.remainingM <= config.arrivalDistanceM) {
     agent.state = agent.pathPartial ? AgentState::Waiting : AgentState::Arrived;
     agent.velocityMps = {};
@@ -85,30 +115,63 @@ void Crowd::Impl::steer(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
   agent.desiredMps = detail::limitVelocity(agent.velocityMps, wanted, agent.params, dtS, agent.headingRad);
 }
 
-void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
-  CrowdAgent& agent = agents[index];
-  const Vec2 positionM = positions[index];
-  std::vector<AvoidanceAgent>& neighbours = scratch.neighbours;
-  std::vector<AvoidanceSegment>& segments = scratch.segments;
-  grid.query(positionM, config.neighbourRangeM, index, config.maxNeighbours, scratch.neighbourIndices,
-             scratch.gridScratch);
-  neighbours.clear();
-  for (uint32_t j : scratch.neighbourIndices) {
-    neighbours.push_back({positions[j], velocities[j], agents[j].params.radiusM});
-  }
-  segments.clear();
+void Crowd::Impl::refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM) {
+  const Vec2 positionM = xz(agent.feetM);
+  const float movedM = std::hypot(positionM.x - agent.wallsCenterM.x, positionM.z - agent.wallsCenterM.z);
+  const bool due = (tick + slot) % kWallRefreshTicks == 0;
+  if (!agent.wallsStale && !due && agent.wallsPoly == agent.poly && movedM <= kWallMarginM) return;
   runtime::PolyRef seeds[1 + kWallSeedPolys];
   size_t seedCount = 0;
   seeds[seedCount++] = agent.poly;
   for (size_t k = 0; k < agent.corridor.size() && seedCount < std::size(seeds); ++k)
     seeds[seedCount++] = agent.corridor[k];
+  agent.walls.clear();
+  scratch.query.isValid(agent.poly);  // pins the snapshot of this chunk if nothing did yet
+  if (const runtime::Snapshot* snapshot = scratch.query.snapshot()) {
+    detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, rangeM + kWallMarginM, agent.walls,
+                                scratch.visitedPolys);
+  }
+  agent.wallsCenterM = positionM;
+  agent.wallsPoly = agent.poly;
+  agent.wallsStale = false;
+}
+
+void Crowd::Impl::nearestNeighbours(const CrowdAgent& agent, Vec2 positionM, WorkerScratch& scratch) const {
+  detail::AgentGrid::Scratch& nearest = scratch.gridScratch;
+  nearest.clear();
+  for (uint32_t j : agent.neighbourSlots) {
+    if (!present[j]) continue;
+    const float distanceM = std::hypot(positions[j].x - positionM.x, positions[j].z - positionM.z);
+    if (distanceM <= config.neighbourRangeM) nearest.emplace_back(distanceM, j);
+  }
+  std::sort(nearest.begin(), nearest.end());
+  if (nearest.size() > config.maxNeighbours) nearest.resize(config.maxNeighbours);
+}
+
+void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
+  CrowdAgent& agent = agents[index];
+  const uint32_t slot = index;
+  const Vec2 positionM = positions[index];
+  std::vector<AvoidanceAgent>& neighbours = scratch.neighbours;
+  std::vector<AvoidanceSegment>& segments = scratch.segments;
+  if (agent.neighboursStale || (tick + slot) % kNeighbourRefreshTicks == 0) {
+    grid.query(positionM, config.neighbourRangeM + kNeighbourMarginM, index, config.maxNeighbours + kSpareNeighbours,
+               agent.neighbourSlots, scratch.gridScratch);
+    agent.neighboursStale = false;
+  }
+  nearestNeighbours(agent, positionM, scratch);
+  neighbours.clear();
+  for (const auto& [distanceM, j] : scratch.gridScratch) {
+    neighbours.push_back({positions[j], velocities[j], agents[j].params.radiusM});
+  }
   AvoidanceParams params = config.avoidance;
   params.maxSpeedMps = agent.params.maxSpeedMps;
   const float wallRangeM =
       agent.params.radiusM * 2 + agent.params.maxSpeedMps * std::max(params.obstacleTimeHorizonS, dtS);
-  if (const runtime::Snapshot* snapshot = scratch.query.snapshot()) {
-    detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, wallRangeM, segments,
-                                scratch.visitedPolys);
+  refreshWalls(agent, slot, scratch, wallRangeM);
+  segments.clear();
+  for (const AvoidanceSegment& wall : agent.walls) {
+    if (detail::distanceToSegmentM(positionM, wall.aM, wall.bM) <= wallRangeM) segments.push_back(wall);
   }
   const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM};
   agent.chosenMps = avoidanceVelocity(self, neighbours, segments, agent.desiredMps, params, dtS);

@@ -2,10 +2,11 @@
 /// The overlap projection after the moves: every pair overlapping by more than
 /// CrowdConfig::separationSlackM is pushed apart until it touches, each agent moving half along
 /// the line between their centres, clamped on the mesh (a surface move, so a wall can stop one
-/// of them). An iteration finds the overlapping pairs on the pool (read-only), sorts them by
-/// (i, j) and pushes them in that order on the caller's thread, each push applied at once
-/// (Gauss-Seidel, the overlap measured again when the pair's turn comes); a few iterations a
-/// tick. Deterministic whatever the thread count.
+/// of them). An iteration finds the overlapping pairs on the pool (read-only) among each agent's
+/// neighbour candidates of pass 1 (the nearest 16 within 4.5 m hold every disc that can touch
+/// it), sorts them by (i, j) and pushes them in that order on the caller's thread, each push
+/// applied at once (Gauss-Seidel, the overlap measured again when the pair's turn comes); a few
+/// iterations a tick. Deterministic whatever the thread count.
 
 #include <algorithm>
 #include <cmath>
@@ -27,15 +28,11 @@ float overlapM(Vec2 a, Vec2 b, float radiusSumM) {
 }  // namespace
 
 void Crowd::Impl::separate(CrowdStats& stats) {
-  float maxRadiusM = 0;
-  for (const CrowdAgent& agent : agents) {
-    if (agent.alive) maxRadiusM = std::max(maxRadiusM, agent.params.radiusM);
-  }
   WorkerScratch& caller = *workers[0];
   for (uint32_t iteration = 0; iteration < config.separationIterations; ++iteration) {
-    rebuildGrid();
+    for (size_t i = 0; i < agents.size(); ++i) positions[i] = xz(agents[i].feetM);
     for (auto& scratch : workers) scratch->overlapPairs.clear(), scratch->deepestOverlapM = 0;
-    forEachAgent([&](CrowdAgent&, uint32_t i, WorkerScratch& scratch) { findOverlaps(i, maxRadiusM, scratch); });
+    forEachAgent([&](CrowdAgent&, uint32_t i, WorkerScratch& scratch) { findOverlaps(i, scratch); });
     overlapPairs.clear();
     for (auto& scratch : workers) {
       overlapPairs.insert(overlapPairs.end(), scratch->overlapPairs.begin(), scratch->overlapPairs.end());
@@ -44,6 +41,7 @@ void Crowd::Impl::separate(CrowdStats& stats) {
     }
     if (overlapPairs.empty()) break;
     std::sort(overlapPairs.begin(), overlapPairs.end());
+    overlapPairs.erase(std::unique(overlapPairs.begin(), overlapPairs.end()), overlapPairs.end());
     runtime::SnapshotHold hold(caller.query);
     for (const auto& [i, j] : overlapPairs) {
       if (pushApart(i, j, caller)) ++stats.separatedPairs;
@@ -51,15 +49,14 @@ void Crowd::Impl::separate(CrowdStats& stats) {
   }
 }
 
-void Crowd::Impl::findOverlaps(uint32_t i, float maxRadiusM, WorkerScratch& scratch) {
+void Crowd::Impl::findOverlaps(uint32_t i, WorkerScratch& scratch) {
   const float radiusM = agents[i].params.radiusM;
-  const Vec2 centerM = positions[i];
-  grid.forEachCandidate(centerM, radiusM + maxRadiusM + config.separationSlackM, [&](uint32_t j) {
-    if (j <= i) return;
-    const float depthM = overlapM(centerM, positions[j], radiusM + agents[j].params.radiusM);
+  for (uint32_t j : agents[i].neighbourSlots) {
+    if (!present[j]) continue;
+    const float depthM = overlapM(positions[i], positions[j], radiusM + agents[j].params.radiusM);
     scratch.deepestOverlapM = std::max(scratch.deepestOverlapM, depthM);
-    if (depthM > config.separationSlackM) scratch.overlapPairs.emplace_back(i, j);
-  });
+    if (depthM > config.separationSlackM) scratch.overlapPairs.emplace_back(std::min(i, j), std::max(i, j));
+  }
 }
 
 bool Crowd::Impl::pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch) {
