@@ -10,6 +10,7 @@ add_library(nav_runtime STATIC
   src/nav_query.cpp
   src/path_modifiers.cpp
   src/path_request.cpp
+  src/poly_cost.cpp
   src/poly_geometry.cpp
   src/query_service.cpp
   src/query_scratch.cpp

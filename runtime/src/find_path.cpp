@@ -10,6 +10,9 @@
 /// (visited) polygon whose closest point lies nearest the goal. When the end polygon lies on
 /// another island (islands.h) and the filter accepts the start's whole island, that polygon is
 /// found by scanning the island, and the search runs only to it instead of through the island.
+/// A PolyCostOverlay (poly_cost.h) adds its extra cost per metre to a polygon's area cost; the
+/// extra is >= 0, so the heuristic stays admissible. pathCost costs a given corridor the way the
+/// search costs the corridors it builds.
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +27,7 @@
 #include "mesh_access.h"
 #include "nav/format/assert.h"
 #include "nav/runtime/nav_query.h"
+#include "nav/runtime/poly_cost.h"
 #include "query_scratch.h"
 
 namespace nav::runtime {
@@ -84,14 +88,18 @@ struct SearchOutcome {
   bool budgetHit = false;
 };
 
-/// One A* search over a snapshot's polygons towards (endRef, endPos), in a SearchPool.
+/// One A* search over a snapshot's polygons towards (endRef, endPos), in a SearchPool; with
+/// kOverlay, a PolyCostOverlay's extra costs are added (a template parameter, so that the search
+/// without one compiles to the same loop as before overlays existed).
 /// Not thread-safe (it writes the pool); lives for one findPath call.
+template <bool kOverlay>
 class PathSearch {
  public:
   PathSearch(const Snapshot& snapshot, SearchPool& pool, const QueryFilter& filter, float heuristicScale,
-             PolyRef endRef, const Vec3& endPos, uint32_t maxNodes)
+             PolyRef endRef, const Vec3& endPos, uint32_t maxNodes, const PolyCostOverlay* overlay)
       : snapshot_(snapshot), pool_(pool), filter_(filter), heuristicScale_(heuristicScale), endRef_(endRef),
-        endPos_(endPos), maxNodes_(maxNodes) {}
+        endPos_(endPos), maxNodes_(maxNodes), overlay_(overlay),
+        endExtraPerM_(kOverlay ? overlay->extraCostPerM(endRef) : 0.0f) {}
 
   /// Searches from startPos on startRef; the nodes stay in the pool. Throws std::bad_alloc when
   /// the pool cannot grow.
@@ -137,6 +145,7 @@ class PathSearch {
     from.goal = endPos_;
     from.costM = node.costM;
     from.costMul = filter_.costOf(entry.tile->data.polys[polyIndexOf(node.ref)].area);
+    if constexpr (kOverlay) from.costMul += overlay_->extraCostPerM(node.ref);
     from.heuristicScale = heuristicScale_;
     from.node = current;
     from.parentRef = node.parent != UINT32_MAX ? pool_.nodes[node.parent].ref : PolyRef{};
@@ -165,7 +174,11 @@ class PathSearch {
     const float toGoalM = distM(entry, from.goal);
     float heuristicM = toGoalM * from.heuristicScale;
     if (next == endRef_) {
-      costM += toGoalM * filter_.costOf(poly.area);
+      if constexpr (kOverlay) {
+        costM += toGoalM * (filter_.costOf(poly.area) + endExtraPerM_);
+      } else {
+        costM += toGoalM * filter_.costOf(poly.area);
+      }
       heuristicM = 0;
     }
     if (node == UINT32_MAX) {
@@ -197,7 +210,22 @@ class PathSearch {
   const uint32_t maxNodes_;
   const uint64_t usableAreas_ = filter_.usableAreaMask();  // worked out once a search
   bool budgetHit_ = false;
+  const PolyCostOverlay* const overlay_;  // non-null with kOverlay
+  const float endExtraPerM_;              // the overlay's extra cost of the end polygon
 };
+
+/// Runs a PathSearch, with the overlay's costs when there is one.
+SearchOutcome runSearch(const Snapshot& snapshot, SearchPool& pool, const QueryFilter& filter, float heuristicScale,
+                        PolyRef endRef, const Vec3& endPos, PolyRef startRef, const Vec3& startPos,
+                        const PathOptions& options) {
+  if (options.costOverlay != nullptr && !options.costOverlay->empty()) {
+    PathSearch<true> search(snapshot, pool, filter, heuristicScale, endRef, endPos, options.maxNodes,
+                            options.costOverlay);
+    return search.run(startRef, startPos);
+  }
+  PathSearch<false> search(snapshot, pool, filter, heuristicScale, endRef, endPos, options.maxNodes, nullptr);
+  return search.run(startRef, startPos);
+}
 
 /// Why a search's corridor ends short of the end polygon (None: it reaches it). The budget stops
 /// the search before the end is reached, so a search that hit it never reached the end.
@@ -232,6 +260,16 @@ bool enteredOnStraightLine(const std::vector<SearchNode>& nodes, uint32_t last, 
     if (offLine * offLine > limitSq) return false;
   }
   return true;
+}
+
+/// The dearest cost per metre (area cost + the overlay's extra) of the polygons in `polys`.
+float maxCostMulWithOverlay(const Snapshot& snapshot, std::span<const PolyRef> polys, const QueryFilter& filter,
+                            const PolyCostOverlay& overlay) {
+  float maxCostMul = 0;
+  for (const PolyRef ref : polys) {
+    maxCostMul = std::max(maxCostMul, filter.costOf(view(snapshot, ref).poly->area) + overlay.extraCostPerM(ref));
+  }
+  return maxCostMul;
 }
 
 /// The straight segment start->end over the mesh: when it stays on the mesh (no wall, no polygon
@@ -430,13 +468,19 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     // dearer area is the cheapest path there is, and no search is needed. Otherwise A* runs, and
     // its corridor still gives way to the segment when that costs no more: midpoint-style A* may
     // pick one of many equal-cost corridors whose funnelled path bends where a straight line would do.
-    const float straightCostM = straightSegmentCost(snapshot, startRef, targetRef, startPos, targetPos, filter, scratch.shortcut);
+    float straightCostM =
+        straightSegmentCost(snapshot, startRef, targetRef, startPos, targetPos, filter, scratch.shortcut);
+    if (options.costOverlay != nullptr && !options.costOverlay->empty() && straightCostM != INFINITY) {
+      // With an overlay the segment costs its length times the dearest area cost + extra it crosses.
+      straightCostM = geo::dist(startPos, targetPos) *
+                      maxCostMulWithOverlay(snapshot, scratch.shortcut, filter, *options.costOverlay);
+    }
     bool straight = straightCostM <= geo::dist(startPos, targetPos) * terms.heuristicScale;
     if (straight) {
       outcome.reached = true;
     } else {
-      PathSearch search(snapshot, scratch, filter, terms.heuristicScale, targetRef, targetPos, options.maxNodes);
-      outcome = search.run(startRef, startPos);
+      outcome =
+          runSearch(snapshot, scratch, filter, terms.heuristicScale, targetRef, targetPos, startRef, startPos, options);
       if (!outcome.reached) outcome.lastNode = closestToGoal(snapshot, scratch.nodes, endPos);
       nodesTouched = static_cast<uint32_t>(scratch.nodes.size());
       straight = outcome.reached && straightCostM <= scratch.nodes[outcome.lastNode].costM &&
@@ -488,6 +532,61 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
+}
+
+namespace {
+
+/// The cost per metre of walking through `ref` (valid): area cost plus the overlay's extra.
+float costPerMOf(const Snapshot& snapshot, PolyRef ref, const QueryFilter& filter, const PolyCostOverlay* overlay) {
+  const float areaCost = filter.costOf(view(snapshot, ref).poly->area);
+  return overlay != nullptr ? areaCost + overlay->extraCostPerM(ref) : areaCost;
+}
+
+/// The portal from `from` (valid) to its neighbour `to`, as the search sees it (the first
+/// neighbour link to `to`). False when `to` is no neighbour.
+bool searchPortal(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& a, Vec3& b) {
+  bool found = false;
+  forEachNeighbourPoly(snapshot, detail::dataOf(snapshot).slots()[slotOf(from)], from,
+                       [&](PolyRef next, const Poly&, uint32_t, int, const Vec3& portalA, const Vec3& portalB) {
+                         if (found || next != to) return;
+                         found = true;
+                         a = portalA;
+                         b = portalB;
+                       });
+  return found;
+}
+
+}  // namespace
+
+PathCostResult NavQuery::pathCost(std::span<const PolyRef> corridor, const Vec3& startPos, const Vec3& endPos,
+                                  const QueryFilter& filter, const PolyCostOverlay* overlay) noexcept {
+  PathCostResult result;
+  if (corridor.empty() || !geo::finite(startPos) || !geo::finite(endPos)) return result;
+  if (!scratch_) {
+    result.status = QueryStatus::OutOfMemory;
+    return result;
+  }
+  if (!scratch_->termsOf(filter).costsValid) return result;
+  const Snapshot& snapshot = acquire();
+  for (const PolyRef ref : corridor) {
+    if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
+      result.status = s;
+      return result;
+    }
+  }
+  Vec3 pos = startPos;
+  float cost = 0;
+  for (size_t i = 0; i + 1 < corridor.size(); ++i) {
+    Vec3 a, b;
+    if (!searchPortal(snapshot, corridor[i], corridor[i + 1], a, b)) return result;
+    const Vec3 entry = entryPoint(a, b, pos, endPos);
+    cost += distM(pos, entry) * costPerMOf(snapshot, corridor[i], filter, overlay);
+    pos = entry;
+  }
+  cost += distM(pos, endPos) * costPerMOf(snapshot, corridor.back(), filter, overlay);
+  result.status = QueryStatus::Ok;
+  result.cost = cost;
+  return result;
 }
 
 }  // namespace nav::runtime

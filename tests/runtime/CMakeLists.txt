@@ -14,6 +14,9 @@
 #   open_list_test   the A* open list (runtime/src/query_scratch.h): a short unsorted list that
 #                    turns into a binary heap when it grows; pops come out least f first either
 #                    way, [runtime][search][open]
+#   poly_cost_test   the per-polygon cost overlay of A* (nav/runtime/poly_cost.h) and pathCost:
+#                    an overlay on the direct route sends A* round the detour, analytic costs,
+#                    null, empty and stale overlays change nothing, [runtime][poly_cost]
 #   search_test      A* internals: the compact internal-neighbour links a tile gets when it is
 #                    added, and the partial path's end polygon rule, [runtime][search]
 #   islands_test     the islands of a snapshot (runtime/src/islands.h): the connected components
@@ -36,6 +39,7 @@ nav_add_test(nav_tests_runtime
     detail_ranges_test.cpp
     nearest_layers_test.cpp
     open_list_test.cpp
+    poly_cost_test.cpp
     search_test.cpp
     islands_test.cpp
     straight_path_corridor_test.cpp

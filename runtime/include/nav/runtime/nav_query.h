@@ -21,6 +21,7 @@
 
 #include "nav/format/geometry.h"
 #include "nav/runtime/nav_mesh.h"
+#include "nav/runtime/poly_cost.h"
 #include "nav/runtime/poly_ref.h"
 #include "nav/runtime/query_filter.h"
 #include "nav/runtime/status.h"
@@ -60,6 +61,9 @@ struct Connection {
 /// Options of findPath.
 struct PathOptions {
   uint32_t maxNodes = 0;  ///< node budget: 0 = unlimited; when hit the result is Partial
+  /// Extra cost per metre per polygon on top of the filter's area costs (poly_cost.h); null =
+  /// area costs only. Read during the call only: the caller keeps it alive until findPath returns.
+  const PolyCostOverlay* costOverlay = nullptr;
 };
 
 /// Result of findPath; the corridor (polygons start .. last) is in the caller's buffer.
@@ -77,6 +81,14 @@ struct PathResult {
   bool complete() const noexcept { return hasResult(status) && partialReason == PartialReason::None; }
   /// True when PathOptions::maxNodes stopped the search.
   bool budgetHit() const noexcept { return partialReason == PartialReason::NodeBudget; }
+};
+
+/// Result of pathCost.
+struct PathCostResult {
+  /// Ok; InvalidInput (empty corridor, polygons that are not neighbours, a NaN point, area costs
+  /// that are not positive and finite, a null ref), StaleRef, OutOfMemory.
+  QueryStatus status = QueryStatus::InvalidInput;
+  float cost = 0;  ///< the corridor's cost: metres x cost per metre (area cost + overlay extra)
 };
 
 /// Flags of one straight-path corner.
@@ -152,6 +164,16 @@ class NavQuery {
   PathResult findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
                       const QueryFilter& filter, std::vector<PolyRef>& corridor,
                       const PathOptions& options = {}) noexcept;
+
+  /// The cost of walking `corridor` (adjacent polygons, e.g. a findPath result or what is left of
+  /// one) from startPos to endPos under findPath's metric: the path enters each next polygon
+  /// where the XZ line from its last entry point to endPos crosses the portal (kept off the
+  /// portal's ends, as the search does), each leg costs its 3D length x (area cost + the
+  /// overlay's extra) of the polygon it runs through, and the last leg runs to endPos. Two
+  /// corridors costed with the same filter, overlay and end points compare like the search's
+  /// costs (a one-polygon corridor costs its straight leg).
+  PathCostResult pathCost(std::span<const PolyRef> corridor, const Vec3& startPos, const Vec3& endPos,
+                          const QueryFilter& filter, const PolyCostOverlay* overlay = nullptr) noexcept;
 
   /// String pulling (funnel) through `corridor` from startPos to endPos (clamped onto the first
   /// and last polygons).

@@ -9,11 +9,13 @@
 /// PathResponse are plain values. Never throws.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "nav/format/geometry.h"
 #include "nav/runtime/nav_query.h"
 #include "nav/runtime/path_modifiers.h"
+#include "nav/runtime/poly_cost.h"
 #include "nav/runtime/poly_ref.h"
 #include "nav/runtime/query_filter.h"
 #include "nav/runtime/status.h"
@@ -38,6 +40,9 @@ struct PathRequest {
   QueryFilter filter;        ///< polygons the agent may use and their costs
   PathModifiers modifiers;   ///< post-processing
   uint32_t maxNodes = 0;     ///< A* node budget, 0 = unlimited (hit: a partial path)
+  /// Extra cost per metre per polygon for A* (poly_cost.h); null = area costs only. Shared and
+  /// immutable, so a request carries it to a QueryService worker safely.
+  std::shared_ptr<const PolyCostOverlay> costOverlay;
 };
 
 /// What a path request produced.
