@@ -8,6 +8,7 @@ add_library(nav_crowd STATIC
   src/crowd.cpp
   src/crowd_metrics.cpp
   src/crowd_update.cpp
+  src/density_field.cpp
   src/half_planes.cpp
   src/linear_program.cpp
   src/separation.cpp

@@ -14,6 +14,8 @@
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
+#   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
+#                             within a radius, the cost overlay, [crowd][density]
 #   crowd_docs_test           docs/crowd.md's parameter tables match the defaults, [crowd][docs]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
 nav_add_test(nav_tests_crowd
@@ -26,6 +28,7 @@ nav_add_test(nav_tests_crowd
     crowd_walk_test.cpp
     crowd_docs_test.cpp
     crowd_metrics_test.cpp
+    density_field_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/runtime/service_fixture.cpp
   LIBS nav::crowd)
 target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src
