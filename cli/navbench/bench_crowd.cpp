@@ -60,8 +60,9 @@ struct CrowdRunStats {
   float maxPenetrationM = 0;
   float maxOffMeshM = 0;
   int pathLatencyTicksMax = 0;
-  uint64_t pathsPlanned = 0;
+  uint64_t pathsPlanned = 0;  // not counting the density re-paths
   uint64_t firstPlans = 0;
+  uint64_t densityRepaths = 0;  // CrowdStats::densityRepaths over the ticks
 };
 
 /// Streams the replay file: one frame a tick, each agent as [x, y, z, heading_rad, state].
@@ -182,7 +183,7 @@ nlohmann::ordered_json resultJson(const BenchCrowdOptions& options, CrowdRunStat
                                 {"agents_without_path", withoutPath},
                                 {"path_latency_ticks_max", stats.pathLatencyTicksMax},
                                 {"repaths", stats.pathsPlanned - std::min(stats.pathsPlanned, stats.firstPlans)},
-                                {"density_repaths", 0},
+                                {"density_repaths", stats.densityRepaths},
                                 {"settled_radius_m", nullptr},
                                 {"threads_requested", options.threads},
                                 {"density", !options.noDensity},
@@ -205,7 +206,9 @@ int runBenchCrowd(BenchCrowdOptions options) {
   const float radiusM = crowd::humanoidAgent().radiusM;
   Result<std::vector<CrowdTrip>> trips = scenarioTrips(options.scenario, options.agents, radiusM, random, query);
   if (!trips.ok()) return fail(kTool, makeError(ErrorKind::InvalidInput, options.path + ": " + trips.error().message));
-  crowd::Crowd crowd(*mesh.value());
+  crowd::CrowdConfig config;
+  config.density.enabled = !options.noDensity;
+  crowd::Crowd crowd(*mesh.value(), config);
   Result<std::vector<AgentTrack>> placed = placeAgents(crowd, trips.value());
   if (!placed.ok())
     return fail(kTool, makeError(ErrorKind::InvalidInput, options.path + ": " + placed.error().message));
@@ -223,7 +226,8 @@ int runBenchCrowd(BenchCrowdOptions options) {
     const auto start = std::chrono::steady_clock::now();
     crowd.update(static_cast<float>(options.dtS));
     stats.tickMs.push_back(microsecondsBetween(start, std::chrono::steady_clock::now()) / 1000.0);
-    stats.pathsPlanned += crowd.lastStats().pathsPlanned;
+    stats.pathsPlanned += crowd.lastStats().pathsPlanned - crowd.lastStats().densityRepaths;
+    stats.densityRepaths += crowd.lastStats().densityRepaths;
     views = measureTick(crowd, tracks, tick, options.dtS, stats, newGoals, query);
     replay.frame(views);
   }
@@ -260,7 +264,7 @@ Subcommand addBenchCrowd(CLI::App& app) {
   sub->add_option("--threads", options->threads, "threads (default: cores); the crowd uses 1 thread yet")
       ->check(CLI::Range(0, 256));
   sub->add_option("--seed", options->seed, "seed of the random scenario (default 1)");
-  sub->add_flag("--no-density", options->noDensity, "no density re-routing (the crowd has none yet: no effect)");
+  sub->add_flag("--no-density", options->noDensity, "no density re-routing (CrowdConfig::density.enabled off)");
   sub->add_option("--replay-out", options->replayPath, "write every agent's position, heading and state per tick");
   sub->add_flag("--json", options->json, "print the results as one JSON object on stdout");
   return Subcommand{sub, [options] { return runBenchCrowd(*options); }};

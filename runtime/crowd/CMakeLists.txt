@@ -9,6 +9,7 @@ add_library(nav_crowd STATIC
   src/crowd_metrics.cpp
   src/crowd_update.cpp
   src/density_field.cpp
+  src/density_repath.cpp
   src/half_planes.cpp
   src/linear_program.cpp
   src/separation.cpp

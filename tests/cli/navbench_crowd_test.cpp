@@ -53,7 +53,6 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
   CHECK(out["ms_per_tick_max"].get<double>() >= out["ms_per_tick_p95"].get<double>());
   CHECK(out["agents_without_path"] == 0);
   CHECK(out["path_latency_ticks_max"] == 1);  // paths are planned at the next tick
-  CHECK(out["density_repaths"] == 0);
   CHECK(out["max_off_mesh_m"].get<double>() <= 0.05);
   CHECK(out["max_penetration_m"].get<double>() >= 0);
 }
@@ -107,15 +106,31 @@ TEST_CASE("navbench crowd: random goals, a new one on arrival, and the replay fi
     REQUIRE(frame[0].size() == 5);
   }
   CHECK(frames["frames"][299][3][4].is_string());
-  const json again = crowdJson(
-      {"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--threads", "2", "--no-density"},
-      dir);
-  CHECK(again["arrived"] == out["arrived"]);  // deterministic, and the two flags change nothing yet
+  const json again =
+      crowdJson({"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--threads", "2"}, dir);
+  CHECK(again["arrived"] == out["arrived"]);  // deterministic, and --threads changes nothing yet
   CHECK(again["repaths"] == out["repaths"]);
+  CHECK(again["density_repaths"] == out["density_repaths"]);
   CHECK(again["threads"] == 1);
   CHECK(again["threads_requested"] == 2);
-  CHECK(again["density"] == false);
-  CHECK(again["density_repaths"] == 0);
+  CHECK(again["density"] == true);
+  const json without =
+      crowdJson({"--scenario", "random", "--agents", "20", "--ticks", "300", "--seed", "7", "--no-density"}, dir);
+  CHECK(without["density"] == false);
+  CHECK(without["density_repaths"] == 0);
+}
+
+TEST_CASE("navbench crowd: a dense convergence re-paths round the pack, --no-density never does",
+          "[cli][bench][crowd][density]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_density");
+  const json on = crowdJson({"--scenario", "convergence", "--agents", "100", "--ticks", "300"}, dir);
+  checkFields(on, "convergence", 100, 300);
+  CHECK(on["density"] == true);
+  CHECK(on["density_repaths"].get<int>() > 0);
+  const json off = crowdJson({"--scenario", "convergence", "--agents", "100", "--ticks", "300", "--no-density"}, dir);
+  checkFields(off, "convergence", 100, 300);
+  CHECK(off["density"] == false);
+  CHECK(off["density_repaths"] == 0);
 }
 
 TEST_CASE("navbench crowd: without --json a one-line summary", "[cli][bench][crowd]") {

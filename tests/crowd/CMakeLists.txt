@@ -16,6 +16,9 @@
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
 #                             within a radius, the cost overlay, [crowd][density]
+#   crowd_density_test  density re-routing: walkers round a standing crowd through a corridor
+#                             20 % longer with density on, queued with it off,
+#                             [crowd][density][corridor]
 #   crowd_docs_test           docs/crowd.md's parameter tables match the defaults, [crowd][docs]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
 nav_add_test(nav_tests_crowd
@@ -29,6 +32,7 @@ nav_add_test(nav_tests_crowd
     crowd_docs_test.cpp
     crowd_metrics_test.cpp
     density_field_test.cpp
+    crowd_density_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/runtime/service_fixture.cpp
   LIBS nav::crowd)
 target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src

@@ -57,6 +57,14 @@ TEST_CASE("N agents on a polygon of known area give N / area", "[crowd][density]
   CHECK(overlay->size() == 2);
   CHECK(overlay->extraCostPerM(agents[0].poly) == 1.5f);
   CHECK(overlay->extraCostPerM(agents[3].poly) == 0.5f);
+  // Smoothing: a 4 m^2 polygon is smaller than a 2 m disc (12.6 m^2), so it takes the density
+  // round its centre (3, 1): its own 3 agents, the fourth is 4.5 m away; not so for a 1 m disc.
+  const PolyDensity& packed = field.polys()[agents[0].poly == field.polys()[0].ref ? 0 : 1];
+  CHECK(packed.centreM == Vec2{3.0f, 1.0f});
+  CHECK(field.smoothedDensityPerM2(packed, 2.0f) == 3.0f / (std::numbers::pi_v<float> * 4.0f));
+  CHECK(field.smoothedDensityPerM2(packed, 1.0f) == 0.75f);
+  CHECK(field.smoothedDensityPerM2(packed, 0.0f) == 0.75f);
+  CHECK(field.costOverlay(1.0f, 2.0f)->extraCostPerM(agents[0].poly) == 3.0f / (std::numbers::pi_v<float> * 4.0f));
   CHECK(field.costOverlay(0.0f) == nullptr);
   CHECK(field.costOverlay(NAN) == nullptr);
 

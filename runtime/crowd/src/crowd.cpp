@@ -114,6 +114,8 @@ AgentResult Crowd::agent(AgentId id) const {
   result.status = CrowdStatus::Ok;
   result.view = {agent->feetM,       agent->velocityMps, agent->headingRad, agent->state,
                  agent->pathPartial, agent->poly,        agent->params};
+  result.view.sensedDensityPerM2 = agent->sensedDensityPerM2;
+  result.view.densityRepaths = agent->densityRepaths;
   return result;
 }
 

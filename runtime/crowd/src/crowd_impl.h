@@ -4,11 +4,13 @@
 /// Threading: owned by one Crowd, used from its thread only.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "agent_grid.h"
 #include "nav/crowd/avoidance.h"
 #include "nav/crowd/crowd.h"
+#include "nav/crowd/density_field.h"
 #include "nav/runtime/nav_query.h"
 
 namespace nav::crowd {
@@ -30,12 +32,16 @@ struct CrowdAgent {
   bool pathPartial = false;
   bool needsPath = false;
   float sinceRepathS = 0;
+  float sinceDensityRepathS = 0;  // since its last density re-path (or its first path)
+  float sensedDensityPerM2 = 0;   // what it sensed at the last tick it sensed
+  uint32_t densityRepaths = 0;
   Vec2 desiredMps;  // pass 1's result: path following with the limits
   Vec2 chosenMps;   // pass 1's result: after avoidance
 };
 
 struct Crowd::Impl {
-  explicit Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig) : query(mesh), config(crowdConfig) {}
+  explicit Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig)
+      : query(mesh), config(crowdConfig), density(crowdConfig.density.cellSizeM) {}
 
   runtime::NavQuery query;
   CrowdConfig config;
@@ -43,6 +49,10 @@ struct Crowd::Impl {
   std::vector<uint32_t> freeSlots;  // removed slots, reused last removed first
   size_t liveCount = 0;
   detail::AgentGrid grid;
+  DensityField density;                                          // rebuilt every tick while enabled
+  std::shared_ptr<const runtime::PolyCostOverlay> densityCosts;  // its overlay (null: none)
+  std::vector<DensityAgent> densityAgents;                       // by slot (dead: NaN feet)
+  std::vector<runtime::PolyRef> densityCorridor;                 // a density re-path's corridor
   // Scratch reused every tick.
   std::vector<runtime::PathCorner> corners;
   std::vector<runtime::PolyRef> crossed;
@@ -63,6 +73,11 @@ struct Crowd::Impl {
   void move(CrowdAgent& agent, float dtS);
   void fixCorridor(CrowdAgent& agent);
   void rebuildGrid();
+  // Density-aware re-routing (density_repath.cpp).
+  void rebuildDensity();
+  runtime::PathOptions pathOptions() const;
+  bool densityRepathDue(CrowdAgent& agent, uint32_t slot, float dtS);
+  void densityRepath(CrowdAgent& agent, CrowdStats& stats);
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);
 };

@@ -45,6 +45,8 @@ CrowdStatus Crowd::update(float dtS) {
   if (!std::isfinite(dtS) || dtS <= 0 || dtS > 1.0f) return CrowdStatus::InvalidInput;
   stats_ = {};
   runtime::SnapshotHold hold(impl_->query);
+  impl_->query.isValid({});  // pins the tick's snapshot before the density field reads it
+  impl_->rebuildDensity();
   impl_->planPaths(dtS, stats_);
   impl_->rebuildGrid();
   for (CrowdAgent& agent : impl_->agents) {
@@ -61,7 +63,8 @@ CrowdStatus Crowd::update(float dtS) {
 }
 
 void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
-  for (CrowdAgent& agent : agents) {
+  for (uint32_t slot = 0; slot < agents.size(); ++slot) {
+    CrowdAgent& agent = agents[slot];
     if (!agent.alive) continue;
     if (!query.isValid(agent.poly)) refind(query, agent.params.filter, agent.feetM, agent.poly);
     if (!agent.hasTarget) continue;
@@ -70,9 +73,13 @@ void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
       continue;
     }
     const bool due = agent.state != AgentState::Arrived && agent.sinceRepathS >= agent.params.repathIntervalS;
-    if (!agent.needsPath && !due && corridorValid(query, agent.corridor)) continue;
-    const runtime::PathResult path =
-        query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM, agent.params.filter, agent.corridor);
+    const bool densityDue = densityRepathDue(agent, slot, dtS);
+    if (!agent.needsPath && !due && corridorValid(query, agent.corridor)) {
+      if (densityDue) densityRepath(agent, stats);
+      continue;
+    }
+    const runtime::PathResult path = query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
+                                                    agent.params.filter, agent.corridor, pathOptions());
     ++stats.pathsPlanned;
     agent.needsPath = false;
     agent.sinceRepathS = 0;

@@ -26,6 +26,16 @@ float polyAreaM2(const TileData& tile, const Poly& poly) {
   return static_cast<float>(std::fabs(twiceArea) * 0.5);
 }
 
+/// The polygon's XZ centre (vertex mean).
+Vec2 polyCentreM(const TileData& tile, const Poly& poly) {
+  float x = 0, z = 0;
+  for (int i = 0; i < poly.vertCount; ++i) {
+    x += tile.verts[poly.verts[i]].x;
+    z += tile.verts[poly.verts[i]].z;
+  }
+  return {x / static_cast<float>(poly.vertCount), z / static_cast<float>(poly.vertCount)};
+}
+
 /// Grid coordinate of `v` metres, clamped to 31 bits so that packing cannot overflow.
 int32_t cellCoordinate(float v, float cellSizeM) {
   const float c = std::floor(v / cellSizeM);
@@ -64,7 +74,7 @@ void DensityField::rebuildPolys(const runtime::Snapshot& snapshot, std::span<con
     const float areaM2 = tile != nullptr ? polyAreaM2(*tile, *poly) : 0.0f;
     if (areaM2 > 0) {
       const auto count = static_cast<uint32_t>(end - i);
-      polys_.push_back({scratch_[i], count, areaM2, static_cast<float>(count) / areaM2});
+      polys_.push_back({scratch_[i], count, areaM2, static_cast<float>(count) / areaM2, polyCentreM(*tile, *poly)});
     }
     i = end;
   }
@@ -113,12 +123,20 @@ float DensityField::densityAroundPerM2(Vec2 centreM, float radiusM, uint32_t exc
   return static_cast<float>(agentsWithin(centreM, radiusM, excludeIndex)) / areaM2;
 }
 
-std::shared_ptr<const runtime::PolyCostOverlay> DensityField::costOverlay(float costWeight) const noexcept {
+float DensityField::smoothedDensityPerM2(const PolyDensity& poly, float smoothingRadiusM) const noexcept {
+  if (!std::isfinite(smoothingRadiusM) || smoothingRadiusM <= 0) return poly.densityPerM2;
+  const float discM2 = std::numbers::pi_v<float> * smoothingRadiusM * smoothingRadiusM;
+  return poly.areaM2 < discM2 ? densityAroundPerM2(poly.centreM, smoothingRadiusM) : poly.densityPerM2;
+}
+
+std::shared_ptr<const runtime::PolyCostOverlay> DensityField::costOverlay(float costWeight,
+                                                                          float smoothingRadiusM) const noexcept {
   if (!std::isfinite(costWeight) || costWeight <= 0) return nullptr;
   try {
     std::vector<runtime::PolyCostEntry> entries;
     entries.reserve(polys_.size());
-    for (const PolyDensity& p : polys_) entries.push_back({p.ref, costWeight * p.densityPerM2});
+    for (const PolyDensity& p : polys_)
+      entries.push_back({p.ref, costWeight * smoothedDensityPerM2(p, smoothingRadiusM)});
     return runtime::PolyCostOverlay::build(entries).overlay;  // null when a product overflowed
   } catch (const std::bad_alloc&) {
     return nullptr;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "nav/crowd/avoidance.h"
+#include "nav/crowd/density_field.h"
 #include "nav/format/geometry.h"
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/poly_ref.h"
@@ -88,6 +89,8 @@ struct AgentView {
                                         ///< walks as close as it can, then Waiting
   runtime::PolyRef poly;                ///< polygon under its feet
   AgentParams params;                   ///< its parameters
+  float sensedDensityPerM2 = 0;         ///< the density it sensed at the last tick it sensed, agents/m^2
+  uint32_t densityRepaths = 0;          ///< its density re-paths since it was added
 };
 
 /// Result of addAgent.
@@ -102,6 +105,24 @@ struct AgentResult {
   AgentView view;                             ///< the agent (default unless Ok)
 };
 
+/// Density-aware re-routing (docs/crowd.md, "Density"): each tick the crowd rebuilds a
+/// DensityField from the agents' feet; an agent following a path senses the density round itself
+/// and round a point lookaheadPolys corridor polygons ahead, and above thresholdPerM2 plans a
+/// path whose A* cost adds costWeight x density per metre, which it takes only when it costs
+/// less than what is left of its own corridor under the same costs. Every other plan of the crowd
+/// uses the same costs while enabled. A field out of its range (NaN included) turns the part it
+/// drives off: no sensing for a radius or threshold that is not positive and finite, no extra
+/// cost for a weight that is not. Threading: plain data.
+struct DensityParams {
+  bool enabled = true;           ///< sense density and route round packed areas
+  float sensingRadiusM = 2.0f;   ///< radius of the sensing circles, metres, (0, 100]
+  uint32_t lookaheadPolys = 10;  ///< the lookahead point: centre of the corridor polygon this many ahead (or the last)
+  float thresholdPerM2 = 1.0f;   ///< sensed density above which a re-path is planned, agents/m^2
+  float costWeight = 1.0f;       ///< extra cost per metre per agent/m^2 of a polygon's density
+  float minRepathIntervalS = 1.0f;  ///< least time between two density re-paths of one agent, seconds
+  float cellSizeM = 1.0f;           ///< side of the density field's sensing cells, metres (>= 0.1)
+};
+
 /// Crowd-wide settings. Threading: plain data.
 struct CrowdConfig {
   AvoidanceParams avoidance;          ///< solver horizons (its maxSpeedMps is each agent's own)
@@ -110,11 +131,14 @@ struct CrowdConfig {
   float separationSlackM = 0.02f;     ///< pairs overlapping by more are pushed apart after moving
   uint32_t separationIterations = 4;  ///< passes of the pairwise projection a tick
   float arrivalDistanceM = 0.05f;     ///< an agent this close to its target has arrived, metres
+  DensityParams density;              ///< density-aware re-routing
 };
 
 /// Counters of the last update(), for tests and tuning.
 struct CrowdStats {
-  uint32_t pathsPlanned = 0;              ///< findPath calls
+  uint32_t pathsPlanned = 0;              ///< findPath calls, density re-paths included
+  uint32_t densityRepaths = 0;            ///< paths planned because an agent sensed density above the threshold
+  uint32_t densityPathsTaken = 0;         ///< of those, the ones cheaper than the agent's corridor (taken)
   uint32_t separatedPairs = 0;            ///< pair projections applied
   float maxOverlapBeforeSeparationM = 0;  ///< deepest pair overlap after moving, before separating
 };
@@ -152,6 +176,8 @@ class Crowd {
   std::vector<AgentId> agentIds() const;
   /// Counters of the last update().
   const CrowdStats& lastStats() const noexcept { return stats_; }
+  /// The density field of the last update() (empty before the first, or with density off).
+  const DensityField& densityField() const noexcept;
 
  private:
   struct Impl;

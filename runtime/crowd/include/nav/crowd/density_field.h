@@ -13,6 +13,8 @@
 /// walking a metre through a polygon costs costWeight x its density extra, so a polygon packed
 /// with 2 agents/m^2 at weight 1 costs 3 per metre instead of 1 (for area cost 1). Units of the
 /// weight: cost per metre per (agent / m^2), i.e. extra metres a metre per agent a square metre.
+/// A polygon smaller than the smoothing disc takes the density round its centre instead of its
+/// own count / area: one agent on a 0.4 m cell is 6 agents/m^2 by count but not a crowd.
 ///
 /// Deterministic: the agents are sorted by polygon and by cell (ties by their index), no
 /// unordered container is iterated, so the same agents give bit-identical answers.
@@ -46,6 +48,7 @@ struct PolyDensity {
   uint32_t agents = 0;     ///< agents whose feet stand on it
   float areaM2 = 0;        ///< its XZ area, m^2
   float densityPerM2 = 0;  ///< agents / areaM2
+  Vec2 centreM;            ///< its XZ centre (vertex mean), metres
 };
 
 /// Agents per square metre per polygon and per grid cell. See the file comment.
@@ -74,9 +77,14 @@ class DensityField {
   float cellSizeM() const noexcept { return cellSizeM_; }
 
   /// The per-polygon view as an A* cost overlay: extra cost per metre = costWeight x density
-  /// (agents/m^2) on every polygon with agents. Null when costWeight is not positive and finite
-  /// (or memory ran out): no overlay, area costs only.
-  std::shared_ptr<const runtime::PolyCostOverlay> costOverlay(float costWeight) const noexcept;
+  /// (agents/m^2) on every polygon with agents, where a polygon of less area than a disc of
+  /// `smoothingRadiusM` takes densityAroundPerM2(its centre, smoothingRadiusM) (0: every polygon
+  /// its own agents / area). Null when costWeight is not positive and finite (or memory ran
+  /// out): no overlay, area costs only.
+  std::shared_ptr<const runtime::PolyCostOverlay> costOverlay(float costWeight,
+                                                              float smoothingRadiusM = 0) const noexcept;
+  /// The density costOverlay gives `poly` (an element of polys()), agents/m^2.
+  float smoothedDensityPerM2(const PolyDensity& poly, float smoothingRadiusM) const noexcept;
 
  private:
   /// An agent in the sensing grid.
