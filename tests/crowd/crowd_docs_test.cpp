@@ -1,5 +1,5 @@
-// docs/crowd.md's parameter tables against the code: every AgentParams and CrowdConfig field's
-// default (and vehicleAgent()'s value) as the tables give them.
+// docs/crowd.md's parameter tables against the code: every AgentParams, CrowdConfig and
+// DensityParams field's default (and vehicleAgent()'s value) as the tables give them.
 
 #include <catch2/catch.hpp>
 
@@ -69,6 +69,27 @@ TEST_CASE("docs/crowd.md gives every crowd setting's default", "[crowd][docs]") 
       {"separationSlackM", config.separationSlackM},
       {"separationIterations", static_cast<float>(config.separationIterations)},
       {"arrivalDistanceM", config.arrivalDistanceM},
+  };
+  for (const auto& [name, value] : fields) {
+    CAPTURE(name);
+    REQUIRE(rows.count(name) == 1);
+    CHECK(rows.at(name)[2] == number(value));
+  }
+}
+
+TEST_CASE("docs/crowd.md gives every density setting's default", "[crowd][docs]") {
+  const auto rows = docRows();
+  const DensityParams density = CrowdConfig{}.density;
+  REQUIRE(rows.count("enabled") == 1);
+  CHECK(rows.at("enabled")[2] == (density.enabled ? "true" : "false"));
+  const std::vector<std::pair<std::string, float>> fields{
+      {"sensingRadiusM", density.sensingRadiusM},
+      {"lookaheadPolys", static_cast<float>(density.lookaheadPolys)},
+      {"thresholdPerM2", density.thresholdPerM2},
+      {"costWeight", density.costWeight},
+      {"minRepathIntervalS", density.minRepathIntervalS},
+      {"cellSizeM", density.cellSizeM},
+      {"smoothingRadiusM", density.smoothingRadiusM},
   };
   for (const auto& [name, value] : fields) {
     CAPTURE(name);

@@ -52,7 +52,7 @@ void Crowd::Impl::rebuildDensity() {
     densityAgents[i] = agent.alive ? DensityAgent{agent.feetM, agent.poly} : DensityAgent{{kNaN, kNaN, kNaN}, {}};
   }
   density.rebuild(*snapshot, densityAgents);
-  densityCosts = density.costOverlay(config.density.costWeight, config.density.sensingRadiusM);
+  densityCosts = density.costOverlay(config.density.costWeight, config.density.smoothingRadiusM);
 }
 
 runtime::PathOptions Crowd::Impl::pathOptions() const {

@@ -2,7 +2,8 @@
 /// @file crowd.h
 /// Crowd: agents that walk a NavMesh. Each agent follows the straight path of its corridor,
 /// avoids its neighbours and the walls near it with avoidanceVelocity(), and moves along the
-/// mesh surface. docs/crowd.md explains the agent model and the update passes.
+/// mesh surface, routing round packed areas (DensityParams, density_field.h). docs/crowd.md
+/// explains the agent model, the update passes and the density re-routing.
 ///
 /// Units: metres, seconds, metres per second, degrees per second for turn rates. +Y is up.
 ///
@@ -121,6 +122,9 @@ struct DensityParams {
   float costWeight = 1.0f;       ///< extra cost per metre per agent/m^2 of a polygon's density
   float minRepathIntervalS = 1.0f;  ///< least time between two density re-paths of one agent, seconds
   float cellSizeM = 1.0f;           ///< side of the density field's sensing cells, metres (>= 0.1)
+  /// A polygon of less area than a disc of this radius costs the density round its centre within
+  /// it, not its own agents / area (so a small polygon with one agent is no crowd), metres.
+  float smoothingRadiusM = 1.0f;
 };
 
 /// Crowd-wide settings. Threading: plain data.
