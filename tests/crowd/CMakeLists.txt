@@ -13,6 +13,9 @@
 #                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
+#   crowd_threads_test        the passes on 1-4 threads and paths on QueryServices of 1-4 workers
+#                             give bit-identical agents; requests superseded, dropped, the fast
+#                             path mode, [crowd][threads] (the determinism cases [concurrency])
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
 #                             within a radius, the cost overlay, [crowd][density]
@@ -29,6 +32,7 @@ nav_add_test(nav_tests_crowd
     crowd_fixture.cpp
     crowd_agents_test.cpp
     crowd_walk_test.cpp
+    crowd_threads_test.cpp
     crowd_docs_test.cpp
     crowd_metrics_test.cpp
     density_field_test.cpp

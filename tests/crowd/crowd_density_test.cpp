@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "crowd_fixture.h"
+#include "nav/runtime/query_service.h"
 
 namespace nav::crowd::test {
 namespace {
@@ -54,13 +55,15 @@ void addStandingCrowd(Crowd& crowd) {
 /// Walkers from the short corridor's mouth to the goal room, with density on or off, for `ticks`.
 /// With `crowdAfterFirstPath` the standing crowd appears after the walkers' first paths were
 /// planned (through the short corridor), and the walkers refresh no path on their own, so only a
-/// density re-path can send them round.
-CorridorRun runCorridors(bool densityOn, int ticks, bool crowdAfterFirstPath = false) {
+/// density re-path can send them round. With `onService` the paths, density re-paths included,
+/// are requests to a QueryService of two workers.
+CorridorRun runCorridors(bool densityOn, int ticks, bool crowdAfterFirstPath = false, bool onService = false) {
   const GridLevel level = twoCorridors();
   auto mesh = nav::test::buildGridMesh(level);
   CrowdConfig config;
   config.density.enabled = densityOn;
-  Crowd crowd(*mesh, config);
+  runtime::QueryService service(*mesh, runtime::QueryServiceConfig{2});
+  Crowd crowd = onService ? Crowd(service, *mesh, config) : Crowd(*mesh, config);
   if (!crowdAfterFirstPath) addStandingCrowd(crowd);
   AgentParams params = humanoidAgent();
   if (crowdAfterFirstPath) params.repathIntervalS = 3600.0f;
@@ -149,11 +152,31 @@ TEST_CASE("a crowd that appears after the paths were planned makes the walkers r
   }
 }
 
+TEST_CASE("density re-paths on a QueryService are compared when they arrive", "[crowd][density][corridor][service]") {
+  const CorridorRun on = runCorridors(true, 2400, true, true);
+  std::printf("crowd density on a service, crowd after the first paths: %u density re-paths, %u taken\n",
+              on.densityRepaths, on.densityPathsTaken);
+  CHECK(on.densityPathsTaken > 0);
+  for (size_t i = 0; i < on.usedLong.size(); ++i) {
+    CAPTURE(i, on.endM[i].x, on.endM[i].z, toString(on.endState[i]));
+    CHECK(on.usedLong[i]);
+    CHECK(on.endState[i] == AgentState::Arrived);
+  }
+  const CorridorRun off = runCorridors(false, 1200, true, true);
+  for (size_t i = 0; i < off.usedLong.size(); ++i) CHECK_FALSE(off.usedLong[i]);
+  CHECK(off.densityRepaths == 0);
+}
+
 TEST_CASE("density re-routing is deterministic", "[crowd][density][determinism]") {
-  const CorridorRun a = runCorridors(true, 300);
-  const CorridorRun b = runCorridors(true, 300);
+  const CorridorRun a = runCorridors(true, 300, true);
+  const CorridorRun b = runCorridors(true, 300, true);
   CHECK(a.bits == b.bits);
   CHECK(a.densityRepaths == b.densityRepaths);
+  CHECK(a.densityRepaths > 0);
+  const CorridorRun c = runCorridors(true, 300, true, true);
+  const CorridorRun d = runCorridors(true, 300, true, true);
+  CHECK(c.bits == d.bits);
+  CHECK(c.densityRepaths == d.densityRepaths);
 }
 
 }  // namespace nav::crowd::test

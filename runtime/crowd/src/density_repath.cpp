@@ -4,7 +4,10 @@
 /// sensing round each path-following agent and round a lookahead point on its corridor, a re-path
 /// whose A* cost adds weight x density per metre when the sensed density passes a threshold, and
 /// the path comparison: the new corridor replaces the agent's only when it costs less than what is
-/// left of the agent's corridor, both costed with the same overlay (NavQuery::pathCost).
+/// left of the agent's corridor, both costed with the same overlay (NavQuery::pathCost). Inline,
+/// the decision and the re-path run on the pass threads (each agent writes only its own slot);
+/// on a QueryService the re-path is a request carrying the tick's overlay, superseding the
+/// agent's pending density request, and compared when its response is applied.
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +46,7 @@ const DensityField& Crowd::densityField() const noexcept { return impl_->density
 void Crowd::Impl::rebuildDensity() {
   densityCosts.reset();
   if (!config.density.enabled) return;
+  query.isValid({});  // pins the current snapshot, which the field reads
   const runtime::Snapshot* snapshot = query.snapshot();
   if (snapshot == nullptr) return;
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -61,42 +65,68 @@ runtime::PathOptions Crowd::Impl::pathOptions() const {
   return options;
 }
 
-bool Crowd::Impl::densityRepathDue(CrowdAgent& agent, uint32_t slot, float dtS) {
+void Crowd::Impl::decideDensityPath(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS) {
   const DensityParams& params = config.density;
+  agent.wantsDensityPath = false;
   agent.sinceDensityRepathS += dtS;
-  if (!params.enabled || !followsPath(agent) || agent.sinceDensityRepathS < params.minRepathIntervalS) return false;
-  const runtime::Snapshot* snapshot = query.snapshot();
-  if (snapshot == nullptr) return false;
+  if (!densityCosts || agent.wantsPath || !followsPath(agent) ||
+      agent.sinceDensityRepathS < params.minRepathIntervalS) {
+    return;
+  }
+  if (agent.pending && !agent.pending->densityCosts) return;  // an ordinary plan is in flight
+  const runtime::Snapshot* snapshot = scratch.query.snapshot();
+  if (snapshot == nullptr) return;
   float sensed = density.densityAroundPerM2(xz(agent.feetM), params.sensingRadiusM, slot);
   const size_t ahead = std::min<size_t>(params.lookaheadPolys, agent.corridor.size() - 1);
-  const runtime::PolyRef lookahead = agent.corridor[ahead];
   Vec2 centreM;
-  if (polyCentre(*snapshot, lookahead, centreM)) {
+  if (polyCentre(*snapshot, agent.corridor[ahead], centreM)) {
     sensed = std::max(sensed, density.densityAroundPerM2(centreM, params.sensingRadiusM, slot));
   }
   agent.sensedDensityPerM2 = sensed;
-  return std::isfinite(params.thresholdPerM2) && params.thresholdPerM2 > 0 && sensed > params.thresholdPerM2;
+  agent.wantsDensityPath =
+      std::isfinite(params.thresholdPerM2) && params.thresholdPerM2 > 0 && sensed > params.thresholdPerM2;
 }
 
-void Crowd::Impl::densityRepath(CrowdAgent& agent, CrowdStats& stats) {
+bool Crowd::Impl::takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRef>& corridor, runtime::NavQuery& q,
+                                  const runtime::PolyCostOverlay* costs) {
+  // The agent may have walked on since the path was asked for: compare from its polygon on.
+  const auto from = std::find(corridor.begin(), corridor.end(), agent.poly);
+  if (from == corridor.end()) return false;
+  corridor.erase(corridor.begin(), from);
+  const runtime::PathCostResult fresh = q.pathCost(corridor, agent.feetM, agent.targetM, agent.params.filter, costs);
+  const runtime::PathCostResult current =
+      q.pathCost(agent.corridor, agent.feetM, agent.targetM, agent.params.filter, costs);
+  const bool cheaper = fresh.status == runtime::QueryStatus::Ok &&
+                       (current.status != runtime::QueryStatus::Ok || fresh.cost < current.cost);
+  if (cheaper) agent.corridor.swap(corridor);
+  return cheaper;
+}
+
+void Crowd::Impl::densityRepathInline(CrowdAgent& agent, WorkerScratch& scratch) {
+  agent.sinceDensityRepathS = 0;
+  ++agent.densityRepaths;
+  ++scratch.densityRepaths;
+  ++scratch.pathsPlanned;
+  const runtime::PathResult path = scratch.query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
+                                                          agent.params.filter, scratch.densityCorridor, pathOptions());
+  if (!runtime::hasResult(path.status) || scratch.densityCorridor.empty()) return;
+  if (!takeDensityPath(agent, scratch.densityCorridor, scratch.query, densityCosts.get())) return;
+  agent.pathPartial = !path.complete();
+  ++scratch.densityPathsTaken;
+}
+
+void Crowd::Impl::submitDensityPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats) {
+  // submitPath supersedes the agent's pending density request (the service cancels it); an
+  // ordinary refresh stays as due as it was.
+  const float sinceRepathS = agent.sinceRepathS;
+  const bool needsPath = agent.needsPath;
+  submitPath(agent, slot, stats);
+  agent.sinceRepathS = sinceRepathS;
+  agent.needsPath = needsPath;
+  if (agent.pending) agent.pending->densityCosts = densityCosts;
   agent.sinceDensityRepathS = 0;
   ++agent.densityRepaths;
   ++stats.densityRepaths;
-  ++stats.pathsPlanned;
-  const runtime::PathResult path = query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
-                                                  agent.params.filter, densityCorridor, pathOptions());
-  if (!runtime::hasResult(path.status) || densityCorridor.empty()) return;
-  const runtime::PolyCostOverlay* costs = densityCosts.get();
-  const runtime::PathCostResult fresh =
-      query.pathCost(densityCorridor, agent.feetM, agent.targetM, agent.params.filter, costs);
-  const runtime::PathCostResult current =
-      query.pathCost(agent.corridor, agent.feetM, agent.targetM, agent.params.filter, costs);
-  const bool cheaper = fresh.status == runtime::QueryStatus::Ok &&
-                       (current.status != runtime::QueryStatus::Ok || fresh.cost < current.cost);
-  if (!cheaper) return;
-  agent.corridor.swap(densityCorridor);
-  agent.pathPartial = !path.complete();
-  ++stats.densityPathsTaken;
 }
 
 }  // namespace nav::crowd
