@@ -146,7 +146,7 @@ struct CrowdConfig {
   /// the next, update() waiting for it if need be (deterministic); false, a response is applied at
   /// the first tick that finds it ready (update() never waits; the timing decides the result).
   bool deterministicPaths = true;
-  DensityParams density;              ///< density-aware re-routing
+  DensityParams density;  ///< density-aware re-routing
 };
 
 /// Counters of the last update(), for tests and tuning.
@@ -157,7 +157,7 @@ struct CrowdStats {
   uint32_t pathsPending = 0;       ///< requests still in flight when update() returned
   uint32_t densityRepaths = 0;     ///< paths planned or requested because an agent sensed density above the threshold
   uint32_t densityPathsTaken = 0;  ///< density re-paths cheaper than the agent's corridor (taken)
-  uint32_t separatedPairs = 0;            ///< pair projections applied
+  uint32_t separatedPairs = 0;     ///< pair projections applied
   float maxOverlapBeforeSeparationM = 0;  ///< deepest pair overlap after moving, before separating
 };
 
