@@ -109,6 +109,7 @@ Result<CrowdRunResult> runNavbakeCrowd(const BenchCrowdOptions& options, runtime
                                        runtime::NavQuery& query, const std::vector<CrowdTrip>& trips,
                                        ScenarioRandom& random) {
   crowd::CrowdConfig config;
+  config.density.enabled = !options.noDensity;
   config.threads = static_cast<uint32_t>(options.threads);
   std::unique_ptr<runtime::QueryService> service;
   if (options.paths == "service") {
@@ -132,7 +133,9 @@ Result<CrowdRunResult> runNavbakeCrowd(const BenchCrowdOptions& options, runtime
     const auto start = std::chrono::steady_clock::now();
     crowd.update(static_cast<float>(options.dtS));
     run.stats.tickMs.push_back(microsecondsBetween(start, std::chrono::steady_clock::now()) / 1000.0);
-    plans.pathsPlanned += crowd.lastStats().pathsPlanned + crowd.lastStats().pathsRequested;
+    const crowd::CrowdStats& tickStats = crowd.lastStats();
+    plans.pathsPlanned += tickStats.pathsPlanned + tickStats.pathsRequested - tickStats.densityRepaths;
+    run.stats.densityRepaths += tickStats.densityRepaths;
     run.last = measureTick(crowd, tracks, tick, options.dtS, run.stats, plans, newGoals, query);
     replay.frame(run.last);
   }
@@ -205,7 +208,7 @@ Subcommand addBenchCrowd(CLI::App& app) {
                   "inline (default: planned in the crowd's passes) or service (a QueryService)")
       ->check(CLI::IsMember({"inline", "service"}));
   sub->add_option("--seed", options->seed, "seed of the random scenario (default 1)");
-  sub->add_flag("--no-density", options->noDensity, "no density re-routing (the crowd has none yet: no effect)");
+  sub->add_flag("--no-density", options->noDensity, "no density re-routing (CrowdConfig::density.enabled off)");
   sub->add_option("--engine", options->engine, "navbake (default) or detour (DetourCrowd on Recast's navmesh)")
       ->check(CLI::IsMember(kCrowdEngines));
   sub->add_option("--level", options->levelPath, "the level's geometry (.glb), needed by --engine detour")

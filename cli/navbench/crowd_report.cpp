@@ -57,7 +57,7 @@ nlohmann::ordered_json crowdResultJson(const BenchCrowdOptions& options, const C
                                 {"agents_without_path", stats.agentsWithoutPath},
                                 {"path_latency_ticks_max", stats.pathLatencyTicksMax},
                                 {"repaths", stats.repaths},
-                                {"density_repaths", 0},
+                                {"density_repaths", stats.densityRepaths},
                                 {"settled_radius_m", nullptr},
                                 {"threads_requested", options.threads},
                                 {"density", !options.noDensity},

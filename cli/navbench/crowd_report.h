@@ -50,7 +50,8 @@ struct CrowdRunStats {
   float maxPenetrationM = 0;          ///< deepest pair overlap at the end of any tick, metres
   float maxOffMeshM = 0;              ///< farthest feet point from the mesh at the end of any tick, metres
   int pathLatencyTicksMax = 0;        ///< most ticks an agent waited for the path of a new goal
-  uint64_t repaths = 0;               ///< path plans that were not the first of a goal
+  uint64_t repaths = 0;               ///< path plans that were not the first of a goal (nor density re-paths)
+  uint64_t densityRepaths = 0;        ///< density-triggered re-paths (CrowdStats::densityRepaths)
   uint64_t agentsWithoutPath = 0;     ///< agents never given a path, at the end
   nlohmann::ordered_json engineFields = nlohmann::ordered_json::object();  ///< keys of one engine only
 };

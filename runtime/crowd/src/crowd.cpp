@@ -46,7 +46,7 @@ const CrowdAgent* Crowd::Impl::find(AgentId id) const { return const_cast<Impl*>
 
 Crowd::Impl::Impl(const runtime::NavMesh& mesh, const CrowdConfig& crowdConfig, runtime::QueryService* service)
     : query(mesh), config(crowdConfig), paths(service), serviceIdBase(nextServiceIdBase()),
-      pool(resolveThreads(crowdConfig.threads)) {
+      pool(resolveThreads(crowdConfig.threads)), density(crowdConfig.density.cellSizeM) {
   for (uint32_t worker = 0; worker < pool.threadCount(); ++worker)
     workers.push_back(std::make_unique<WorkerScratch>(mesh, worker));
 }
@@ -152,6 +152,8 @@ AgentResult Crowd::agent(AgentId id) const {
   result.status = CrowdStatus::Ok;
   result.view = {agent->feetM,       agent->velocityMps, agent->headingRad, agent->state,
                  agent->pathPartial, agent->poly,        agent->params};
+  result.view.sensedDensityPerM2 = agent->sensedDensityPerM2;
+  result.view.densityRepaths = agent->densityRepaths;
   return result;
 }
 

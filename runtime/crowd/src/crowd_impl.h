@@ -15,6 +15,7 @@
 #include "agent_grid.h"
 #include "nav/crowd/avoidance.h"
 #include "nav/crowd/crowd.h"
+#include "nav/crowd/density_field.h"
 #include "nav/runtime/nav_query.h"
 #include "nav/runtime/query_service.h"
 #include "task_pool.h"
@@ -26,6 +27,8 @@ struct PendingPathRequest {
   runtime::PathTicket ticket;
   std::future<runtime::PathResponse> response;
   uint32_t targetSerial = 0;  // the agent's targetSerial when it was submitted
+  /// A density re-path: taken only when cheaper than the agent's corridor under these costs.
+  std::shared_ptr<const runtime::PolyCostOverlay> densityCosts;
 };
 
 /// One agent slot.
@@ -47,6 +50,10 @@ struct CrowdAgent {
   bool needsPath = false;
   bool wantsPath = false;  // planning decided this tick: a path is due
   float sinceRepathS = 0;
+  float sinceDensityRepathS = 0;  // since its last density re-path (or its first path)
+  float sensedDensityPerM2 = 0;   // what it sensed at the last tick it sensed
+  uint32_t densityRepaths = 0;
+  bool wantsDensityPath = false;              // planning decided this tick: a density re-path is due
   std::optional<PendingPathRequest> pending;  // on the QueryService
   // The straight path's corners after the agent's position (the start corner dropped), planned
   // on `cornersPoly`; planned again when stale, when the agent is on another polygon, and every
@@ -82,6 +89,9 @@ struct WorkerScratch {
   std::vector<AvoidanceSegment> segments;
   std::vector<runtime::PolyRef> visitedPolys;               // wall search scratch
   uint32_t pathsPlanned = 0;                                // findPath calls of this tick
+  uint32_t densityRepaths = 0;                              // density re-paths of this tick
+  uint32_t densityPathsTaken = 0;                           // of those, taken
+  std::vector<runtime::PolyRef> densityCorridor;            // a density re-path's corridor
   std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: pairs (i < j) found
   float deepestOverlapM = 0;                                // separation: deepest overlap seen
 };
@@ -100,6 +110,9 @@ struct Crowd::Impl {
   detail::TaskPool pool;
   std::vector<std::unique_ptr<WorkerScratch>> workers;  // one a pool thread
   detail::AgentGrid grid;
+  DensityField density;                                          // rebuilt every tick while enabled
+  std::shared_ptr<const runtime::PolyCostOverlay> densityCosts;  // its overlay (null: none)
+  std::vector<DensityAgent> densityAgents;                       // by slot (dead: NaN feet)
   // The agents as the current pass reads them (rebuildGrid), by slot.
   std::vector<Vec2> positions;
   std::vector<Vec2> velocities;
@@ -129,6 +142,14 @@ struct Crowd::Impl {
   void move(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
   void fixCorridor(CrowdAgent& agent);
   void rebuildGrid();
+  // Density-aware re-routing (density_repath.cpp).
+  void rebuildDensity();
+  runtime::PathOptions pathOptions() const;
+  void decideDensityPath(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS);
+  void densityRepathInline(CrowdAgent& agent, WorkerScratch& scratch);
+  void submitDensityPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
+  bool takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRef>& corridor, runtime::NavQuery& query,
+                       const runtime::PolyCostOverlay* costs);
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);
   void findOverlaps(uint32_t i, WorkerScratch& scratch);

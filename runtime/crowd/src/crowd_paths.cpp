@@ -52,6 +52,7 @@ void Crowd::Impl::applyPaths(CrowdStats& stats) {
     }
     runtime::PathResponse response = agent.pending->response.get();
     const bool current = agent.alive && agent.hasTarget && agent.pending->targetSerial == agent.targetSerial;
+    const std::shared_ptr<const runtime::PolyCostOverlay> requestCosts = std::move(agent.pending->densityCosts);
     agent.pending.reset();
     if (!current) continue;
     if (response.cancelled()) {
@@ -59,6 +60,13 @@ void Crowd::Impl::applyPaths(CrowdStats& stats) {
       continue;
     }
     ++stats.pathsApplied;
+    if (requestCosts) {  // a density re-path: only when cheaper (density_repath.cpp)
+      if (response.found() && takeDensityPath(agent, response.corridor, query, requestCosts.get())) {
+        agent.pathPartial = !response.complete();
+        ++stats.densityPathsTaken;
+      }
+      continue;
+    }
     const bool hasCorridor = response.found() && !response.corridor.empty();
     const bool complete = response.complete();
     if (hasCorridor) agent.corridor = std::move(response.corridor);
@@ -68,16 +76,23 @@ void Crowd::Impl::applyPaths(CrowdStats& stats) {
 }
 
 void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
-  for (auto& scratch : workers) scratch->pathsPlanned = 0;
-  forEachAgent([&](CrowdAgent& agent, uint32_t, WorkerScratch& scratch) {
+  for (auto& scratch : workers) scratch->pathsPlanned = scratch->densityRepaths = scratch->densityPathsTaken = 0;
+  forEachAgent([&](CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
     decidePath(agent, scratch, dtS);
+    decideDensityPath(agent, slot, scratch, dtS);
     if (agent.wantsPath && paths == nullptr) planInline(agent, scratch);
+    if (agent.wantsDensityPath && paths == nullptr) densityRepathInline(agent, scratch);
   });
-  for (auto& scratch : workers) stats.pathsPlanned += scratch->pathsPlanned;
+  for (auto& scratch : workers) {
+    stats.pathsPlanned += scratch->pathsPlanned;
+    stats.densityRepaths += scratch->densityRepaths;
+    stats.densityPathsTaken += scratch->densityPathsTaken;
+  }
   if (paths == nullptr) return;
   for (uint32_t slot = 0; slot < agents.size(); ++slot) {
     CrowdAgent& agent = agents[slot];
     if (agent.alive && agent.wantsPath) submitPath(agent, slot, stats);
+    if (agent.alive && agent.wantsDensityPath) submitDensityPath(agent, slot, stats);
     if (agent.pending) ++stats.pathsPending;
   }
 }
@@ -96,7 +111,7 @@ void Crowd::Impl::decidePath(CrowdAgent& agent, WorkerScratch& scratch, float dt
 
 void Crowd::Impl::planInline(CrowdAgent& agent, WorkerScratch& scratch) {
   const runtime::PathResult path = scratch.query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
-                                                          agent.params.filter, agent.corridor);
+                                                          agent.params.filter, agent.corridor, pathOptions());
   ++scratch.pathsPlanned;
   takePath(agent, runtime::hasResult(path.status), path.complete());
 }
@@ -108,10 +123,11 @@ void Crowd::Impl::submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats
   request.end = agent.targetM;
   request.halfExtents = kRequestHalfExtentsM;
   request.filter = agent.params.filter;
-  request.modifiers.funnel = false;  // the crowd follows the corridor's straight path itself
+  request.modifiers.funnel = false;    // the crowd follows the corridor's straight path itself
+  request.costOverlay = densityCosts;  // null with density off
   dropPending(agent);
   runtime::PendingPath submitted = paths->submit(request);
-  agent.pending = PendingPathRequest{submitted.ticket, std::move(submitted.response), agent.targetSerial};
+  agent.pending = PendingPathRequest{submitted.ticket, std::move(submitted.response), agent.targetSerial, nullptr};
   agent.needsPath = false;
   agent.sinceRepathS = 0;
   ++stats.pathsRequested;

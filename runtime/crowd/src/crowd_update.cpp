@@ -1,5 +1,6 @@
 /// @file crowd_update.cpp
-/// Crowd::update: paths at the tick boundary (crowd_paths.cpp), pass 1 (every agent's desired
+/// Crowd::update: paths at the tick boundary (crowd_paths.cpp; the density field and density
+/// re-paths, density_repath.cpp), pass 1 (every agent's desired
 /// and avoidance velocity from the state at the start of the tick, nothing moves), pass 2 (moves
 /// along the surface and corridor fix-up), then the overlap projection (separation.cpp). Passes
 /// 1 and 2 run on the crowd's pool, an agent at a time, each agent writing only its own slot.
@@ -48,6 +49,7 @@ CrowdStatus Crowd::update(float dtS) {
   if (!std::isfinite(dtS) || dtS <= 0 || dtS > 1.0f) return CrowdStatus::InvalidInput;
   stats_ = {};
   impl_->applyPaths(stats_);
+  impl_->rebuildDensity();
   impl_->planPaths(dtS, stats_);
   impl_->rebuildGrid();
   impl_->forEachAgent([&](CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {

@@ -2,7 +2,8 @@
 /// @file crowd.h
 /// Crowd: agents that walk a NavMesh. Each agent follows the straight path of its corridor,
 /// avoids its neighbours and the walls near it with avoidanceVelocity(), and moves along the
-/// mesh surface. docs/crowd.md explains the agent model and the update passes.
+/// mesh surface, routing round packed areas (DensityParams, density_field.h). docs/crowd.md
+/// explains the agent model, the update passes and the density re-routing.
 ///
 /// Units: metres, seconds, metres per second, degrees per second for turn rates. +Y is up.
 ///
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "nav/crowd/avoidance.h"
+#include "nav/crowd/density_field.h"
 #include "nav/format/geometry.h"
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/poly_ref.h"
@@ -94,6 +96,8 @@ struct AgentView {
                                         ///< walks as close as it can, then Waiting
   runtime::PolyRef poly;                ///< polygon under its feet
   AgentParams params;                   ///< its parameters
+  float sensedDensityPerM2 = 0;         ///< the density it sensed at the last tick it sensed, agents/m^2
+  uint32_t densityRepaths = 0;          ///< its density re-paths since it was added
 };
 
 /// Result of addAgent.
@@ -106,6 +110,27 @@ struct AddAgentResult {
 struct AgentResult {
   CrowdStatus status = CrowdStatus::StaleId;  ///< Ok or StaleId
   AgentView view;                             ///< the agent (default unless Ok)
+};
+
+/// Density-aware re-routing (docs/crowd.md, "Density"): each tick the crowd rebuilds a
+/// DensityField from the agents' feet; an agent following a path senses the density round itself
+/// and round a point lookaheadPolys corridor polygons ahead, and above thresholdPerM2 plans a
+/// path whose A* cost adds costWeight x density per metre, which it takes only when it costs
+/// less than what is left of its own corridor under the same costs. Every other plan of the crowd
+/// uses the same costs while enabled. A field out of its range (NaN included) turns the part it
+/// drives off: no sensing for a radius or threshold that is not positive and finite, no extra
+/// cost for a weight that is not. Threading: plain data.
+struct DensityParams {
+  bool enabled = true;           ///< sense density and route round packed areas
+  float sensingRadiusM = 2.0f;   ///< radius of the sensing circles, metres, (0, 100]
+  uint32_t lookaheadPolys = 10;  ///< the lookahead point: centre of the corridor polygon this many ahead (or the last)
+  float thresholdPerM2 = 1.0f;   ///< sensed density above which a re-path is planned, agents/m^2
+  float costWeight = 1.0f;       ///< extra cost per metre per agent/m^2 of a polygon's density
+  float minRepathIntervalS = 1.0f;  ///< least time between two density re-paths of one agent, seconds
+  float cellSizeM = 1.0f;           ///< side of the density field's sensing cells, metres (>= 0.1)
+  /// A polygon of less area than a disc of this radius costs the density round its centre within
+  /// it, not its own agents / area (so a small polygon with one agent is no crowd), metres.
+  float smoothingRadiusM = 1.0f;
 };
 
 /// Crowd-wide settings. Threading: plain data.
@@ -121,15 +146,18 @@ struct CrowdConfig {
   /// the next, update() waiting for it if need be (deterministic); false, a response is applied at
   /// the first tick that finds it ready (update() never waits; the timing decides the result).
   bool deterministicPaths = true;
+  DensityParams density;  ///< density-aware re-routing
 };
 
 /// Counters of the last update(), for tests and tuning.
 struct CrowdStats {
-  uint32_t pathsPlanned = 0;              ///< paths planned inline (findPath calls)
-  uint32_t pathsRequested = 0;            ///< path requests submitted to the QueryService
-  uint32_t pathsApplied = 0;              ///< QueryService responses applied to agents
-  uint32_t pathsPending = 0;              ///< requests still in flight when update() returned
-  uint32_t separatedPairs = 0;            ///< pair projections applied
+  uint32_t pathsPlanned = 0;       ///< paths planned inline (findPath calls), density re-paths included
+  uint32_t pathsRequested = 0;     ///< path requests submitted to the QueryService, density re-paths included
+  uint32_t pathsApplied = 0;       ///< QueryService responses applied to agents
+  uint32_t pathsPending = 0;       ///< requests still in flight when update() returned
+  uint32_t densityRepaths = 0;     ///< paths planned or requested because an agent sensed density above the threshold
+  uint32_t densityPathsTaken = 0;  ///< density re-paths cheaper than the agent's corridor (taken)
+  uint32_t separatedPairs = 0;     ///< pair projections applied
   float maxOverlapBeforeSeparationM = 0;  ///< deepest pair overlap after moving, before separating
 };
 
@@ -174,6 +202,8 @@ class Crowd {
   uint32_t threadCount() const noexcept;
   /// True when paths are planned on a QueryService.
   bool pathsOnService() const noexcept;
+  /// The density field of the last update() (empty before the first, or with density off).
+  const DensityField& densityField() const noexcept;
 
  private:
   struct Impl;
