@@ -16,6 +16,10 @@
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   crowd_docs_test           docs/crowd.md's parameter tables match the defaults, [crowd][docs]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
+# A second executable, because it links nav::bake (nav::crowd itself never does):
+#   crowd_plaza_test          the must-hold numbers of navbench crowd's convergence, opposing and
+#                             crossing scenarios (100 agents) on the baked plaza sample, with the
+#                             bench's own trips (cli/navbench/crowd_scenarios.cpp), [crowd][plaza]
 nav_add_test(nav_tests_crowd
   SOURCES
     avoidance_sim.cpp
@@ -30,5 +34,12 @@ nav_add_test(nav_tests_crowd
   LIBS nav::crowd)
 target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src
                                                    ${PROJECT_SOURCE_DIR}/tests/runtime)
+
+nav_add_test(nav_tests_crowd_plaza
+  SOURCES
+    crowd_plaza_test.cpp
+    ${PROJECT_SOURCE_DIR}/cli/navbench/crowd_scenarios.cpp
+  LIBS nav::crowd nav::bake nav::format)
+target_include_directories(nav_tests_crowd_plaza PRIVATE ${PROJECT_SOURCE_DIR}/cli/navbench)
 
 nav_check_test_sources()
