@@ -6,6 +6,7 @@ add_library(nav_crowd STATIC
   src/avoidance.cpp
   src/boundary.cpp
   src/crowd.cpp
+  src/crowd_arrival.cpp
   src/crowd_metrics.cpp
   src/crowd_update.cpp
   src/half_planes.cpp

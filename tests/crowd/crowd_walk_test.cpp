@@ -124,6 +124,29 @@ TEST_CASE("two agents head-on in a 1.2 m corridor pass without overlap and arriv
   CHECK(report.wallCellVisits == 0);
 }
 
+TEST_CASE("two agents of 0.3 m head-on in a 1.2 m corridor: one passes or waits, no overlap, both arrive",
+          "[crowd][walk]") {
+  // Side by side two discs of 0.3 m fill the 1.2 m exactly: they pass touching both walls and
+  // each other, or one waits for the other; either way neither may stop for good.
+  GridLevel level{std::vector<std::string>(3, std::string(40, '.'))};
+  level.cellM = 0.4f;
+  level.tileCells = 8;
+  auto mesh = nav::test::buildGridMesh(level);
+  Crowd crowd(*mesh);
+  std::vector<AgentId> ids{addAt(crowd, cellCenter(level, 1, 1)), addAt(crowd, cellCenter(level, 38, 1))};
+  REQUIRE(crowd.setTarget(ids[0], cellCenter(level, 38, 1)) == CrowdStatus::Ok);
+  REQUIRE(crowd.setTarget(ids[1], cellCenter(level, 1, 1)) == CrowdStatus::Ok);
+  CrowdRunner runner(crowd, *mesh, &level, ids);
+  const CrowdReport& report = runner.runUntilArrived(3000);
+  std::printf("crowd corridor head-on, 0.3 m: last arrival tick %d, deepest overlap %.4f m, off the mesh %.4f m\n",
+              report.lastArrivalTick, report.maxPairPenetrationM, report.maxOffMeshM);
+  CAPTURE(report.ticks, report.maxPairPenetrationM, report.maxOffMeshM, report.wallCellVisits);
+  REQUIRE(runner.allArrived());  // no deadlock
+  CHECK(report.maxPairPenetrationM <= kPenetrationBoundM);
+  CHECK(report.maxOffMeshM <= kOffMeshBoundM);
+  CHECK(report.wallCellVisits == 0);
+}
+
 TEST_CASE("a dense pack converging on one point: the projection keeps overlaps within 2 cm", "[crowd][walk][dense]") {
   const GridLevel level = openLevel(24);
   auto mesh = nav::test::buildGridMesh(level);

@@ -20,6 +20,8 @@ namespace {
 
 /// The shortest time horizon, seconds: shorter or non-positive horizons are raised to it.
 constexpr double kMinHorizonS = 1e-3;
+/// The largest keep-right bias used: larger ones are lowered to it (1 would always take the right leg).
+constexpr double kMaxKeepRightBias = 0.9;
 
 bool isUsable(const AvoidanceAgent& agent) {
   return isFinite(agent.positionM) && isFinite(agent.velocityMps) && std::isfinite(agent.radiusM);
@@ -48,9 +50,12 @@ void buildHalfPlanes(const AvoidanceAgent& self, std::span<const AvoidanceAgent>
   }
   tierEnds[0] = planes.size();
   const double separationS = separationTimeS(dtS, agentHorizonS);
+  const double keepRightBias = std::isnan(params.keepRightBias)
+                                   ? 0.0
+                                   : std::clamp(static_cast<double>(params.keepRightBias), 0.0, kMaxKeepRightBias);
   for (const AvoidanceAgent& other : neighbours) {
     if (!isUsable(other)) continue;
-    if (agentHalfPlane(self, other, agentHorizonS, separationS, plane) != PairState::Unconstrained) {
+    if (agentHalfPlane(self, other, agentHorizonS, separationS, plane, keepRightBias) != PairState::Unconstrained) {
       planes.push_back(plane);
     }
   }

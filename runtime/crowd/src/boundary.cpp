@@ -77,4 +77,18 @@ void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runt
   for (size_t next = 0; next < visitor.visited.size();) visitor.visit(visitor.visited[next], next);
 }
 
+void moveSegmentsAway(std::span<AvoidanceSegment> segments, Vec2 centerM, float byM) {
+  for (AvoidanceSegment& segment : segments) {
+    const float ax = segment.bM.x - segment.aM.x, az = segment.bM.z - segment.aM.z;
+    const float lengthM = std::sqrt(ax * ax + az * az);
+    if (lengthM <= 1e-6f) continue;
+    float nx = -az / lengthM, nz = ax / lengthM;  // a unit normal of the segment
+    const float side = nx * (centerM.x - segment.aM.x) + nz * (centerM.z - segment.aM.z);
+    if (side == 0) continue;
+    if (side > 0) nx = -nx, nz = -nz;  // now pointing away from the centre
+    segment.aM = {segment.aM.x + nx * byM, segment.aM.z + nz * byM};
+    segment.bM = {segment.bM.x + nx * byM, segment.bM.z + nz * byM};
+  }
+}
+
 }  // namespace nav::crowd::detail

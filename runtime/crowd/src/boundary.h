@@ -23,4 +23,9 @@ void collectWallSegments(const runtime::Snapshot& snapshot, std::span<const runt
 /// Distance from `pointM` to the segment a-b in XZ, metres.
 float distanceToSegmentM(Vec2 pointM, Vec2 aM, Vec2 bM);
 
+/// Moves each of `segments` `byM` farther from `centerM`, along its normal: the agent may then
+/// come that much closer to the wall than its radius (its feet point stays on the mesh). A
+/// segment whose line passes through `centerM` is left where it is.
+void moveSegmentsAway(std::span<AvoidanceSegment> segments, Vec2 centerM, float byM);
+
 }  // namespace nav::crowd::detail

@@ -30,8 +30,10 @@ struct CrowdAgent {
   bool pathPartial = false;
   bool needsPath = false;
   float sinceRepathS = 0;
-  Vec2 desiredMps;  // pass 1's result: path following with the limits
-  Vec2 chosenMps;   // pass 1's result: after avoidance
+  Vec3 arrivedAtM;                // where it stood when it arrived: the drift is measured from here
+  bool arrivedByContact = false;  // arrived short of the target, stopped by agents arrived there
+  Vec2 desiredMps;                // pass 1's result: path following with the limits
+  Vec2 chosenMps;                 // pass 1's result: after avoidance
 };
 
 struct Crowd::Impl {
@@ -62,6 +64,7 @@ struct Crowd::Impl {
   void avoid(uint32_t index, float dtS);
   void move(CrowdAgent& agent, float dtS);
   void fixCorridor(CrowdAgent& agent);
+  void updateCrowdedArrival(CrowdAgent& agent, bool wantsToWalk);
   void rebuildGrid();
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "boundary.h"
+#include "crowd_arrival.h"
 #include "crowd_impl.h"
 #include "steering.h"
 #include "surface_move.h"
@@ -20,8 +21,18 @@ constexpr size_t kCornerWindow = 8;
 constexpr size_t kWallSeedPolys = 4;
 /// How much farther than its radius an agent keeps from the wall vertex a path turns round, metres.
 constexpr float kCornerMarginM = 0.1f;
-/// An agent pushed this far from its target after arriving walks back, metres.
+/// How much closer than its radius an agent may come to a wall, metres: two agents whose
+/// diameters add up to a corridor's width can pass each other in it.
+constexpr float kWallToleranceM = 0.02f;
+/// An agent pushed this far from where it arrived walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
+/// A blocked agent this close to an agent arrived at its target, between it and the target, has
+/// arrived as near as it can (crowd_arrival.h), metres of gap.
+constexpr float kArrivalContactGapM = 0.05f;
+/// Of its max speed, the speed below which an agent is tested for resting on agents arrived.
+constexpr float kRestingSpeedFraction = 0.25f;
+/// An agent arrived that way walks on when no such agent is this close any more, metres of gap.
+constexpr float kArrivalReleaseGapM = 0.2f;
 
 float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
@@ -113,6 +124,8 @@ void Crowd::Impl::steer(CrowdAgent& agent, float dtS) {
   if (straight.cornersNeeded > count) target.remainingM = 1e9f;
   if (target.valid && target.remainingM <= config.arrivalDistanceM) {
     agent.state = agent.pathPartial ? AgentState::Waiting : AgentState::Arrived;
+    agent.arrivedAtM = agent.targetM;
+    agent.arrivedByContact = false;
     agent.velocityMps = {};
     if (!agent.pathPartial) agent.corridor.resize(1);
     return;
@@ -141,6 +154,7 @@ void Crowd::Impl::avoid(uint32_t index, float dtS) {
       agent.params.radiusM * 2 + agent.params.maxSpeedMps * std::max(params.obstacleTimeHorizonS, dtS);
   if (const runtime::Snapshot* snapshot = query.snapshot()) {
     detail::collectWallSegments(*snapshot, std::span(seeds, seedCount), positionM, wallRangeM, segments);
+    detail::moveSegmentsAway(segments, positionM, kWallToleranceM);
   }
   const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM};
   agent.chosenMps = avoidanceVelocity(self, neighbours, segments, agent.desiredMps, params, dtS);
@@ -160,14 +174,35 @@ void Crowd::Impl::move(CrowdAgent& agent, float dtS) {
   agent.poly = moved.poly;
   agent.velocityMps = {(agent.feetM.x - startM.x) / dtS, (agent.feetM.z - startM.z) / dtS};
   fixCorridor(agent);
-  if (agent.state == AgentState::Moving || agent.state == AgentState::Waiting) {
+  const bool walking = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
+  if (walking) {
     const bool wantsToMove = length(agent.desiredMps) > 0.05f * agent.params.maxSpeedMps;
     const bool blocked = wantsToMove && length(agent.velocityMps) < 0.05f * agent.params.maxSpeedMps;
     if (!agent.pathPartial || wantsToMove) agent.state = blocked ? AgentState::Waiting : AgentState::Moving;
   }
-  if (agent.state == AgentState::Arrived && length({agent.feetM.x - agent.targetM.x, agent.feetM.z - agent.targetM.z}) >
-                                                std::max(kArrivedDriftM, agent.params.radiusM)) {
+  // Only a slowed agent can rest on others (and the neighbour search is left out for the rest).
+  updateCrowdedArrival(agent, walking && length(agent.velocityMps) < kRestingSpeedFraction * agent.params.maxSpeedMps);
+  if (agent.state == AgentState::Arrived &&
+      length({agent.feetM.x - agent.arrivedAtM.x, agent.feetM.z - agent.arrivedAtM.z}) >
+          std::max(kArrivedDriftM, agent.params.radiusM)) {
     agent.state = AgentState::Moving;
+    agent.needsPath = true;
+  }
+}
+
+void Crowd::Impl::updateCrowdedArrival(CrowdAgent& agent, bool wantsToWalk) {
+  const auto index = static_cast<uint32_t>(&agent - agents.data());
+  if (wantsToWalk && !agent.pathPartial &&
+      detail::restsOnArrivedAtTarget(agents, index, grid, kArrivalContactGapM, neighbourIndices)) {
+    agent.state = AgentState::Arrived;
+    agent.arrivedAtM = agent.feetM;
+    agent.arrivedByContact = true;
+    agent.velocityMps = {};
+    agent.corridor.resize(1);
+  } else if (agent.state == AgentState::Arrived && agent.arrivedByContact &&
+             !detail::restsOnArrivedAtTarget(agents, index, grid, kArrivalReleaseGapM, neighbourIndices)) {
+    agent.state = AgentState::Moving;  // those in front left: it walks on to the target
+    agent.arrivedByContact = false;
     agent.needsPath = true;
   }
 }

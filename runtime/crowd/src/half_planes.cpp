@@ -2,7 +2,9 @@
 /// ORCA half-planes, after van den Berg et al., "Reciprocal n-Body Collision Avoidance"
 /// (section 4): the velocity obstacle of a neighbour within a time horizon is a cone truncated
 /// by a disc; the smallest change u of the relative velocity that leaves it gives a half-plane
-/// through v + u / 2 (each agent takes half). An obstacle segment gives the half-plane that
+/// through v + u / 2 (each agent takes half). Any line that supports the velocity obstacle would
+/// do as well for the pair's safety: with a keep-right bias the right-hand leg is taken unless the
+/// relative velocity is well to the other side. An obstacle segment gives the half-plane that
 /// keeps the agent on its side of the line tangent to the segment at the closest point.
 
 #include "half_planes.h"
@@ -25,13 +27,15 @@ Vec2d unitOr(Vec2d a, Vec2d fallback) {
 /// The outward normal of the cone's leg nearest to `w` and the signed distance of `relVelocity`
 /// inside the cone (the part of u along the normal). The cone's apex is the origin, its axis
 /// `relPosition` (not zero, and no shorter than radius), its half-angle asin(radius / |relPosition|).
-/// Exactly on the axis, the leg that makes each agent keep to its right is taken.
-std::pair<Vec2d, double> nearestLeg(Vec2d relPosition, Vec2d relVelocity, Vec2d w, double radius) {
+/// The leg that makes each agent keep to its right is taken exactly on the axis, and while `w`
+/// lies less than asin(keepRightBias) to the other side of it.
+std::pair<Vec2d, double> nearestLeg(Vec2d relPosition, Vec2d relVelocity, Vec2d w, double radius,
+                                    double keepRightBias) {
   const double distSq = lengthSq(relPosition);
   const double leg = std::sqrt(distSq - radius * radius);
   const Vec2d p = relPosition;
   Vec2d normal;
-  if (det(p, w) >= 0) {
+  if (det(p, w) >= -keepRightBias * std::sqrt(distSq * lengthSq(w))) {
     const Vec2d direction = Vec2d{p.x * leg - p.z * radius, p.x * radius + p.z * leg} * (1.0 / distSq);
     normal = {-direction.z, direction.x};
   } else {
@@ -72,7 +76,7 @@ double separationTimeS(float dtS, double fallbackS) {
 }
 
 PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double horizonS, double separationS,
-                         HalfPlane& out) {
+                         HalfPlane& out, double keepRightBias) {
   const Vec2d relPosition = toDouble(other.positionM) - toDouble(self.positionM);
   const Vec2d relVelocity = toDouble(self.velocityMps) - toDouble(other.velocityMps);
   const double radius = static_cast<double>(std::max(self.radiusM, 0.0f)) + std::max(other.radiusM, 0.0f);
@@ -90,7 +94,7 @@ PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other
     if (wAlongAxis < 0 && wAlongAxis * wAlongAxis > radius * radius * lengthSq(w)) {
       boundary = nearestOnCutoff(relPosition, w, radius, horizonS);
     } else {
-      boundary = nearestLeg(relPosition, relVelocity, w, radius);
+      boundary = nearestLeg(relPosition, relVelocity, w, radius, keepRightBias);
     }
   }
   const auto [normal, insideMps] = boundary;

@@ -44,9 +44,10 @@ enum class PairState {
 };
 
 /// Agent `self`'s half of the responsibility for avoiding `other` within `horizonS` (> 0).
-/// `separationS` (> 0) is the time in which an overlapping pair separates.
+/// `separationS` (> 0) is the time in which an overlapping pair separates. `keepRightBias` in
+/// [0, 1) (AvoidanceParams::keepRightBias) chooses the cone's leg.
 PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double horizonS, double separationS,
-                         HalfPlane& out);
+                         HalfPlane& out, double keepRightBias = 0);
 
 /// The velocities that keep `self` at least its radius from `segment` for `horizonS` (> 0), or
 /// false when no velocity of at most `maxSpeedMps` could come that close. An overlapping agent

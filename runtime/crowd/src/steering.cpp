@@ -67,7 +67,7 @@ Vec2 desiredVelocity(const SteerTarget& target, Vec2 positionM, const AgentParam
   if (cornerM <= 1e-6f) return {};
   float speedMps = params.maxSpeedMps;
   if (params.slowDownDistanceM > 0 && target.remainingM < params.slowDownDistanceM) {
-    speedMps *= std::max(target.remainingM / params.slowDownDistanceM, 0.05f);
+    speedMps *= std::max(std::sqrt(target.remainingM / params.slowDownDistanceM), 0.05f);
   }
   speedMps = std::min(speedMps, target.remainingM / dtS);
   return {toCorner.x / cornerM * speedMps, toCorner.z / cornerM * speedMps};

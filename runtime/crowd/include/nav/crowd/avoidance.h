@@ -53,6 +53,13 @@ struct AvoidanceParams {
   /// above a walking crowd's 1.2-1.4 m/s (docs/crowd.md: a larger margin deepens the overlaps
   /// of dense crowds).
   float maxSpeedMps = 1.5f;
+  /// How strongly a pair passes keeping to the right, [0, 1): the sine of the angle by which
+  /// the relative velocity may point to the left of the neighbour and still the right-hand leg of
+  /// its velocity obstacle is taken (plain ORCA, 0, takes the nearest leg). Both agents of a
+  /// pair make the same choice, so the pair still avoids each other; a crowd forms lanes and
+  /// roundabouts instead of jams. Outside [0, 0.9] it is clamped to it, NaN counts as 0.
+  /// Default 0; the Crowd's default (CrowdConfig::avoidance) is 0.5, 30 degrees.
+  float keepRightBias = 0.0f;
 };
 
 /// The velocity `self` should move with for the next `dtS` seconds: of the velocities no faster

@@ -104,7 +104,8 @@ struct AgentResult {
 
 /// Crowd-wide settings. Threading: plain data.
 struct CrowdConfig {
-  AvoidanceParams avoidance;          ///< solver horizons (its maxSpeedMps is each agent's own)
+  /// The solver's horizons and pass-right bias (its maxSpeedMps is each agent's own).
+  AvoidanceParams avoidance{.keepRightBias = 0.5f};
   uint32_t maxNeighbours = 10;        ///< neighbours an agent avoids, nearest first
   float neighbourRangeM = 4.0f;       ///< farthest neighbour, centre to centre, metres
   float separationSlackM = 0.02f;     ///< pairs overlapping by more are pushed apart after moving
