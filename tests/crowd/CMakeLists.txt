@@ -10,7 +10,8 @@
 #                             point on a two-storey mesh, the wall segments near an agent, bad
 #                             input, a target on another island, [crowd][agents]
 #   crowd_walk_test           Crowds walking grid levels (crowd_fixture.cpp measures every tick):
-#                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
+#                             round a wall, clearTarget, 20 crossing, a corridor (agents of 0.25
+#                             and of 0.3 m), a dense pack,
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
