@@ -85,7 +85,7 @@ TEST_CASE("navbench crowd: convergence packs the agents round the centre", "[cli
   CHECK(out["overlaps"] == 0);
   const double settledM = out["settled_radius_m"].get<double>();
   CHECK(settledM >= packingRadiusM(30, 0.3));
-  CHECK(settledM <= 2.0 * packingRadiusM(30, 0.3));         // measured: 1.84x (deterministic)
+  CHECK(settledM <= 2.0 * packingRadiusM(30, 0.3));         // measured: 1.81x (deterministic)
   CHECK_NOFAIL(settledM <= 1.3 * packingRadiusM(30, 0.3));  // the goal, not met yet
 }
 
