@@ -1,9 +1,10 @@
 /// @file crowd_arrival.cpp
-/// Arrival at a crowded target (see crowd_arrival.h): the neighbours that count are the Arrived
-/// agents that share the target and touch the agent ahead of it, towards the target. The agent
-/// rests on them, like a grain in a pile under gravity pointing at the target, when two hold it
-/// from both sides (or it touches the one on the target); otherwise it slides round them (the
-/// avoidance's sidestep) into a gap nearer the target. A crowd converging on one point then settles into a
+/// Arrival at a crowded target (see crowd_arrival.h): the neighbours that count are the agents
+/// Arrived or Waiting with the same target that touch the agent ahead of it, towards the target.
+/// The agent rests on them, like a grain in a pile under gravity pointing at the target, when two
+/// hold it from both sides, or one lies straight ahead that is Waiting or stands on the target;
+/// otherwise it slides round them (the solver moves it along their edge) into a gap nearer the
+/// target. A crowd converging on one point then settles into a
 /// dense pack round the agent on the point instead of pressing on it for ever.
 
 #include "crowd_arrival.h"
@@ -24,8 +25,9 @@ constexpr size_t kMaxCandidates = 12;
 /// such, one on each side, leave too narrow a gap between them for the agent (at most
 /// 2 x sin 60 x (2 radii + gap) apart, less than the 4 radii it needs).
 constexpr float kSupportCosine = 0.5f;
-/// The agent standing on the target supports alone an agent that touches it within 15 degrees of
-/// the way to the target (the first shell round it); any other agent has to rest on two.
+/// One neighbour within 15 degrees of the way to the target supports the agent alone when it is
+/// Waiting (blocked itself) or arrived on the target (the first shell round it); an agent that
+/// rested by contact has to be one of two.
 constexpr float kStraightAheadCosine = 0.966f;
 
 float distanceXz(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
@@ -43,8 +45,8 @@ bool restsOnArrivedAtTarget(std::span<const CrowdAgent> agents, uint32_t index, 
   bool left = false, right = false;
   for (uint32_t j : scratch) {
     const CrowdAgent& other = agents[j];
-    const bool settled = other.state == AgentState::Arrived || other.state == AgentState::Waiting;
-    if (!other.alive || !settled || !other.hasTarget) continue;
+    const bool stopped = other.state == AgentState::Arrived || other.state == AgentState::Waiting;
+    if (!other.alive || !stopped || !other.hasTarget) continue;
     if (distanceXz(other.targetM, self.targetM) > kSameTargetM) continue;
     const float dx = other.feetM.x - self.feetM.x, dz = other.feetM.z - self.feetM.z;
     const float centresM = std::hypot(dx, dz);

@@ -31,7 +31,7 @@ struct CrowdAgent {
   bool needsPath = false;
   float sinceRepathS = 0;
   Vec3 arrivedAtM;                // where it stood when it arrived: the drift is measured from here
-  bool arrivedByContact = false;  // arrived short of the target, stopped by agents arrived there
+  bool arrivedByContact = false;  // Arrived short of the target, resting on agents stopped there
   Vec2 desiredMps;                // pass 1's result: path following with the limits
   Vec2 chosenMps;                 // pass 1's result: after avoidance
 };

@@ -26,8 +26,8 @@ constexpr float kCornerMarginM = 0.1f;
 constexpr float kWallToleranceM = 0.02f;
 /// An agent pushed this far from where it arrived walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
-/// A blocked agent this close to an agent arrived at its target, between it and the target, has
-/// arrived as near as it can (crowd_arrival.h), metres of gap.
+/// A slowed agent that rests on agents stopped at its target with gaps of at most this has
+/// arrived as near as it can (crowd_arrival.h), metres.
 constexpr float kArrivalContactGapM = 0.05f;
 /// Of its max speed, the speed below which an agent is tested for resting on agents arrived.
 constexpr float kRestingSpeedFraction = 0.25f;
@@ -186,6 +186,7 @@ void Crowd::Impl::move(CrowdAgent& agent, float dtS) {
       length({agent.feetM.x - agent.arrivedAtM.x, agent.feetM.z - agent.arrivedAtM.z}) >
           std::max(kArrivedDriftM, agent.params.radiusM)) {
     agent.state = AgentState::Moving;
+    agent.arrivedByContact = false;
     agent.needsPath = true;
   }
 }
