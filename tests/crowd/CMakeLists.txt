@@ -10,7 +10,8 @@
 #                             point on a two-storey mesh, the wall segments near an agent, bad
 #                             input, a target on another island, [crowd][agents]
 #   crowd_walk_test           Crowds walking grid levels (crowd_fixture.cpp measures every tick):
-#                             round a wall, clearTarget, 20 crossing, a corridor, a dense pack,
+#                             round a wall, clearTarget, 20 crossing, a corridor (agents of 0.25
+#                             and of 0.3 m), a dense pack,
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
 #   crowd_threads_test        the passes on 1-4 threads and paths on QueryServices of 1-4 workers
@@ -24,6 +25,11 @@
 #                             [crowd][density][corridor]
 #   crowd_docs_test           docs/crowd.md's parameter tables match the defaults, [crowd][docs]
 # The grid levels come from tests/runtime (service_fixture.cpp, core_fixtures.h).
+# A second executable, because it links nav::bake (nav::crowd itself never does):
+#   crowd_plaza_test          the must-hold numbers of navbench crowd's convergence, opposing and
+#                             crossing scenarios (100 agents) on the baked plaza sample, with the
+#                             bench's own trips (cli/navbench/crowd_scenarios.cpp), [crowd][plaza]
+#                             (the crossing's 1.5x arrival check, not met yet, is [!mayfail])
 nav_add_test(nav_tests_crowd
   SOURCES
     avoidance_sim.cpp
@@ -41,5 +47,12 @@ nav_add_test(nav_tests_crowd
   LIBS nav::crowd)
 target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime/crowd/src
                                                    ${PROJECT_SOURCE_DIR}/tests/runtime)
+
+nav_add_test(nav_tests_crowd_plaza
+  SOURCES
+    crowd_plaza_test.cpp
+    ${PROJECT_SOURCE_DIR}/cli/navbench/crowd_scenarios.cpp
+  LIBS nav::crowd nav::bake nav::format)
+target_include_directories(nav_tests_crowd_plaza PRIVATE ${PROJECT_SOURCE_DIR}/cli/navbench)
 
 nav_check_test_sources()

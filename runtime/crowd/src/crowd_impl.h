@@ -62,6 +62,7 @@ struct CrowdAgent {
   runtime::PolyRef cornersPoly;
   bool cornersStale = true;
   bool cornersTruncated = false;  // the straight path had more corners than the window
+  float remainingM = 1e9f;        // path length to the target at the last tick's steering, metres
   // The wall edges within the avoidance range + kWallMarginM of wallsCenterM, searched from
   // `wallsPoly`; searched again when stale, on another polygon, farther than the margin, and
   // every kWallRefreshTicks ticks (staggered by slot).
@@ -73,8 +74,11 @@ struct CrowdAgent {
   // every kNeighbourRefreshTicks ticks (staggered by slot) or when stale (a new agent).
   std::vector<uint32_t> neighbourSlots;
   bool neighboursStale = true;
-  Vec2 desiredMps;  // pass 1's result: path following with the limits
-  Vec2 chosenMps;   // pass 1's result: after avoidance
+  Vec3 arrivedAtM;                // where it stood when it arrived: the drift is measured from here
+  bool arrivedByContact = false;  // Arrived short of the target, resting on agents stopped there
+  bool mayRest = false;           // pass 2: walking and slowed, so tested for resting on a pack
+  Vec2 desiredMps;                // pass 1's result: path following with the limits
+  Vec2 chosenMps;                 // pass 1's result: after avoidance
 };
 
 /// What one thread of the passes works with.
@@ -118,6 +122,7 @@ struct Crowd::Impl {
   std::vector<Vec2> velocities;
   std::vector<uint8_t> present;                             // 1 for a live slot
   std::vector<uint32_t> liveSlots;                          // live slots in order: what the passes iterate
+  std::vector<uint32_t> arrivalCandidates;                  // settleArrivals scratch
   std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: all workers' pairs
 
   /// The live agent `id` names, or null.
@@ -141,6 +146,8 @@ struct Crowd::Impl {
   void nearestNeighbours(const CrowdAgent& agent, Vec2 positionM, WorkerScratch& scratch) const;
   void move(CrowdAgent& agent, WorkerScratch& scratch, float dtS);
   void fixCorridor(CrowdAgent& agent);
+  void updateCrowdedArrival(CrowdAgent& agent, bool wantsToWalk);
+  void settleArrivals();
   void rebuildGrid();
   // Density-aware re-routing (density_repath.cpp).
   void rebuildDensity();

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "boundary.h"
+#include "crowd_arrival.h"
 #include "crowd_impl.h"
 #include "steering.h"
 #include "surface_move.h"
@@ -21,6 +22,9 @@ constexpr size_t kCornerWindow = 8;
 /// Ticks an agent's straight path is kept while it stays on one polygon (the refreshes of the
 /// agents are spread over these ticks by slot).
 constexpr uint64_t kCornerRefreshTicks = 4;
+/// Within this path length of its target an agent's corners are planned every tick (where it
+/// slows down and threads between agents standing at their targets), metres.
+constexpr float kFinalApproachM = 3.0f;
 /// Corridor polygons (after the agent's own) that seed the wall search.
 constexpr size_t kWallSeedPolys = 4;
 /// The wall search reaches this much farther than the avoidance needs, and its segments serve
@@ -37,8 +41,18 @@ constexpr float kNeighbourMarginM = 0.5f;
 constexpr uint64_t kWallRefreshTicks = 4;
 /// How much farther than its radius an agent keeps from the wall vertex a path turns round, metres.
 constexpr float kCornerMarginM = 0.1f;
-/// An agent pushed this far from its target after arriving walks back, metres.
+/// How much closer than its radius an agent may come to a wall, metres: two agents whose
+/// diameters add up to a corridor's width can pass each other in it.
+constexpr float kWallToleranceM = 0.02f;
+/// An agent pushed this far from where it arrived walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
+/// A slowed agent that rests on agents stopped at its target with gaps of at most this has
+/// arrived as near as it can (crowd_arrival.h), metres.
+constexpr float kArrivalContactGapM = 0.05f;
+/// Of its max speed, the speed below which an agent is tested for resting on agents arrived.
+constexpr float kRestingSpeedFraction = 0.25f;
+/// An agent arrived that way walks on when no such agent is this close any more, metres of gap.
+constexpr float kArrivalReleaseGapM = 0.2f;
 
 float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
@@ -57,6 +71,7 @@ CrowdStatus Crowd::update(float dtS) {
     impl_->avoid(slot, scratch, dtS);
   });
   impl_->forEachAgent([&](CrowdAgent& agent, uint32_t, WorkerScratch& scratch) { impl_->move(agent, scratch, dtS); });
+  impl_->settleArrivals();
   impl_->separate(stats_);
   ++impl_->tick;
   return CrowdStatus::Ok;
@@ -81,7 +96,7 @@ void Crowd::Impl::rebuildGrid() {
 }
 
 void Crowd::Impl::refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
-  const bool due = (tick + slot) % kCornerRefreshTicks == 0;
+  const bool due = (tick + slot) % kCornerRefreshTicks == 0 || agent.remainingM < kFinalApproachM;
   if (!agent.cornersStale && !due && agent.cornersPoly == agent.poly) return;
   std::vector<runtime::PathCorner>& found = scratch.corners;
   found.resize(kCornerWindow);
@@ -107,8 +122,11 @@ void Crowd::Impl::steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch
   detail::SteerTarget target = detail::pickCorner(
       agent.corners, xz(agent.feetM), agent.params.pickNextWaypointDistanceM, agent.params.radiusM + kCornerMarginM);
   if (agent.cornersTruncated) target.remainingM = 1e9f;
+  agent.remainingM = target.valid ? target.remainingM : 1e9f;
   if (target.valid && target.remainingM <= config.arrivalDistanceM) {
     agent.state = agent.pathPartial ? AgentState::Waiting : AgentState::Arrived;
+    agent.arrivedAtM = agent.targetM;
+    agent.arrivedByContact = false;
     agent.velocityMps = {};
     if (!agent.pathPartial) agent.corridor.resize(1);
     return;
@@ -175,6 +193,7 @@ void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
   for (const AvoidanceSegment& wall : agent.walls) {
     if (detail::distanceToSegmentM(positionM, wall.aM, wall.bM) <= wallRangeM) segments.push_back(wall);
   }
+  detail::moveSegmentsAway(segments, positionM, kWallToleranceM);
   const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM};
   agent.chosenMps = avoidanceVelocity(self, neighbours, segments, agent.desiredMps, params, dtS);
 }
@@ -194,14 +213,45 @@ void Crowd::Impl::move(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
   agent.poly = moved.poly;
   agent.velocityMps = {(agent.feetM.x - startM.x) / dtS, (agent.feetM.z - startM.z) / dtS};
   fixCorridor(agent);
-  if (agent.state == AgentState::Moving || agent.state == AgentState::Waiting) {
+  const bool walking = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
+  if (walking) {
     const bool wantsToMove = length(agent.desiredMps) > 0.05f * agent.params.maxSpeedMps;
     const bool blocked = wantsToMove && length(agent.velocityMps) < 0.05f * agent.params.maxSpeedMps;
     if (!agent.pathPartial || wantsToMove) agent.state = blocked ? AgentState::Waiting : AgentState::Moving;
   }
-  if (agent.state == AgentState::Arrived && length({agent.feetM.x - agent.targetM.x, agent.feetM.z - agent.targetM.z}) >
-                                                std::max(kArrivedDriftM, agent.params.radiusM)) {
-    agent.state = AgentState::Moving;
+  // Only a slowed agent can rest on others (and the neighbour search is left out for the rest).
+  agent.mayRest = walking && length(agent.velocityMps) < kRestingSpeedFraction * agent.params.maxSpeedMps;
+}
+
+void Crowd::Impl::settleArrivals() {
+  for (CrowdAgent& agent : agents) {
+    if (!agent.alive) continue;
+    updateCrowdedArrival(agent, agent.mayRest);
+    if (agent.state == AgentState::Arrived &&
+        length({agent.feetM.x - agent.arrivedAtM.x, agent.feetM.z - agent.arrivedAtM.z}) >
+            std::max(kArrivedDriftM, agent.params.radiusM)) {
+      agent.state = AgentState::Moving;
+      agent.arrivedByContact = false;
+      agent.needsPath = true;
+    }
+  }
+}
+
+void Crowd::Impl::updateCrowdedArrival(CrowdAgent& agent, bool wantsToWalk) {
+  const auto index = static_cast<uint32_t>(&agent - agents.data());
+  if (wantsToWalk && !agent.pathPartial &&
+      detail::restsOnArrivedAtTarget(agents, index, grid, kArrivalContactGapM, arrivalCandidates,
+                                     workers[0]->gridScratch)) {
+    agent.state = AgentState::Arrived;
+    agent.arrivedAtM = agent.feetM;
+    agent.arrivedByContact = true;
+    agent.velocityMps = {};
+    agent.corridor.resize(1);
+  } else if (agent.state == AgentState::Arrived && agent.arrivedByContact &&
+             !detail::restsOnArrivedAtTarget(agents, index, grid, kArrivalReleaseGapM, arrivalCandidates,
+                                             workers[0]->gridScratch)) {
+    agent.state = AgentState::Moving;  // those in front left: it walks on to the target
+    agent.arrivedByContact = false;
     agent.needsPath = true;
   }
 }

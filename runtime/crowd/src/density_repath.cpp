@@ -18,6 +18,10 @@
 namespace nav::crowd {
 namespace {
 
+/// Ticks between an agent's density sensings (staggered by slot): a tenth of a second or so at
+/// 30 ticks a second, quick against minRepathIntervalS.
+constexpr uint64_t kSenseTicks = 4;
+
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
 /// The XZ centre (vertex mean) of polygon `ref`; false when the snapshot does not hold it.
@@ -74,6 +78,7 @@ void Crowd::Impl::decideDensityPath(CrowdAgent& agent, uint32_t slot, WorkerScra
     return;
   }
   if (agent.pending && !agent.pending->densityCosts) return;  // an ordinary plan is in flight
+  if ((tick + slot) % kSenseTicks != 0) return;
   const runtime::Snapshot* snapshot = scratch.query.snapshot();
   if (snapshot == nullptr) return;
   float sensed = density.densityAroundPerM2(xz(agent.feetM), params.sensingRadiusM, slot);
@@ -83,8 +88,11 @@ void Crowd::Impl::decideDensityPath(CrowdAgent& agent, uint32_t slot, WorkerScra
     sensed = std::max(sensed, density.densityAroundPerM2(centreM, params.sensingRadiusM, slot));
   }
   agent.sensedDensityPerM2 = sensed;
+  if (!(std::isfinite(params.thresholdPerM2) && params.thresholdPerM2 > 0 && sensed > params.thresholdPerM2)) return;
+  // A crowd round the target itself cannot be walked round (a convergence on one point): the
+  // agent re-paths only for crowds on the way.
   agent.wantsDensityPath =
-      std::isfinite(params.thresholdPerM2) && params.thresholdPerM2 > 0 && sensed > params.thresholdPerM2;
+      density.densityAroundPerM2(xz(agent.targetM), params.sensingRadiusM, slot) <= params.thresholdPerM2;
 }
 
 bool Crowd::Impl::takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRef>& corridor, runtime::NavQuery& q,

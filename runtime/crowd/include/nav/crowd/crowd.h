@@ -135,13 +135,14 @@ struct DensityParams {
 
 /// Crowd-wide settings. Threading: plain data.
 struct CrowdConfig {
-  AvoidanceParams avoidance;          ///< solver horizons (its maxSpeedMps is each agent's own)
-  uint32_t maxNeighbours = 10;        ///< neighbours an agent avoids, nearest first
-  float neighbourRangeM = 4.0f;       ///< farthest neighbour, centre to centre, metres
-  float separationSlackM = 0.02f;     ///< pairs overlapping by more are pushed apart after moving
-  uint32_t separationIterations = 8;  ///< passes of the pairwise projection a tick
-  float arrivalDistanceM = 0.05f;     ///< an agent this close to its target has arrived, metres
-  uint32_t threads = 0;               ///< threads of the passes, the caller's included: 0 = one a core
+  /// The solver's horizons and pass-right bias (its maxSpeedMps is each agent's own).
+  AvoidanceParams avoidance{.keepRightBias = 0.5f};
+  uint32_t maxNeighbours = 10;         ///< neighbours an agent avoids, nearest first
+  float neighbourRangeM = 4.0f;        ///< farthest neighbour, centre to centre, metres
+  float separationSlackM = 0.02f;      ///< pairs overlapping by more are pushed apart after moving
+  uint32_t separationIterations = 16;  ///< passes of the pairwise projection a tick
+  float arrivalDistanceM = 0.05f;      ///< an agent this close to its target has arrived, metres
+  uint32_t threads = 0;                ///< threads of the passes, the caller's included: 0 = one a core
   /// Paths on a QueryService: true, a request submitted at one tick is applied at the start of
   /// the next, update() waiting for it if need be (deterministic); false, a response is applied at
   /// the first tick that finds it ready (update() never waits; the timing decides the result).
