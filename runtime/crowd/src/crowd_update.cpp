@@ -34,9 +34,9 @@ constexpr float kWallMarginM = 0.5f;
 /// maxNeighbours + kSpareNeighbours nearest within neighbourRangeM + kNeighbourMarginM; every
 /// tick the maxNeighbours nearest of them within neighbourRangeM are avoided, at their current
 /// positions and velocities.
-constexpr uint64_t kNeighbourRefreshTicks = 2;
-constexpr uint32_t kSpareNeighbours = 6;
-constexpr float kNeighbourMarginM = 0.5f;
+constexpr uint64_t kNeighbourRefreshTicks = 4;
+constexpr uint32_t kSpareNeighbours = 8;
+constexpr float kNeighbourMarginM = 1.0f;
 /// Ticks the wall segments are kept at most (staggered by slot).
 constexpr uint64_t kWallRefreshTicks = 4;
 /// How much farther than its radius an agent keeps from the wall vertex a path turns round, metres.
