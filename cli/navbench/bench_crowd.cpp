@@ -111,9 +111,12 @@ Result<CrowdRunResult> runNavbakeCrowd(const BenchCrowdOptions& options, runtime
   crowd::CrowdConfig config;
   config.density.enabled = !options.noDensity;
   config.threads = static_cast<uint32_t>(options.threads);
+  config.deterministicPaths = !options.fastPaths;
   std::unique_ptr<runtime::QueryService> service;
   if (options.paths == "service") {
-    service = std::make_unique<runtime::QueryService>(mesh, runtime::QueryServiceConfig{config.threads});
+    const int workers = options.pathThreads > 0 ? options.pathThreads : options.threads;
+    service =
+        std::make_unique<runtime::QueryService>(mesh, runtime::QueryServiceConfig{static_cast<uint32_t>(workers)});
   }
   std::unique_ptr<crowd::Crowd> owned =
       service ? std::make_unique<crowd::Crowd>(*service, mesh, config) : std::make_unique<crowd::Crowd>(mesh, config);
@@ -207,6 +210,12 @@ Subcommand addBenchCrowd(CLI::App& app) {
   sub->add_option("--paths", options->paths,
                   "inline (default: planned in the crowd's passes) or service (a QueryService)")
       ->check(CLI::IsMember({"inline", "service"}));
+  sub->add_option("--path-threads", options->pathThreads,
+                  "with --paths service: the service's worker threads (default: as --threads; 1 = synchronous)")
+      ->check(CLI::Range(0, 64));
+  sub->add_flag("--fast-paths", options->fastPaths,
+                "with --paths service: apply each response at the first tick it is ready (update never waits; "
+                "not deterministic)");
   sub->add_option("--seed", options->seed, "seed of the random scenario (default 1)");
   sub->add_flag("--no-density", options->noDensity, "no density re-routing (CrowdConfig::density.enabled off)");
   sub->add_option("--engine", options->engine, "navbake (default) or detour (DetourCrowd on Recast's navmesh)")

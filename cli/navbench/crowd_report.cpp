@@ -64,6 +64,10 @@ nlohmann::ordered_json crowdResultJson(const BenchCrowdOptions& options, const C
                                 {"seed", options.seed},
                                 {"engine", options.engine},
                                 {"paths", options.engine == "detour" ? "detour" : options.paths},
+                                {"path_threads", options.paths == "service" && options.engine != "detour"
+                                                     ? (options.pathThreads > 0 ? options.pathThreads : options.threads)
+                                                     : 0},
+                                {"fast_paths", options.fastPaths},
                                 {"arrived_within_radius", stats.tripsWithinRadius}};
   if (options.scenario == "convergence") out["settled_radius_m"] = settledRadiusM(run.last);
   for (const auto& [key, value] : stats.engineFields.items()) out[key] = value;

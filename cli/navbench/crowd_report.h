@@ -35,6 +35,8 @@ struct BenchCrowdOptions {
   double dtS = 1.0 / 30.0;         ///< tick, seconds
   int threads = 0;                 ///< --threads; 0 = the machine's cores
   std::string paths = "inline";    ///< --paths: "inline" (in the crowd's passes) or "service" (a QueryService)
+  int pathThreads = 0;             ///< --path-threads: the service's workers; 0 = as --threads
+  bool fastPaths = false;          ///< --fast-paths: responses applied when ready (not deterministic)
   uint64_t seed = 1;               ///< seed of the random scenario
   bool noDensity = false;          ///< --no-density
   std::string replayPath;          ///< --replay-out, empty: none

@@ -99,6 +99,25 @@ TEST_CASE("navbench crowd --paths service: paths from a QueryService, the same f
   }
 }
 
+TEST_CASE("navbench crowd --paths service --path-threads --fast-paths: the crowd on one thread, paths on two",
+          "[cli][bench][crowd]") {
+  const fs::path dir = nav::test::scratchDir("navbench_crowd_fast_paths");
+  const json out = crowdJson({"--scenario", "opposing", "--agents", "40", "--ticks", "1300", "--threads", "1",
+                              "--paths", "service", "--path-threads", "2", "--fast-paths"},
+                             dir);
+  CHECK(out["threads"] == 1);
+  CHECK(out["path_threads"] == 2);
+  CHECK(out["fast_paths"] == true);
+  CHECK(out["paths"] == "service");
+  CHECK(out["agents_without_path"] == 0);
+  CHECK(out["arrived"] == 40);
+  CHECK(out["overlaps"] == 0);
+  CHECK(out["max_off_mesh_m"].get<double>() <= 0.05);
+  const json inlinePaths = crowdJson({"--scenario", "opposing", "--agents", "8", "--ticks", "10"}, dir);
+  CHECK(inlinePaths["path_threads"] == 0);
+  CHECK(inlinePaths["fast_paths"] == false);
+}
+
 TEST_CASE("navbench crowd: convergence packs the agents round the centre", "[cli][bench][crowd]") {
   const fs::path dir = nav::test::scratchDir("navbench_crowd_convergence");
   const json out = crowdJson({"--scenario", "convergence", "--agents", "30", "--ticks", "1500"}, dir);

@@ -150,6 +150,39 @@ TEST_CASE("bad input gives a status, never a NaN", "[crowd][agents][bad_input]")
   CHECK(view.state == AgentState::Moving);
 }
 
+TEST_CASE("zero, huge and extreme radii: refused out of range, finite when walking", "[crowd][agents][bad_input]") {
+  const GridLevel level = openLevel(24);
+  auto mesh = nav::test::buildGridMesh(level);
+  Crowd crowd(*mesh);
+  AgentParams params = humanoidAgent();
+  for (float radiusM : {0.0f, -0.3f, 10.5f, 1e30f, kInf}) {
+    params.radiusM = radiusM;
+    CAPTURE(radiusM);
+    CHECK(crowd.addAgent(nav::test::cellCenter(level, 5, 5), 0, params).status == CrowdStatus::InvalidParams);
+  }
+  CHECK(crowd.agentCount() == 0);
+  // The largest and a tiny valid radius, side by side with a walker: 10 m (larger than the level's
+  // half width) and 1 mm, all three sent across the level for 300 ticks.
+  std::vector<AgentId> ids;
+  for (const auto& [radiusM, x] : {std::pair{10.0f, 12}, std::pair{0.001f, 3}, std::pair{0.3f, 20}}) {
+    params.radiusM = radiusM;
+    ids.push_back(addAt(crowd, nav::test::cellCenter(level, x, 12), params));
+    REQUIRE(crowd.setTarget(ids.back(), nav::test::cellCenter(level, 23 - x, 3)) == CrowdStatus::Ok);
+  }
+  for (int tick = 0; tick < 300; ++tick) REQUIRE(crowd.update(kDtS) == CrowdStatus::Ok);
+  for (AgentId id : ids) {
+    const AgentView view = crowd.agent(id).view;
+    CAPTURE(view.params.radiusM);
+    CHECK(std::isfinite(view.feetM.x));
+    CHECK(std::isfinite(view.feetM.z));
+    CHECK(std::isfinite(view.velocityMps.x));
+    CHECK(std::isfinite(view.headingRad));
+    CHECK(std::hypot(view.velocityMps.x, view.velocityMps.z) <= view.params.maxSpeedMps * 1.01f);
+    CHECK(view.feetM.x >= 0.0f);
+    CHECK(view.feetM.x <= 24.0f);
+  }
+}
+
 TEST_CASE("a target on another island: the agent walks as close as it can and waits", "[crowd][agents][bad_input]") {
   // Two rooms with a full wall between them (column 4).
   const GridLevel level{{"....#....", "....#....", "....#....", "....#...."}};

@@ -153,10 +153,6 @@ TEST_CASE("the fast path mode applies responses when they are ready and everyone
   CrowdConfig config;
   config.threads = 2;
   config.deterministicPaths = false;
-  // With density on, one agent of this layout ends blocked behind the line of agents arrived 1 m
-  // apart (a local-avoidance deadlock its density-shaped path leads into; docs/crowd.md, "What is
-  // missing"): this test is about the fast path mode, so it runs without density.
-  config.density.enabled = false;
   Crowd crowd(service, *mesh, config);
   std::vector<AgentId> ids;
   for (int i = 0; i < 40; ++i) {
