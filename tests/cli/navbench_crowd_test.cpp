@@ -102,7 +102,9 @@ TEST_CASE("navbench crowd --paths service: paths from a QueryService, the same f
 TEST_CASE("navbench crowd --paths service --path-threads --fast-paths: the crowd on one thread, paths on two",
           "[cli][bench][crowd]") {
   const fs::path dir = nav::test::scratchDir("navbench_crowd_fast_paths");
-  const json out = crowdJson({"--scenario", "opposing", "--agents", "40", "--ticks", "1300", "--threads", "1",
+  // 1,800 ticks: the slowest agent needs about 1,240 when its paths come a tick after they are
+  // asked for, and more when the service is slow (the fast mode never waits for it).
+  const json out = crowdJson({"--scenario", "opposing", "--agents", "40", "--ticks", "1800", "--threads", "1",
                               "--paths", "service", "--path-threads", "2", "--fast-paths"},
                              dir);
   CHECK(out["threads"] == 1);

@@ -120,9 +120,10 @@ struct Crowd::Impl {
   // The agents as the current pass reads them (rebuildGrid), by slot.
   std::vector<Vec2> positions;
   std::vector<Vec2> velocities;
-  std::vector<uint8_t> present;                             // 1 for a live slot
-  std::vector<uint32_t> liveSlots;                          // live slots in order: what the passes iterate
-  std::vector<uint32_t> arrivalCandidates;                  // settleArrivals scratch
+  std::vector<Vec2> blockedWants;           // the desired velocity of the last tick of agents Waiting, else zero
+  std::vector<uint8_t> present;             // 1 for a live slot
+  std::vector<uint32_t> liveSlots;          // live slots in order: what the passes iterate
+  std::vector<uint32_t> arrivalCandidates;  // settleArrivals scratch
   std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: all workers' pairs
 
   /// The live agent `id` names, or null.
@@ -140,6 +141,7 @@ struct Crowd::Impl {
   void submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
   void dropPending(CrowdAgent& agent);
   void steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS);
+  Vec2 makeWay(const CrowdAgent& agent, uint32_t slot) const;
   void refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch);
   void refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM);
   void avoid(uint32_t index, WorkerScratch& scratch, float dtS);

@@ -44,6 +44,13 @@ constexpr float kCornerMarginM = 0.1f;
 /// How much closer than its radius an agent may come to a wall, metres: two agents whose
 /// diameters add up to a corridor's width can pass each other in it.
 constexpr float kWallToleranceM = 0.02f;
+/// An arrived agent steps aside for a blocked agent (Waiting) whose way it stands in, within this
+/// gap, metres; at this fraction of its max speed. It walks back once it has drifted
+/// kArrivedDriftM from where it arrived.
+constexpr float kMakeWayGapM = 0.1f;
+constexpr float kMakeWaySpeedFraction = 0.35f;
+/// Targets closer than this count as one (a pack converging on it), metres.
+constexpr float kSameTargetForWayM = 1.0f;
 /// An agent pushed this far from where it arrived walks back, metres.
 constexpr float kArrivedDriftM = 0.3f;
 /// A slowed agent that rests on agents stopped at its target with gaps of at most this has
@@ -80,11 +87,13 @@ CrowdStatus Crowd::update(float dtS) {
 void Crowd::Impl::rebuildGrid() {
   positions.resize(agents.size());
   velocities.resize(agents.size());
+  blockedWants.resize(agents.size());
   present.resize(agents.size());
   Vec2 lowM{INFINITY, INFINITY}, highM{-INFINITY, -INFINITY};
   for (size_t i = 0; i < agents.size(); ++i) {
     positions[i] = xz(agents[i].feetM);
     velocities[i] = agents[i].velocityMps;
+    blockedWants[i] = agents[i].state == AgentState::Waiting ? agents[i].desiredMps : Vec2{};
     present[i] = agents[i].alive ? 1 : 0;
     if (!agents[i].alive) continue;
     lowM = {std::min(lowM.x, positions[i].x), std::min(lowM.z, positions[i].z)};
@@ -111,11 +120,35 @@ void Crowd::Impl::refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch
   agent.cornersStale = false;
 }
 
+Vec2 Crowd::Impl::makeWay(const CrowdAgent& agent, uint32_t slot) const {
+  const Vec2 selfM = positions[slot];
+  for (uint32_t j : agent.neighbourSlots) {
+    const Vec2 wantsMps = blockedWants[j];
+    const float wantsSpeedMps = length(wantsMps);
+    if (!present[j] || wantsSpeedMps <= 1e-3f) continue;  // not blocked, or not wanting to move
+    // Agents bound for the same point settle against each other instead (crowd_arrival.h); the
+    // targets are written between ticks only, so reading another agent's is safe here.
+    const Vec3& theirTargetM = agents[j].targetM;
+    if (std::hypot(theirTargetM.x - agent.targetM.x, theirTargetM.z - agent.targetM.z) < kSameTargetForWayM) continue;
+    const Vec2 toSelf{selfM.x - positions[j].x, selfM.z - positions[j].z};
+    const float gapM = length(toSelf) - agent.params.radiusM - agents[j].params.radiusM;
+    const Vec2 way{wantsMps.x / wantsSpeedMps, wantsMps.z / wantsSpeedMps};
+    if (gapM > kMakeWayGapM || toSelf.x * way.x + toSelf.z * way.z <= 0) continue;  // not in its way
+    // Step off its line, to the side this agent already stands on (its right when exactly on it).
+    const float side = way.x * toSelf.z - way.z * toSelf.x;
+    const Vec2 off = side >= 0 ? Vec2{-way.z, way.x} : Vec2{way.z, -way.x};
+    const float speedMps = kMakeWaySpeedFraction * agent.params.maxSpeedMps;
+    return {off.x * speedMps, off.z * speedMps};
+  }
+  return {};
+}
+
 void Crowd::Impl::steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS) {
   agent.desiredMps = {};
   const bool following = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
   if (!agent.hasTarget || !following || agent.corridor.empty()) {
-    agent.desiredMps = detail::limitVelocity(agent.velocityMps, {}, agent.params, dtS, agent.headingRad);
+    const Vec2 aside = agent.state == AgentState::Arrived ? makeWay(agent, slot) : Vec2{};
+    agent.desiredMps = detail::limitVelocity(agent.velocityMps, aside, agent.params, dtS, agent.headingRad);
     return;
   }
   refreshCorners(agent, slot, scratch);
