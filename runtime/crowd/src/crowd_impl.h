@@ -120,6 +120,7 @@ struct Crowd::Impl {
   // The agents as the current pass reads them (rebuildGrid), by slot.
   std::vector<Vec2> positions;
   std::vector<Vec2> velocities;
+  std::vector<float> horizons;                              // AvoidanceAgent::timeHorizonS at the start of the tick
   std::vector<uint8_t> present;                             // 1 for a live slot
   std::vector<uint32_t> liveSlots;                          // live slots in order: what the passes iterate
   std::vector<uint32_t> arrivalCandidates;                  // settleArrivals scratch
@@ -140,6 +141,8 @@ struct Crowd::Impl {
   void submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
   void dropPending(CrowdAgent& agent);
   void steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS);
+  /// The agent's own avoidance horizon (AvoidanceAgent::timeHorizonS), from the last tick's steering.
+  float ownHorizonS(const CrowdAgent& agent) const;
   void refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch);
   void refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM);
   void avoid(uint32_t index, WorkerScratch& scratch, float dtS);

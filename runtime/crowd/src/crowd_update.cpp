@@ -53,6 +53,10 @@ constexpr float kArrivalContactGapM = 0.05f;
 constexpr float kRestingSpeedFraction = 0.25f;
 /// An agent arrived that way walks on when no such agent is this close any more, metres of gap.
 constexpr float kArrivalReleaseGapM = 0.2f;
+/// Within this path length of its target an agent's avoidance horizon shortens with the path
+/// left (steering.h, avoidanceHorizonS), to at least kMinHorizonFraction of the crowd's, metres.
+constexpr float kNearTargetM = 2.0f;
+constexpr float kMinHorizonFraction = 0.25f;
 
 float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
 Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
@@ -81,11 +85,13 @@ void Crowd::Impl::rebuildGrid() {
   positions.resize(agents.size());
   velocities.resize(agents.size());
   present.resize(agents.size());
+  horizons.resize(agents.size());
   Vec2 lowM{INFINITY, INFINITY}, highM{-INFINITY, -INFINITY};
   for (size_t i = 0; i < agents.size(); ++i) {
     positions[i] = xz(agents[i].feetM);
     velocities[i] = agents[i].velocityMps;
     present[i] = agents[i].alive ? 1 : 0;
+    horizons[i] = ownHorizonS(agents[i]);
     if (!agents[i].alive) continue;
     lowM = {std::min(lowM.x, positions[i].x), std::min(lowM.z, positions[i].z)};
     highM = {std::max(highM.x, positions[i].x), std::max(highM.z, positions[i].z)};
@@ -93,6 +99,12 @@ void Crowd::Impl::rebuildGrid() {
   const double areaM2 = liveCount > 0 ? (static_cast<double>(highM.x) - lowM.x + 1.0) * (highM.z - lowM.z + 1.0) : 0;
   grid.build(positions, present,
              detail::AgentGrid::cellSizeFor(liveCount, areaM2, config.maxNeighbours, config.neighbourRangeM));
+}
+
+float Crowd::Impl::ownHorizonS(const CrowdAgent& agent) const {
+  const bool walking = agent.state == AgentState::Moving || agent.state == AgentState::Waiting;
+  return detail::avoidanceHorizonS(agent.hasTarget && walking, agent.remainingM, config.avoidance.timeHorizonS,
+                                   kNearTargetM, kMinHorizonFraction);
 }
 
 void Crowd::Impl::refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch) {
@@ -182,7 +194,7 @@ void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
   nearestNeighbours(agent, positionM, scratch);
   neighbours.clear();
   for (const auto& [distanceM, j] : scratch.gridScratch) {
-    neighbours.push_back({positions[j], velocities[j], agents[j].params.radiusM});
+    neighbours.push_back({positions[j], velocities[j], agents[j].params.radiusM, horizons[j]});
   }
   AvoidanceParams params = config.avoidance;
   params.maxSpeedMps = agent.params.maxSpeedMps;
@@ -194,7 +206,7 @@ void Crowd::Impl::avoid(uint32_t index, WorkerScratch& scratch, float dtS) {
     if (detail::distanceToSegmentM(positionM, wall.aM, wall.bM) <= wallRangeM) segments.push_back(wall);
   }
   detail::moveSegmentsAway(segments, positionM, kWallToleranceM);
-  const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM};
+  const AvoidanceAgent self{positionM, agent.velocityMps, agent.params.radiusM, horizons[index]};
   agent.chosenMps = avoidanceVelocity(self, neighbours, segments, agent.desiredMps, params, dtS);
 }
 

@@ -17,6 +17,8 @@ namespace {
 
 /// The smallest angle between the truncating disc's normal and the pair's axis, radians.
 constexpr double kMinCutoffTurnRad = 0.05;
+/// The shortest own horizon of an agent, seconds (as the solver's horizons).
+constexpr double kMinOwnHorizonS = 1e-3;
 
 /// A unit vector along `a`, or `fallback` when `a` is zero.
 Vec2d unitOr(Vec2d a, Vec2d fallback) {
@@ -69,14 +71,23 @@ std::pair<Vec2d, double> nearestOnCutoff(Vec2d relPosition, Vec2d w, double radi
   return {normal, radius / horizonS - dot(w, normal)};
 }
 
+/// The agent's own time horizon (AvoidanceAgent::timeHorizonS) within [1 ms, maxHorizonS]
+/// (maxHorizonS is at least 1 ms).
+double ownHorizonS(const AvoidanceAgent& agent, double maxHorizonS) {
+  const double ownS = agent.timeHorizonS;
+  return ownS > 0 ? std::clamp(ownS, std::min(kMinOwnHorizonS, maxHorizonS), maxHorizonS) : maxHorizonS;  // NaN: false
+}
+
 }  // namespace
 
 double separationTimeS(float dtS, double fallbackS) {
   return std::isfinite(dtS) && dtS > 0 ? static_cast<double>(dtS) : fallbackS;
 }
 
-PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double horizonS, double separationS,
-                         HalfPlane& out, double keepRightBias) {
+PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double maxHorizonS,
+                         double separationS, HalfPlane& out, double keepRightBias) {
+  const double selfHorizonS = ownHorizonS(self, maxHorizonS), otherHorizonS = ownHorizonS(other, maxHorizonS);
+  const double horizonS = std::min(selfHorizonS, otherHorizonS);
   const Vec2d relPosition = toDouble(other.positionM) - toDouble(self.positionM);
   const Vec2d relVelocity = toDouble(self.velocityMps) - toDouble(other.velocityMps);
   const double radius = static_cast<double>(std::max(self.radiusM, 0.0f)) + std::max(other.radiusM, 0.0f);
@@ -98,7 +109,7 @@ PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other
     }
   }
   const auto [normal, insideMps] = boundary;
-  out = {normal, dot(normal, toDouble(self.velocityMps)) + 0.5 * insideMps};
+  out = {normal, dot(normal, toDouble(self.velocityMps)) + selfHorizonS / (selfHorizonS + otherHorizonS) * insideMps};
   return overlapping ? PairState::Overlapping : PairState::Apart;
 }
 

@@ -43,11 +43,13 @@ enum class PairState {
   Overlapping     ///< the pair overlaps: the half-plane separates it within `separationS`
 };
 
-/// Agent `self`'s half of the responsibility for avoiding `other` within `horizonS` (> 0).
+/// Agent `self`'s share of the responsibility for avoiding `other` within the shorter of
+/// `maxHorizonS` (> 0) and the agents' own horizons (AvoidanceAgent::timeHorizonS); the share
+/// is in proportion to self's horizon (half for equal ones).
 /// `separationS` (> 0) is the time in which an overlapping pair separates. `keepRightBias` in
 /// [0, 1) (AvoidanceParams::keepRightBias) chooses the cone's leg.
-PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double horizonS, double separationS,
-                         HalfPlane& out, double keepRightBias = 0);
+PairState agentHalfPlane(const AvoidanceAgent& self, const AvoidanceAgent& other, double maxHorizonS,
+                         double separationS, HalfPlane& out, double keepRightBias = 0);
 
 /// The velocities that keep `self` at least its radius from `segment` for `horizonS` (> 0), or
 /// false when no velocity of at most `maxSpeedMps` could come that close. An overlapping agent

@@ -73,6 +73,12 @@ Vec2 desiredVelocity(const SteerTarget& target, Vec2 positionM, const AgentParam
   return {toCorner.x / cornerM * speedMps, toCorner.z / cornerM * speedMps};
 }
 
+float avoidanceHorizonS(bool walkingToTarget, float remainingM, float crowdHorizonS, float nearTargetM,
+                        float minFraction) {
+  if (!walkingToTarget || !(remainingM < nearTargetM)) return crowdHorizonS;
+  return crowdHorizonS * std::max(remainingM / nearTargetM, minFraction);
+}
+
 Vec2 limitVelocity(Vec2 currentMps, Vec2 desiredMps, const AgentParams& params, float dtS, float& headingRad) {
   const float desiredSpeedMps = length(desiredMps);
   const float wantedRad = std::atan2(desiredMps.z, desiredMps.x);

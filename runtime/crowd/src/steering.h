@@ -30,6 +30,14 @@ SteerTarget pickCorner(std::span<const runtime::PathCorner> corners, Vec2 positi
 /// slowDownDistanceM of the path's end and to what reaches the end within one tick.
 Vec2 desiredVelocity(const SteerTarget& target, Vec2 positionM, const AgentParams& params, float dtS);
 
+/// The agent's own avoidance horizon (AvoidanceAgent::timeHorizonS) for a crowd horizon of
+/// `crowdHorizonS`: walking to its target with less than `nearTargetM` of path left, the crowd
+/// horizon times the path left / nearTargetM, at least `minFraction` of it; else the crowd
+/// horizon. An agent about to stop at its target then looks less far ahead and takes a smaller
+/// share of each pair's avoidance, so that those walking on past it cannot push it beyond.
+float avoidanceHorizonS(bool walkingToTarget, float remainingM, float crowdHorizonS, float nearTargetM,
+                        float minFraction);
+
 /// Limits the change from `currentMps` to `desiredMps`: the heading turns at most
 /// maxTurnRateDegPerS * dtS towards the desired direction (`headingRad` is updated), the speed
 /// changes at most maxAccelerationMps2 * dtS and is scaled down while the heading is far from

@@ -13,6 +13,7 @@
 /// calls), safe from any number of threads at once. Deterministic: the same arguments, in the
 /// same order, give bit-identical results.
 
+#include <cmath>
 #include <span>
 
 namespace nav::crowd {
@@ -28,6 +29,13 @@ struct AvoidanceAgent {
   Vec2 positionM{};    ///< centre, metres
   Vec2 velocityMps{};  ///< the velocity it moves with now, metres per second
   float radiusM = 0;   ///< radius, metres (negative counts as 0)
+  /// Its own time horizon, seconds: a pair avoids each other within the shorter of the two
+  /// agents' horizons (and of AvoidanceParams::timeHorizonS), and each agent takes a share of
+  /// the pair's avoidance in proportion to its horizon (equal horizons: half each, plain ORCA).
+  /// Both agents compute the same pair, so they still avoid each other. An agent near its target
+  /// with a short horizon can stop there, and those passing it do most of the avoiding. The
+  /// default (infinity), NaN, zero or negative: AvoidanceParams::timeHorizonS.
+  float timeHorizonS = INFINITY;
 };
 
 /// A static obstacle: a line segment from aM to bM (metres), e.g. a navmesh boundary edge.
