@@ -6,11 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "avoidance_solve.h"
 #include "linear_program.h"
 #include "nav/crowd/avoidance.h"
+#include "steering.h"
 
 namespace nav::crowd {
 namespace {
@@ -48,6 +50,39 @@ TEST_CASE("a pair on a collision course shares the evasion equally", "[crowd][av
   CHECK(vb.z == Approx(-va.z).margin(1e-6));
   const float alongNormal = (-(va.x - vb.x) + root15 * (va.z - vb.z)) / 4.0f;
   CHECK(alongNormal == Approx(0.0f).margin(1e-6));
+}
+
+TEST_CASE("a pair with its own horizons avoids within the shorter and shares in proportion", "[crowd][avoidance]") {
+  // Head-on, 3.5 m apart, closing at 2 m/s: they touch after 1.25 s. A's own horizon is 2 s and
+  // B's 6 s (the solver's 8 s): the pair avoids within 2 s, A taking 2 / 8 of the change and B
+  // 6 / 8. Together they change as much as a pair that both have 2 s (half each).
+  const AvoidanceParams params{.timeHorizonS = 8.0f, .obstacleTimeHorizonS = 1.0f, .maxSpeedMps = 2.0f};
+  const auto changes = [&](float ownA, float ownB) {
+    const AvoidanceAgent a{{0, 0}, {1, 0}, 0.5f, ownA}, b{{3.5f, 0}, {-1, 0}, 0.5f, ownB};
+    const Vec2 va = avoidanceVelocity(a, std::span(&b, 1), {}, {1, 0}, params, kDtS);
+    const Vec2 vb = avoidanceVelocity(b, std::span(&a, 1), {}, {-1, 0}, params, kDtS);
+    return std::pair{speed({va.x - 1, va.z}), speed({vb.x + 1, vb.z})};
+  };
+  const auto [changeA, changeB] = changes(2.0f, 6.0f);
+  const auto [equalA, equalB] = changes(2.0f, 2.0f);
+  CHECK(changeA > 0.01f);
+  CHECK(changeA / changeB == Approx(1.0f / 3.0f).epsilon(1e-4));
+  CHECK(changeA + changeB == Approx(equalA + equalB).epsilon(1e-4));
+  CHECK(equalA == Approx(equalB).epsilon(1e-6));
+  // The default (infinity) and an own horizon above the solver's are the solver's: half each.
+  const auto [defaultA, defaultB] = changes(INFINITY, INFINITY);
+  CHECK(defaultA == changes(8.0f, 20.0f).first);
+  CHECK(defaultA == defaultB);
+}
+
+TEST_CASE("an agent walking to its target shortens its own horizon on the last metres", "[crowd][avoidance]") {
+  // The crowd's rule (steering.h): within 2 m of path, 2 s x path left / 2 m, at least a quarter.
+  using detail::avoidanceHorizonS;
+  CHECK(avoidanceHorizonS(true, 5.0f, 2.0f, 2.0f, 0.25f) == 2.0f);
+  CHECK(avoidanceHorizonS(true, 1.0f, 2.0f, 2.0f, 0.25f) == 1.0f);
+  CHECK(avoidanceHorizonS(true, 0.1f, 2.0f, 2.0f, 0.25f) == 0.5f);
+  CHECK(avoidanceHorizonS(false, 0.1f, 2.0f, 2.0f, 0.25f) == 2.0f);  // arrived, idle: the crowd's horizon
+  CHECK(avoidanceHorizonS(true, std::numeric_limits<float>::quiet_NaN(), 2.0f, 2.0f, 0.25f) == 2.0f);
 }
 
 TEST_CASE("overlapping agents separate within one tick", "[crowd][avoidance]") {
@@ -179,6 +214,11 @@ TEST_CASE("degenerate input gives finite velocities as documented", "[crowd][avo
     CHECK(solve(self, {near, {{nan, 1}, {}, 0.3f}, {{2, 0}, {0, inf}, 0.3f}, {{0.5f, 0}, {}, inf}}, {}, {1, 0}, params,
                 kDtS) == without);
     CHECK(solve(self, {near}, {{{nan, 0}, {1, 1}}, {{0.2f, 0}, {0, inf}}}, {1, 0}, params, kDtS) == without);
+    // An own horizon that is NaN, zero or negative is the solver's.
+    for (float ownS : {nan, 0.0f, -1.0f}) {
+      CHECK(solve({self.positionM, self.velocityMps, self.radiusM, ownS},
+                  {{near.positionM, near.velocityMps, 0.3f, ownS}}, {}, {1, 0}, params, kDtS) == without);
+    }
   }
   SECTION("zero and negative radii, coincident agents, zero-length segments") {
     solve({{0, 0}, {1, 0}, 0}, {{{1, 0}, {-1, 0}, 0}}, {}, {1, 0}, params, kDtS);

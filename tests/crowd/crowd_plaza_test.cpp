@@ -163,8 +163,8 @@ TEST_CASE("plaza: 100 crossing agents all arrive, no overlaps", "[crowd][plaza]"
   checkGroupSafety(runGroupScenario("crossing"));
 }
 
-// Not met yet (docs/crowd.md, "The plaza scenarios"): 4 of the 100 arrive later than 1.5x their
-// straight walk, the slowest at 1.71x. [!mayfail] keeps the assertion and reports it without
+// Not met yet (docs/crowd.md, "The plaza scenarios"): 3 of the 100 arrive later than 1.5x their
+// straight walk, the slowest at 1.56x. [!mayfail] keeps the assertion and reports it without
 // failing the run; drop the tag once it holds.
 TEST_CASE("plaza: 100 crossing agents all arrive within 1.5x the straight walk", "[crowd][plaza][!mayfail]") {
   const GroupResult result = runGroupScenario("crossing");
