@@ -121,6 +121,7 @@ struct Crowd::Impl {
   std::vector<Vec2> positions;
   std::vector<Vec2> velocities;
   std::vector<Vec2> blockedWants;           // the desired velocity of the last tick of agents Waiting, else zero
+  std::vector<float> horizons;              // AvoidanceAgent::timeHorizonS at the start of the tick
   std::vector<uint8_t> present;             // 1 for a live slot
   std::vector<uint32_t> liveSlots;          // live slots in order: what the passes iterate
   std::vector<uint32_t> arrivalCandidates;  // settleArrivals scratch
@@ -142,6 +143,8 @@ struct Crowd::Impl {
   void dropPending(CrowdAgent& agent);
   void steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float dtS);
   Vec2 makeWay(const CrowdAgent& agent, uint32_t slot) const;
+  /// The agent's own avoidance horizon (AvoidanceAgent::timeHorizonS), from the last tick's steering.
+  float ownHorizonS(const CrowdAgent& agent) const;
   void refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch);
   void refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM);
   void avoid(uint32_t index, WorkerScratch& scratch, float dtS);
