@@ -30,7 +30,8 @@ constexpr float kSupportCosine = 0.5f;
 /// rested by contact has to be one of two.
 constexpr float kStraightAheadCosine = 0.966f;
 
-float distanceXz(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
+float lengthXz(float x, float z) { return std::sqrt(x * x + z * z); }  // std::hypot is slower
+float distanceXz(const Vec3& a, const Vec3& b) { return lengthXz(a.x - b.x, a.z - b.z); }
 
 }  // namespace
 
@@ -40,7 +41,7 @@ bool restsOnArrivedAtTarget(std::span<const CrowdAgent> agents, uint32_t index, 
   const float rangeM = 2 * self.params.radiusM + contactGapM + kSearchSlackM;
   grid.query({self.feetM.x, self.feetM.z}, rangeM, index, kMaxCandidates, scratch, gridScratch);
   const float toTargetX = self.targetM.x - self.feetM.x, toTargetZ = self.targetM.z - self.feetM.z;
-  const float toTargetM = std::hypot(toTargetX, toTargetZ);
+  const float toTargetM = lengthXz(toTargetX, toTargetZ);
   if (toTargetM <= 1e-4f) return false;
   bool left = false, right = false;
   for (uint32_t j : scratch) {
@@ -49,7 +50,7 @@ bool restsOnArrivedAtTarget(std::span<const CrowdAgent> agents, uint32_t index, 
     if (!other.alive || !stopped || !other.hasTarget) continue;
     if (distanceXz(other.targetM, self.targetM) > kSameTargetM) continue;
     const float dx = other.feetM.x - self.feetM.x, dz = other.feetM.z - self.feetM.z;
-    const float centresM = std::hypot(dx, dz);
+    const float centresM = lengthXz(dx, dz);
     if (centresM - self.params.radiusM - other.params.radiusM > contactGapM || centresM <= 1e-4f) continue;
     const float cosine = (dx * toTargetX + dz * toTargetZ) / (centresM * toTargetM);
     if (cosine < kSupportCosine) continue;

@@ -141,7 +141,7 @@ Vec2 Crowd::Impl::makeWay(const CrowdAgent& agent, uint32_t slot) const {
     // Agents bound for the same point settle against each other instead (crowd_arrival.h); the
     // targets are written between ticks only, so reading another agent's is safe here.
     const Vec3& theirTargetM = agents[j].targetM;
-    if (std::hypot(theirTargetM.x - agent.targetM.x, theirTargetM.z - agent.targetM.z) < kSameTargetForWayM) continue;
+    if (length({theirTargetM.x - agent.targetM.x, theirTargetM.z - agent.targetM.z}) < kSameTargetForWayM) continue;
     const Vec2 toSelf{selfM.x - positions[j].x, selfM.z - positions[j].z};
     const float gapM = length(toSelf) - agent.params.radiusM - agents[j].params.radiusM;
     const Vec2 way{wantsMps.x / wantsSpeedMps, wantsMps.z / wantsSpeedMps};
@@ -182,7 +182,7 @@ void Crowd::Impl::steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch
 
 void Crowd::Impl::refreshWalls(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch, float rangeM) {
   const Vec2 positionM = xz(agent.feetM);
-  const float movedM = std::hypot(positionM.x - agent.wallsCenterM.x, positionM.z - agent.wallsCenterM.z);
+  const float movedM = length({positionM.x - agent.wallsCenterM.x, positionM.z - agent.wallsCenterM.z});
   const bool due = (tick + slot) % kWallRefreshTicks == 0;
   if (!agent.wallsStale && !due && agent.wallsPoly == agent.poly && movedM <= kWallMarginM) return;
   runtime::PolyRef seeds[1 + kWallSeedPolys];
@@ -206,7 +206,7 @@ void Crowd::Impl::nearestNeighbours(const CrowdAgent& agent, Vec2 positionM, Wor
   nearest.clear();
   for (uint32_t j : agent.neighbourSlots) {
     if (!present[j]) continue;
-    const float distanceM = std::hypot(positions[j].x - positionM.x, positions[j].z - positionM.z);
+    const float distanceM = length({positions[j].x - positionM.x, positions[j].z - positionM.z});
     if (distanceM <= config.neighbourRangeM) nearest.emplace_back(distanceM, j);
   }
   std::sort(nearest.begin(), nearest.end());
