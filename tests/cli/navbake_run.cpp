@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "test_paths.h"
@@ -64,6 +65,26 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, c
   std::filesystem::remove(outPath);
   std::filesystem::remove(errPath);
   return run;
+}
+
+const std::filesystem::path& bakedSampleOnce(const std::string& sampleGlb) {
+  /// The baked files by sample, and their folders removed at exit.
+  struct Baked {
+    std::map<std::string, std::filesystem::path> files;
+    ~Baked() {
+      std::error_code ignored;
+      for (const auto& [sample, file] : files) std::filesystem::remove_all(file.parent_path(), ignored);
+    }
+  };
+  static Baked baked;
+  const auto known = baked.files.find(sampleGlb);
+  if (known != baked.files.end()) return known->second;
+  const std::filesystem::path dir = processScratchDir("baked-" + sampleGlb);
+  const std::filesystem::path out = dir / (std::filesystem::path(sampleGlb).stem().string() + ".nav");
+  const ToolRun run = runNavbake({samplePath(sampleGlb).string(), "-o", out.string(), "--quiet"}, dir);
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exitCode == 0);
+  return baked.files.emplace(sampleGlb, out).first->second;
 }
 
 ToolRun runNavbakeInTerminal(const std::vector<std::string>& args, const std::filesystem::path& scratch) {

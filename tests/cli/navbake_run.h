@@ -29,6 +29,11 @@ nlohmann::json runToolJson(const std::string& tool, const std::vector<std::strin
 /// runTool("navbake", ...).
 ToolRun runNavbake(const std::vector<std::string>& args, const std::filesystem::path& scratch);
 
+/// The bundled sample `sampleGlb` (e.g. "plaza.glb") baked with navbake's defaults, once per
+/// test process (REQUIREs success); the file lies in a folder of this process's own, removed
+/// when the process exits.
+const std::filesystem::path& bakedSampleOnce(const std::string& sampleGlb);
+
 /// Runs navbake with `args` under a pseudo-terminal (script(1)) so that stderr is a TTY; the
 /// terminal's output is returned in `out`. Exit code -1 when script(1) is unavailable.
 ToolRun runNavbakeInTerminal(const std::vector<std::string>& args, const std::filesystem::path& scratch);

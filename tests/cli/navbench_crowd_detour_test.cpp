@@ -25,18 +25,7 @@ constexpr bool kRecastBuilt = false;
 #endif
 
 /// plaza.glb baked once per test process.
-const fs::path& plazaNav() {
-  static const fs::path path = [] {
-    const fs::path dir = nav::test::processScratchDir("navbench-crowd-detour-plaza");
-    const fs::path out = dir / "plaza.nav";
-    const nav::test::ToolRun baked =
-        nav::test::runNavbake({nav::test::samplePath("plaza.glb").string(), "-o", out.string(), "--quiet"}, dir);
-    INFO("stderr: " << baked.err);
-    REQUIRE(baked.exitCode == 0);
-    return out;
-  }();
-  return path;
-}
+const fs::path& plazaNav() { return nav::test::bakedSampleOnce("plaza.glb"); }
 
 /// `navbench crowd plaza.nav --engine detour --level plaza.glb --json` with `extraArgs`.
 json detourJson(const std::vector<std::string>& extraArgs, const fs::path& dir) {

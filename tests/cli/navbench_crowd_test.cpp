@@ -16,18 +16,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 /// plaza.glb baked once per test process.
-const fs::path& plazaNav() {
-  static const fs::path path = [] {
-    const fs::path dir = nav::test::processScratchDir("navbench-crowd-plaza");
-    const fs::path out = dir / "plaza.nav";
-    const nav::test::ToolRun baked =
-        nav::test::runNavbake({nav::test::samplePath("plaza.glb").string(), "-o", out.string(), "--quiet"}, dir);
-    INFO("stderr: " << baked.err);
-    REQUIRE(baked.exitCode == 0);
-    return out;
-  }();
-  return path;
-}
+const fs::path& plazaNav() { return nav::test::bakedSampleOnce("plaza.glb"); }
 
 json crowdJson(const std::vector<std::string>& extraArgs, const fs::path& dir) {
   std::vector<std::string> args = {"crowd", plazaNav().string(), "--json"};

@@ -14,6 +14,8 @@
 #                             and of 0.3 m), a dense pack,
 #                             the overlap projection at a wall, a tile swap, a vehicle,
 #                             determinism, [crowd][walk]
+#   agent_grid_test           the neighbour grid against a brute-force search (sparse, dense with
+#                             ties, a far outlier, removed slots), [crowd][grid]
 #   crowd_threads_test        the passes on 1-4 threads and paths on QueryServices of 1-4 workers
 #                             give bit-identical agents; requests superseded, dropped, the fast
 #                             path mode, [crowd][threads] (the determinism cases [concurrency])
@@ -32,6 +34,7 @@
 #                             (the crossing's 1.5x arrival check, not met yet, is [!mayfail])
 nav_add_test(nav_tests_crowd
   SOURCES
+    agent_grid_test.cpp
     avoidance_sim.cpp
     avoidance_solver_test.cpp
     avoidance_scenarios_test.cpp

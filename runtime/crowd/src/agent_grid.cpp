@@ -33,7 +33,8 @@ float AgentGrid::cellSizeFor(size_t count, double areaM2, size_t neighbours, flo
   return std::clamp(static_cast<float>(nearestM * 0.5), 0.75f, largestM);
 }
 
-void AgentGrid::build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM) {
+void AgentGrid::build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, size_t neighbours,
+                      float rangeM) {
   positionsM_.assign(positionsM.begin(), positionsM.end());
   float minX = INFINITY, minZ = INFINITY, maxX = -INFINITY, maxZ = -INFINITY;
   size_t count = 0;
@@ -47,8 +48,8 @@ void AgentGrid::build(std::span<const Vec2> positionsM, std::span<const uint8_t>
   indices_.clear();
   cellStart_.assign(1, 0);
   if (count == 0) return;
-  cellSizeM_ = cellSizeM > 0 ? cellSizeM : 1.0f;
   const double spanX = static_cast<double>(maxX) - minX, spanZ = static_cast<double>(maxZ) - minZ;
+  cellSizeM_ = cellSizeFor(count, (spanX + 1.0) * (spanZ + 1.0), neighbours, rangeM);
   const double maxCells = std::max(kMinCells, kMaxCellsPerAgent * static_cast<double>(count));
   const double cellsWanted = (spanX / cellSizeM_ + 1) * (spanZ / cellSizeM_ + 1);
   if (cellsWanted > maxCells) cellSizeM_ = static_cast<float>(cellSizeM_ * std::sqrt(cellsWanted / maxCells));

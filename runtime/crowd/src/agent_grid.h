@@ -22,14 +22,13 @@ class AgentGrid {
   /// Scratch of one query(): (distance, index) candidates.
   using Scratch = std::vector<std::pair<float, uint32_t>>;
 
-  /// Buckets `positionsM[i]` (index i, where present[i] != 0) into square cells of about
-  /// `cellSizeM` (> 0); the cells grow when the agents' bounding box would need more than a few
-  /// cells an agent.
-  void build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, float cellSizeM);
-  /// The cell size for queries of `neighbours` nearest within `rangeM` among `count` agents
-  /// spread over `areaM2`: half the expected distance of the neighbours-th nearest, within
-  /// [0.75 m, rangeM / 2], so that a query searches about two rings of cells.
-  static float cellSizeFor(size_t count, double areaM2, size_t neighbours, float rangeM);
+  /// Buckets `positionsM[i]` (index i, where present[i] != 0) into square cells sized for
+  /// queries of the `neighbours` nearest within `rangeM`: half the expected distance of the
+  /// neighbours-th nearest at the agents' mean density over their bounding box, within
+  /// [0.75 m, rangeM / 2], so that a query searches about two rings of cells; the cells grow
+  /// when the bounding box would need more than a few cells an agent. The cell size changes only
+  /// how much a query searches, never what it returns.
+  void build(std::span<const Vec2> positionsM, std::span<const uint8_t> present, size_t neighbours, float rangeM);
   /// Indices of the agents within `rangeM` of `centerM` (centre to centre), except `self`,
   /// nearest first, ties by index, at most `maxCount`. Searches rings of cells outwards and
   /// stops as soon as no unseen agent can be nearer than the maxCount-th found.
@@ -37,6 +36,7 @@ class AgentGrid {
              Scratch& scratch) const;
 
  private:
+  static float cellSizeFor(size_t count, double areaM2, size_t neighbours, float rangeM);
   int32_t cellX(float xM) const;
   int32_t cellZ(float zM) const;
   /// Calls fn(cell) for the cells of the grid whose Chebyshev distance from (cx, cz) is `ring`.

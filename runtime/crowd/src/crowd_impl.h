@@ -130,7 +130,9 @@ struct Crowd::Impl {
   /// The live agent `id` names, or null.
   CrowdAgent* find(AgentId id);
   const CrowdAgent* find(AgentId id) const;
-  /// Runs fn(agent, slot, scratch) for every live agent on the pool.
+  /// Lists the live slots for the passes (agents are added and removed between updates only).
+  void collectLiveSlots();
+  /// Runs fn(agent, slot, scratch) for every slot collectLiveSlots() listed, on the pool.
   template <class Fn>
   void forEachAgent(Fn&& fn);
 
@@ -176,10 +178,6 @@ inline constexpr uint32_t kAgentsPerChunk = 32;
 
 template <class Fn>
 void Crowd::Impl::forEachAgent(Fn&& fn) {
-  liveSlots.clear();
-  for (uint32_t i = 0; i < agents.size(); ++i) {
-    if (agents[i].alive) liveSlots.push_back(i);
-  }
   pool.run(static_cast<uint32_t>(liveSlots.size()), kAgentsPerChunk,
            [&](uint32_t begin, uint32_t end, uint32_t worker) {
              WorkerScratch& scratch = *workers[worker];

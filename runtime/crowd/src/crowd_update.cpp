@@ -73,6 +73,7 @@ Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 CrowdStatus Crowd::update(float dtS) {
   if (!std::isfinite(dtS) || dtS <= 0 || dtS > 1.0f) return CrowdStatus::InvalidInput;
   stats_ = {};
+  impl_->collectLiveSlots();
   impl_->applyPaths(stats_);
   impl_->rebuildDensity();
   impl_->planPaths(dtS, stats_);
@@ -88,26 +89,27 @@ CrowdStatus Crowd::update(float dtS) {
   return CrowdStatus::Ok;
 }
 
+void Crowd::Impl::collectLiveSlots() {
+  liveSlots.clear();
+  for (uint32_t i = 0; i < agents.size(); ++i) {
+    if (agents[i].alive) liveSlots.push_back(i);
+  }
+}
+
 void Crowd::Impl::rebuildGrid() {
   positions.resize(agents.size());
   velocities.resize(agents.size());
   blockedWants.resize(agents.size());
   present.resize(agents.size());
   horizons.resize(agents.size());
-  Vec2 lowM{INFINITY, INFINITY}, highM{-INFINITY, -INFINITY};
   for (size_t i = 0; i < agents.size(); ++i) {
     positions[i] = xz(agents[i].feetM);
     velocities[i] = agents[i].velocityMps;
     blockedWants[i] = agents[i].state == AgentState::Waiting ? agents[i].desiredMps : Vec2{};
     present[i] = agents[i].alive ? 1 : 0;
     horizons[i] = ownHorizonS(agents[i]);
-    if (!agents[i].alive) continue;
-    lowM = {std::min(lowM.x, positions[i].x), std::min(lowM.z, positions[i].z)};
-    highM = {std::max(highM.x, positions[i].x), std::max(highM.z, positions[i].z)};
   }
-  const double areaM2 = liveCount > 0 ? (static_cast<double>(highM.x) - lowM.x + 1.0) * (highM.z - lowM.z + 1.0) : 0;
-  grid.build(positions, present,
-             detail::AgentGrid::cellSizeFor(liveCount, areaM2, config.maxNeighbours, config.neighbourRangeM));
+  grid.build(positions, present, config.maxNeighbours, config.neighbourRangeM);
 }
 
 float Crowd::Impl::ownHorizonS(const CrowdAgent& agent) const {

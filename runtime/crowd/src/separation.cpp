@@ -3,7 +3,7 @@
 /// CrowdConfig::separationSlackM is pushed apart until it touches, each agent moving half along
 /// the line between their centres, clamped on the mesh (a surface move, so a wall can stop one
 /// of them). An iteration finds the overlapping pairs on the pool (read-only) among each agent's
-/// neighbour candidates of pass 1 (the nearest 16 within 4.5 m hold every disc that can touch
+/// neighbour candidates of pass 1 (the nearest 18 within 5 m hold every disc that can touch
 /// it), sorts them by (i, j) and pushes them in that order on the caller's thread, each push
 /// applied at once (Gauss-Seidel, the overlap measured again when the pair's turn comes); a few
 /// iterations a tick. Deterministic whatever the thread count.
