@@ -1,6 +1,7 @@
 # nav::runtime: what a game links. Depends on nav::format (zstd) and threads only; no Embree,
 # no assimp, no CLI11, no JSON library. tests/runtime/link_check proves it.
 add_library(nav_runtime STATIC
+  src/area_changes.cpp
   src/bezier.cpp
   src/find_path.cpp
   src/islands.cpp

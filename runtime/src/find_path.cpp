@@ -132,6 +132,7 @@ class PathSearch {
     Vec3 goal;          // endPos_
     float costM = 0;
     float costMul = 1;  // area cost of its polygon
+    uint8_t area = 0;   // area id of its polygon
     float heuristicScale = 1;
     uint32_t node = 0;
     PolyRef parentRef;  // its parent's polygon (null for the start): never worth going back to
@@ -144,7 +145,8 @@ class PathSearch {
     from.pos = node.pos;
     from.goal = endPos_;
     from.costM = node.costM;
-    from.costMul = filter_.costOf(entry.tile->data.polys[polyIndexOf(node.ref)].area);
+    from.area = entry.tile->data.polys[polyIndexOf(node.ref)].area;
+    from.costMul = filter_.costOf(from.area);
     if constexpr (kOverlay) from.costMul += overlay_->extraCostPerM(node.ref);
     from.heuristicScale = heuristicScale_;
     from.node = current;
@@ -171,6 +173,7 @@ class PathSearch {
     if (node != UINT32_MAX && pool_.nodes[node].costM <= from.costM) return;
     const Vec3 entry = entryPoint(a, b, from.pos, from.goal);
     float costM = from.costM + distM(from.pos, entry) * from.costMul;
+    if (entryCostAreas_ != 0) costM += filter_.entryCostOf(from.area, poly.area);
     const float toGoalM = distM(entry, from.goal);
     float heuristicM = toGoalM * from.heuristicScale;
     if (next == endRef_) {
@@ -209,6 +212,7 @@ class PathSearch {
   const Vec3 endPos_;
   const uint32_t maxNodes_;
   const uint64_t usableAreas_ = filter_.usableAreaMask();  // worked out once a search
+  const uint64_t entryCostAreas_ = filter_.entryCostAreaMask;
   bool budgetHit_ = false;
   const PolyCostOverlay* const overlay_;  // non-null with kOverlay
   const float endExtraPerM_;              // the overlay's extra cost of the end polygon
@@ -272,6 +276,16 @@ float maxCostMulWithOverlay(const Snapshot& snapshot, std::span<const PolyRef> p
   return maxCostMul;
 }
 
+/// The entry costs (closed doors planned through) of walking `polys` in order.
+float entryCostsOf(const Snapshot& snapshot, std::span<const PolyRef> polys, const QueryFilter& filter) {
+  if (filter.entryCostAreaMask == 0) return 0;
+  float costM = 0;
+  for (size_t i = 1; i < polys.size(); ++i) {
+    costM += filter.entryCostOf(view(snapshot, polys[i - 1]).poly->area, view(snapshot, polys[i]).poly->area);
+  }
+  return costM;
+}
+
 /// The straight segment start->end over the mesh: when it stays on the mesh (no wall, no polygon
 /// the filter rejects) and reaches the end polygon, `out` holds the polygons it crosses and the
 /// result is its cost, its 3D length times the dearest area cost it crosses; else INFINITY.
@@ -287,7 +301,7 @@ float straightSegmentCost(const Snapshot& snapshot, PolyRef startRef, PolyRef en
   }
   if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return INFINITY;
   out.resize(ray.polyCount);
-  return geo::dist(startPos, endPos) * maxCostMul;
+  return geo::dist(startPos, endPos) * maxCostMul + entryCostsOf(snapshot, out, filter);
 }
 
 /// Lower bounds are shrunk by this factor before they skip a polygon, so that float rounding
@@ -431,7 +445,7 @@ std::optional<PartialTarget> partialTargetByIsland(const Snapshot& snapshot, Pol
 }  // namespace
 
 PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
-                              const QueryFilter& filter, std::span<PolyRef> corridor,
+                              const QueryFilter& callerFilter, std::span<PolyRef> corridor,
                               const PathOptions& options) noexcept {
   PathResult result;
   if (!geo::finite(startPos) || !geo::finite(endPos)) return result;
@@ -440,9 +454,10 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     return result;
   }
   Scratch& scratch = *scratch_;
-  const FilterTerms& terms = scratch.termsOf(filter);
-  if (!terms.costsValid) return result;
+  if (!scratch.termsOf(callerFilter).costsValid) return result;
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
+  const FilterTerms& terms = scratch.termsOf(filter);
   for (const PolyRef ref : {startRef, endRef}) {
     if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
       result.status = s;
@@ -473,7 +488,8 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     if (options.costOverlay != nullptr && !options.costOverlay->empty() && straightCostM != INFINITY) {
       // With an overlay the segment costs its length times the dearest area cost + extra it crosses.
       straightCostM = geo::dist(startPos, targetPos) *
-                      maxCostMulWithOverlay(snapshot, scratch.shortcut, filter, *options.costOverlay);
+                          maxCostMulWithOverlay(snapshot, scratch.shortcut, filter, *options.costOverlay) +
+                      entryCostsOf(snapshot, scratch.shortcut, filter);
     }
     bool straight = straightCostM <= geo::dist(startPos, targetPos) * terms.heuristicScale;
     if (straight) {
@@ -559,15 +575,16 @@ bool searchPortal(const Snapshot& snapshot, PolyRef from, PolyRef to, Vec3& a, V
 }  // namespace
 
 PathCostResult NavQuery::pathCost(std::span<const PolyRef> corridor, const Vec3& startPos, const Vec3& endPos,
-                                  const QueryFilter& filter, const PolyCostOverlay* overlay) noexcept {
+                                  const QueryFilter& callerFilter, const PolyCostOverlay* overlay) noexcept {
   PathCostResult result;
   if (corridor.empty() || !geo::finite(startPos) || !geo::finite(endPos)) return result;
   if (!scratch_) {
     result.status = QueryStatus::OutOfMemory;
     return result;
   }
-  if (!scratch_->termsOf(filter).costsValid) return result;
+  if (!scratch_->termsOf(callerFilter).costsValid) return result;
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
   for (const PolyRef ref : corridor) {
     if (const QueryStatus s = snapshot.check(ref); s != QueryStatus::Ok) {
       result.status = s;
@@ -585,7 +602,7 @@ PathCostResult NavQuery::pathCost(std::span<const PolyRef> corridor, const Vec3&
   }
   cost += distM(pos, endPos) * costPerMOf(snapshot, corridor.back(), filter, overlay);
   result.status = QueryStatus::Ok;
-  result.cost = cost;
+  result.cost = cost + entryCostsOf(snapshot, corridor, filter);
   return result;
 }
 

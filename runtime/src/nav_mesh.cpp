@@ -55,8 +55,9 @@ const TileData& PreparedTile::data() const noexcept { return tile_->data; }
 
 uint64_t PreparedTile::contentHash() const noexcept { return tile_->contentHash; }
 
-NavMeshParams NavMesh::paramsFor(const NavHeader& header) noexcept {
+NavMeshParams NavMesh::paramsFor(const NavHeader& header) {
   NavMeshParams params;
+  params.areas = header.areas;
   params.grid = header.grid;
   params.linkClimbM = header.config.agentClimbM;
   params.linkToleranceM = std::max(0.05f, header.config.cellSizeM * 0.5f);

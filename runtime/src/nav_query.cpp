@@ -274,12 +274,21 @@ void SnapshotHold::end() noexcept {
 
 bool NavQuery::isValid(PolyRef ref) noexcept { return acquire().isValid(ref); }
 
-NearestPoly NavQuery::findNearestPoly(const Vec3& center, const Vec3& halfExtents, const QueryFilter& filter) noexcept {
+const QueryFilter& NavQuery::underAreaState(const Snapshot& snapshot, const QueryFilter& filter) noexcept {
+  const AreaState& state = snapshot.areaState();
+  if (&filter == &areaFiltered_ || state.neutral()) return filter;  // applied already, or nothing to apply
+  areaFiltered_ = state.apply(filter);
+  return areaFiltered_;
+}
+
+NearestPoly NavQuery::findNearestPoly(const Vec3& center, const Vec3& halfExtents,
+                                      const QueryFilter& callerFilter) noexcept {
   if (!geo::finite(center) || !geo::finite(halfExtents) || halfExtents.x < 0 || halfExtents.y < 0 || halfExtents.z < 0) {
     return NearestPoly{QueryStatus::InvalidInput, {}, {}, false};
   }
   if (!scratch_) return NearestPoly{QueryStatus::OutOfMemory, {}, {}, false};
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
   NearestSearch search(snapshot, filter, center, halfExtents);
   try {
     forEachTileIn(snapshot, search.min, search.max, scratch_->work, [&](uint32_t slot) {

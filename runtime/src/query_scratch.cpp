@@ -17,7 +17,7 @@ bool costsValid(const QueryFilter& filter) {
   for (const float cost : filter.areaCost) {
     if (!(cost > 0) || !std::isfinite(cost)) return false;
   }
-  return true;
+  return filter.closedDoorCostM >= 0 && filter.entryCostM >= 0 && std::isfinite(filter.entryCostM);
 }
 
 /// The cheapest cost multiplier a filter can apply: scales the heuristic to stay admissible.
@@ -30,9 +30,11 @@ float cheapestCost(const QueryFilter& filter) {
   return cheapest == std::numeric_limits<float>::max() ? 1.0f : cheapest;
 }
 
-/// True when a and b have the same terms: the same area costs (bit for bit) and area masks.
+/// True when a and b have the same terms: the same area and door costs (bit for bit) and area masks.
 bool sameTerms(const QueryFilter& a, const QueryFilter& b) {
   return a.includeAreaMask == b.includeAreaMask && a.excludeAreaMask == b.excludeAreaMask &&
+         std::memcmp(&a.closedDoorCostM, &b.closedDoorCostM, sizeof(float)) == 0 &&
+         std::memcmp(&a.entryCostM, &b.entryCostM, sizeof(float)) == 0 &&
          std::memcmp(a.areaCost.data(), b.areaCost.data(), sizeof(a.areaCost)) == 0;
 }
 

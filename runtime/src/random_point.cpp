@@ -60,8 +60,9 @@ Vec3 pointInPoly(const PolyView& p, uint64_t& state) {
 
 }  // namespace
 
-RandomPoint NavQuery::findRandomPoint(const QueryFilter& filter, uint64_t& rngState) noexcept {
+RandomPoint NavQuery::findRandomPoint(const QueryFilter& callerFilter, uint64_t& rngState) noexcept {
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
   double totalM2 = 0;
   for (const detail::TileIndexEntry& entry : detail::dataOf(snapshot).index()) {
     const detail::SlotEntry& slot = detail::dataOf(snapshot).slots()[entry.slot];
@@ -89,10 +90,11 @@ RandomPoint NavQuery::findRandomPoint(const QueryFilter& filter, uint64_t& rngSt
 }
 
 RandomPoint NavQuery::findRandomPointAround(PolyRef startRef, const Vec3& center, float radiusM,
-                                            const QueryFilter& filter, uint64_t& rngState) noexcept {
+                                            const QueryFilter& callerFilter, uint64_t& rngState) noexcept {
   if (!geo::finite(center) || !std::isfinite(radiusM) || radiusM < 0) return RandomPoint{QueryStatus::InvalidInput, {}, {}};
   if (!scratch_) return RandomPoint{QueryStatus::OutOfMemory, {}, {}};
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
   if (const QueryStatus s = snapshot.check(startRef); s != QueryStatus::Ok) return RandomPoint{s, {}, {}};
   if (!filter.passes(*view(snapshot, startRef).poly)) return RandomPoint{QueryStatus::NotFound, {}, {}};
   Scratch& scratch = *scratch_;

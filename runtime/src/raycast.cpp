@@ -119,10 +119,11 @@ RaycastResult raycastOn(const Snapshot& snapshot, PolyRef startRef, const Vec3& 
   return result;
 }
 
-RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos, const QueryFilter& filter,
-                                std::span<PolyRef> crossed) noexcept {
+RaycastResult NavQuery::raycast(PolyRef startRef, const Vec3& startPos, const Vec3& endPos,
+                                const QueryFilter& callerFilter, std::span<PolyRef> crossed) noexcept {
   if (!geo::finite(startPos) || !geo::finite(endPos)) return RaycastResult{};
   const Snapshot& snapshot = acquire();
+  const QueryFilter& filter = underAreaState(snapshot, callerFilter);
   if (const QueryStatus s = snapshot.check(startRef); s != QueryStatus::Ok) {
     RaycastResult result;
     result.status = s;

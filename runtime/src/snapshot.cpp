@@ -22,6 +22,8 @@ uint64_t Snapshot::version() const noexcept { return detail::dataOf(*this).versi
 
 const NavMeshParams& Snapshot::params() const noexcept { return detail::dataOf(*this).params_; }
 
+const AreaState& Snapshot::areaState() const noexcept { return detail::dataOf(*this).areaState_; }
+
 size_t Snapshot::tileCount() const noexcept { return detail::dataOf(*this).index_.size(); }
 
 uint32_t Snapshot::polygonCount() const noexcept { return detail::dataOf(*this).totalPolys_; }

@@ -112,6 +112,7 @@ void SnapshotBuilder::relink() {
 }
 
 std::shared_ptr<const Snapshot> SnapshotBuilder::finish() {
+  if (changed_.empty()) return std::move(next_);  // no tile changed: links and islands hold
   refreshSlots(false);  // tile pointers and salts first: the linker reads them
   relink();
   refreshSlots(true);

@@ -26,6 +26,10 @@ class SnapshotBuilder {
   bool put(std::shared_ptr<const detail::MeshTile> tile);
   /// Removes the tile at `key` (the slot's salt changes). False when none is resident.
   bool remove(const TileKey& key);
+  /// Sets the area state (closed doors, switched-off areas, cost scales) of the next snapshot.
+  void setAreaState(const AreaState& state) { next_->areaState_ = state; }
+  /// The area state of the next snapshot (the previous one's until set).
+  const AreaState& areaState() const { return next_->areaState_; }
   /// Relinks the changed tiles and their neighbours, labels the islands again (islands.h) and
   /// returns the finished snapshot.
   std::shared_ptr<const Snapshot> finish();

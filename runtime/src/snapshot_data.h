@@ -64,6 +64,7 @@ class SnapshotData final : public Snapshot {
   friend class nav::runtime::SnapshotBuilder;
   uint64_t version_ = 0;
   NavMeshParams params_;
+  AreaState areaState_;
   uint32_t totalPolys_ = 0;
   std::vector<SlotEntry> slots_;
   std::vector<std::shared_ptr<const MeshTile>> tileOwners_;   // by slot

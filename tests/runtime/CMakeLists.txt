@@ -30,6 +30,7 @@
 #                    samples/levels/courtyard.glb in memory
 nav_add_test(nav_tests_runtime
   SOURCES
+    area_state_test.cpp
     core_alloc_test.cpp
     core_bad_input_test.cpp
     core_level_test.cpp

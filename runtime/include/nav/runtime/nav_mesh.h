@@ -24,12 +24,15 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "nav/format/container.h"
 #include "nav/format/result.h"
 #include "nav/format/tile.h"
+#include "nav/runtime/area_state.h"
 #include "nav/runtime/poly_ref.h"
 #include "nav/runtime/status.h"
 
@@ -42,6 +45,14 @@ struct NavMeshParams {
   TileGrid grid;                 ///< tile grid; tileSizeM 0 = tiles are found by their bounds
   float linkClimbM = 0.5f;       ///< most height difference across a portal, metres (agentClimbM)
   float linkToleranceM = 0.05f;  ///< portal edges this close to the shared boundary match, metres
+  std::vector<AreaName> areas;   ///< names of area ids >= 2 (the .nav header's); doors among them (nav/format/doors.h)
+};
+
+/// A door of the mesh and whether it is open in a snapshot.
+struct DoorState {
+  uint8_t id = 0;    ///< the door's id: the area id its polygons carry
+  std::string name;  ///< the door's name (the level node's, e.g. "door_main")
+  bool open = true;  ///< false once NavMesh::setDoorOpen closed it
 };
 
 /// Grid coordinate of a tile.
@@ -67,6 +78,9 @@ class Snapshot {
   uint64_t version() const noexcept;
   /// Parameters of the mesh.
   const NavMeshParams& params() const noexcept;
+  /// The runtime area changes every query on this snapshot applies (closed doors, switched-off
+  /// areas, cost scales).
+  const AreaState& areaState() const noexcept;
   /// Number of resident tiles.
   size_t tileCount() const noexcept;
   /// Number of polygons over every resident tile.
@@ -134,7 +148,7 @@ class NavMesh {
   NavMesh& operator=(const NavMesh&) = delete;
 
   /// Params for a mesh holding tiles of `header` (grid and climb from its config).
-  static NavMeshParams paramsFor(const NavHeader& header) noexcept;
+  static NavMeshParams paramsFor(const NavHeader& header);
   /// A mesh holding every tile of `file`; the error names the tile that failed to load.
   static Result<std::unique_ptr<NavMesh>> fromNavFile(const NavFile& file);
 
@@ -167,6 +181,24 @@ class NavMesh {
   /// Makes the mesh match `newer`: replaces exactly the tiles whose content hash differs, adds
   /// new ones, removes missing ones, all published as one snapshot.
   Result<UpdateReport> updateFrom(const NavFile& newer) noexcept;
+  /// The mesh's doors (params().areas), in id order, open or closed as in the current snapshot.
+  std::vector<DoorState> doors() const;
+  /// The id of the door named `name` (0 when there is none).
+  uint8_t doorId(std::string_view name) const noexcept;
+  /// Opens or closes a door: publishes a snapshot that shares every tile and differs only in its
+  /// AreaState (polygon refs stay valid). A closed door is a wall to every query whose filter
+  /// has no finite closedDoorCostM. An unknown name or id is an InvalidInput error, nothing changed.
+  Status setDoorOpen(std::string_view name, bool open) noexcept;
+  /// setDoorOpen by door id (DoorState::id).
+  Status setDoorOpen(uint8_t doorId, bool open) noexcept;
+  /// Switches area `area` (1 .. kAreaCount-1) off for every query, or back on; published as above.
+  Status setAreaEnabled(uint8_t area, bool enabled) noexcept;
+  /// Scales every filter's cost of area `area` by `scale` (> 0, finite); published as above.
+  Status setAreaCostScale(uint8_t area, float scale) noexcept;
+  /// Replaces the whole AreaState (several changes in one snapshot); its doors must be doors of
+  /// the mesh and its scales > 0 and finite, else InvalidInput and nothing changed.
+  Status setAreaState(const AreaState& state) noexcept;
+
   /// Frees every retired snapshot no reader holds any more (writers also do this on each
   /// change); returns how many retired snapshots readers still hold. Serialised with writers.
   size_t reclaim() noexcept;
@@ -184,6 +216,9 @@ class NavMesh {
   bool pinned(const Snapshot* snapshot) const noexcept;
   // Runs `change` on a builder of the next snapshot under the writer lock; publishes on success.
   Status edit(const std::function<Status(SnapshotBuilder&)>& change) noexcept;
+  // Runs `change` on the next snapshot's AreaState under the writer lock (a read-modify-write no
+  // other writer can interleave with), validates the result and publishes it.
+  Status changeAreaState(const std::function<Status(AreaState&)>& change) noexcept;
   // Frees the retired snapshots only retired_ holds; caller holds writerMutex_.
   size_t reclaimLocked() noexcept;
 

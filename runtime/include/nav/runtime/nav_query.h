@@ -220,6 +220,9 @@ class NavQuery {
   friend class SnapshotHold;
   struct Scratch;
   const Snapshot& acquire() noexcept;
+  /// `filter` under the area state of `snapshot` (closed doors, switched-off areas, cost
+  /// scales): `filter` itself when the state changes nothing, else a copy kept in this query.
+  const QueryFilter& underAreaState(const Snapshot& snapshot, const QueryFilter& filter) noexcept;
 
   /// A point findNearestPoly returned: on its polygon, at the surface height, so its own closest
   /// point on the polygon. Tiles are immutable and a replaced tile's refs go stale,
@@ -246,6 +249,7 @@ class NavQuery {
   const Snapshot* snapshot_ = nullptr;  // pinned in slot_ (or held by fallback_)
   std::shared_ptr<const Snapshot> fallback_;  // holds snapshot_ when there is no slot
   std::unique_ptr<Scratch> scratch_;
+  QueryFilter areaFiltered_;       // the last filter underAreaState applied a non-neutral state to
   uint32_t holds_ = 0;             // live SnapshotHolds: while > 0, acquire() keeps snapshot_
   SurfacePoint surfacePoints_[2];  // the last two nearest-polygon results (a path's start and end)
   uint8_t nextSurfacePoint_ = 0;   // the entry of surfacePoints_ written next

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "nav/format/tile.h"
 
@@ -20,6 +21,14 @@ struct QueryFilter {
   uint64_t excludeAreaMask = 0;      ///< bit a set: area a is never used (wins over include)
   uint16_t includeFlags = 0xffff;    ///< a polygon needs at least one of these flag bits
   uint16_t excludeFlags = 0;         ///< a polygon with any of these flag bits is never used
+  /// What entering a closed door (NavMesh::setDoorOpen) costs a path search, metres on top of
+  /// the distance: infinity (the default) makes a closed door a wall; a finite value >= 0 lets a
+  /// path plan through it at that cost (the crowd plans so, then walks to the door and waits).
+  float closedDoorCostM = std::numeric_limits<float>::infinity();
+  /// Areas whose polygons cost entryCostM extra to enter from another area. Set by the runtime
+  /// when it applies a snapshot's AreaState (closed doors under a finite closedDoorCostM).
+  uint64_t entryCostAreaMask = 0;
+  float entryCostM = 0;  ///< see entryCostAreaMask, metres, >= 0
 
   /// Bit a set when area a may be used (included and not excluded).
   constexpr uint64_t usableAreaMask() const noexcept { return includeAreaMask & ~excludeAreaMask; }
@@ -42,6 +51,10 @@ struct QueryFilter {
   constexpr QueryFilter& setAreaCost(uint8_t area, float cost) noexcept {
     if (area < kAreaCount) areaCost[area] = cost;
     return *this;
+  }
+  /// Extra cost of entering a polygon of area `to` from one of area `from`, metres.
+  constexpr float entryCostOf(uint8_t from, uint8_t to) const noexcept {
+    return to != from && to < kAreaCount && ((entryCostAreaMask >> to) & 1u) != 0 ? entryCostM : 0.0f;
   }
   /// All area costs 1.
   static constexpr std::array<float, kAreaCount> defaultAreaCosts() noexcept {
