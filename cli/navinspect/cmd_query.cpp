@@ -1,7 +1,8 @@
 /// @file cmd_query.cpp
 /// `navinspect query FILE.nav --pairs PAIRS [--extents X,Y,Z] [--smooth none|low|medium|high]
-/// [--json]`: runs one path request per line of PAIRS (`sx sy sz ex ey ez`) through the runtime
-/// (nearest polygons, A*, funnel, optional Bezier smoothing) and prints each path. The JSON is
+/// [--close-door NAME ...] [--json]`: runs one path request per line of PAIRS (`sx sy sz ex ey ez`)
+/// through the runtime (nearest polygons, A*, funnel, optional Bezier smoothing) and prints each
+/// path; the doors named by --close-door are closed first (NavMesh::setDoorOpen). The JSON is
 /// a contract (docs/format.md, "Looking inside: navinspect"): an array, one object per line in
 /// order, with "found", "complete", "length_m", "corridor_polygons", "nodes" and "points"
 /// ([[x, y, z], ...]).
@@ -31,6 +32,7 @@ struct QueryOptions {
   std::string pairsPath;
   std::string extents = "2,4,2";
   std::string smooth = "none";
+  std::vector<std::string> closedDoors;
   bool json = false;
 };
 
@@ -66,6 +68,12 @@ int runQuery(const QueryOptions& options) {
   if (!file.ok()) return fail(kTool, file.error());
   Result<std::unique_ptr<runtime::NavMesh>> mesh = runtime::NavMesh::fromNavFile(file.value());
   if (!mesh.ok()) return fail(kTool, mesh.error());
+  for (const std::string& door : options.closedDoors) {
+    if (Status s = mesh.value()->setDoorOpen(door, false); !s.ok()) {
+      return fail(kTool,
+                  makeError(ErrorKind::InvalidInput, options.path + ": --close-door: no door named '" + door + "'"));
+    }
+  }
 
   runtime::NavQuery query(*mesh.value());
   runtime::PathRequest request;
@@ -98,6 +106,9 @@ Subcommand addQueryCommand(CLI::App& app) {
   sub->add_option("--extents", options->extents, "nearest-polygon search half extents X,Y,Z in metres (default 2,4,2)");
   sub->add_option("--smooth", options->smooth, "Bezier smoothing: none (default), low, medium or high")
       ->check(CLI::IsMember({"none", "low", "medium", "high"}));
+  sub->add_option("--close-door", options->closedDoors, "close this door (by name) before the queries; repeatable")
+      ->take_all()
+      ->expected(1);
   sub->add_flag("--json", options->json,
                 "print a JSON array, one {found, complete, length_m, corridor_polygons, nodes, points} a line");
   return Subcommand{sub, [options] { return runQuery(*options); }};

@@ -7,6 +7,7 @@ add_library(nav_crowd STATIC
   src/boundary.cpp
   src/crowd.cpp
   src/crowd_arrival.cpp
+  src/crowd_doors.cpp
   src/crowd_metrics.cpp
   src/crowd_paths.cpp
   src/crowd_update.cpp

@@ -19,6 +19,9 @@
 #   crowd_threads_test        the passes on 1-4 threads and paths on QueryServices of 1-4 workers
 #                             give bit-identical agents; requests superseded, dropped, the fast
 #                             path mode, [crowd][threads] (the determinism cases [concurrency])
+#   crowd_doors_test          agents at doors (a hand-made split grid): wait at a closed door and go
+#                             on when it opens, a cheaper way round taken, a door closing ahead,
+#                             [crowd][doors]
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
 #                             within a radius, the cost overlay, [crowd][density]
@@ -38,6 +41,7 @@ nav_add_test(nav_tests_crowd
     avoidance_sim.cpp
     avoidance_solver_test.cpp
     avoidance_scenarios_test.cpp
+    crowd_doors_test.cpp
     crowd_fixture.cpp
     crowd_agents_test.cpp
     crowd_walk_test.cpp

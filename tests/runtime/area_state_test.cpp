@@ -25,10 +25,7 @@ const Vec3 kEast{9.5f, 0, 4.5f};
 
 /// The split grid: the door cell (5, 4); with `farGap`, the cell (5, 9) is open ground too.
 std::unique_ptr<NavMesh> splitMesh(bool farGap) {
-  GridSpec spec;
-  spec.cells = 10;
-  spec.walkable = [farGap](int i, int j) { return i != 5 || j == 4 || (farGap && j == 9); };
-  spec.area = [](int i, int j) { return i == 5 && j == 4 ? kDoor : kAreaGround; };
+  const GridSpec spec = nav::test::doorGridSpec(kDoor, farGap);
   NavMeshParams params = nav::test::gridParams(spec);
   params.areas = {AreaName{kDoor, "door:gate"}, AreaName{kWater, "water"}};
   auto mesh = std::make_unique<NavMesh>(params);

@@ -150,4 +150,15 @@ inline PathQueryResult queryPath(runtime::NavQuery& query, const Vec3& a, const 
   return out;
 }
 
+/// A 10 x 10 grid of 1 m cells split by a wall column at x 5..6 whose only opening is the door
+/// cell (5, 4), of area `doorArea`; with `farGap`, the cell (5, 9) is open ground too (a way
+/// round, about 5 m longer from (0.5, 4.5) to (9.5, 4.5)).
+inline GridSpec doorGridSpec(uint8_t doorArea, bool farGap) {
+  GridSpec spec;
+  spec.cells = 10;
+  spec.walkable = [farGap](int i, int j) { return i != 5 || j == 4 || (farGap && j == 9); };
+  spec.area = [doorArea](int i, int j) { return i == 5 && j == 4 ? doorArea : kAreaGround; };
+  return spec;
+}
+
 }  // namespace nav::test

@@ -14,6 +14,7 @@ bool inRange(float value, float lowExclusive, float highInclusive) {
 bool inClosedRange(float value, float low, float high) { return std::isfinite(value) && value >= low && value <= high; }
 
 bool filterValid(const runtime::QueryFilter& filter) {
+  if (!(filter.closedDoorCostM >= 0)) return false;
   for (float cost : filter.areaCost) {
     if (!std::isfinite(cost) || cost <= 0) return false;
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "crowd_impl.h"
@@ -75,7 +76,9 @@ AddAgentResult Crowd::addAgent(const Vec3& pivotM, float pivotHeightAboveFeetM, 
   const Vec3 feetGuessM{pivotM.x, pivotM.y - pivotHeightAboveFeetM, pivotM.z};
   const float horizontalM = std::max(params.radiusM, 0.5f);
   const Vec3 halfExtentsM{horizontalM, feetSearchHalfHeightM(params), horizontalM};
-  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(feetGuessM, halfExtentsM, params.filter);
+  runtime::QueryFilter feetFilter = params.filter;  // the feet stand on open polygons only
+  feetFilter.closedDoorCostM = std::numeric_limits<float>::infinity();
+  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(feetGuessM, halfExtentsM, feetFilter);
   if (nearest.status != runtime::QueryStatus::Ok) {
     result.status =
         nearest.status == runtime::QueryStatus::InvalidInput ? CrowdStatus::InvalidInput : CrowdStatus::NotOnMesh;
@@ -94,6 +97,7 @@ AddAgentResult Crowd::addAgent(const Vec3& pivotM, float pivotHeightAboveFeetM, 
   agent.alive = true;
   agent.generation = generation;
   agent.params = params;
+  impl_->setFilters(agent);
   agent.poly = nearest.ref;
   agent.feetM = nearest.point;
   ++impl_->liveCount;
@@ -117,7 +121,7 @@ CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
   CrowdAgent* agent = impl_->find(id);
   if (agent == nullptr) return CrowdStatus::StaleId;
   if (!finite(targetM)) return CrowdStatus::InvalidInput;
-  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(targetM, kTargetHalfExtentsM, agent->params.filter);
+  const runtime::NearestPoly nearest = impl_->query.findNearestPoly(targetM, kTargetHalfExtentsM, agent->planFilter);
   if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
   agent->hasTarget = true;
   ++agent->targetSerial;
@@ -154,6 +158,7 @@ AgentResult Crowd::agent(AgentId id) const {
                  agent->pathPartial, agent->poly,        agent->params};
   result.view.sensedDensityPerM2 = agent->sensedDensityPerM2;
   result.view.densityRepaths = agent->densityRepaths;
+  result.view.atClosedDoor = agent->atClosedDoor;
   return result;
 }
 

@@ -36,6 +36,8 @@ struct CrowdAgent {
   bool alive = false;
   uint32_t generation = 0;  // of the slot; bumped by every add into it
   AgentParams params;
+  runtime::QueryFilter moveFilter;  // params.filter with closed doors as walls: moves, nearest points
+  runtime::QueryFilter planFilter;  // params.filter planning through closed doors at the wait cost
   runtime::PolyRef poly;  // under the feet
   Vec3 feetM;
   Vec2 velocityMps;
@@ -62,6 +64,8 @@ struct CrowdAgent {
   runtime::PolyRef cornersPoly;
   bool cornersStale = true;
   bool cornersTruncated = false;  // the straight path had more corners than the window
+  bool doorAhead = false;         // the corridor crosses a closed door: the corners end at its face
+  bool atClosedDoor = false;      // stands at that face, waiting for the door to open
   float remainingM = 1e9f;        // path length to the target at the last tick's steering, metres
   // The wall edges within the avoidance range + kWallMarginM of wallsCenterM, searched from
   // `wallsPoly`; searched again when stale, on another polygon, farther than the margin, and
@@ -126,6 +130,7 @@ struct Crowd::Impl {
   std::vector<uint32_t> liveSlots;          // live slots in order: what the passes iterate
   std::vector<uint32_t> arrivalCandidates;  // settleArrivals scratch
   std::vector<std::pair<uint32_t, uint32_t>> overlapPairs;  // separation: all workers' pairs
+  runtime::AreaState areaState;                             // of the mesh at the last tick (crowd_doors.cpp)
 
   /// The live agent `id` names, or null.
   CrowdAgent* find(AgentId id);
@@ -164,6 +169,9 @@ struct Crowd::Impl {
   void submitDensityPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
   bool takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRef>& corridor, runtime::NavQuery& query,
                        const runtime::PolyCostOverlay* costs);
+  // Doors and area changes (crowd_doors.cpp).
+  void noticeAreaChanges();
+  void setFilters(CrowdAgent& agent) const;
   // The overlap projection (separation.cpp).
   void separate(CrowdStats& stats);
   void findOverlaps(uint32_t i, WorkerScratch& scratch);
@@ -172,6 +180,11 @@ struct Crowd::Impl {
 
 /// Puts a point whose polygon went stale (a tile swap) back on the mesh (false: none near).
 bool refindOnMesh(runtime::NavQuery& query, const runtime::QueryFilter& filter, Vec3& pointM, runtime::PolyRef& poly);
+
+/// How many polygons at the start of `corridor` the agent may walk now: up to the first one a
+/// closed door (or an area switched off) takes away under `moveFilter`, in the query's snapshot.
+size_t walkablePrefix(runtime::NavQuery& query, const runtime::QueryFilter& moveFilter,
+                      std::span<const runtime::PolyRef> corridor);
 
 /// Agents a chunk of a pass holds.
 inline constexpr uint32_t kAgentsPerChunk = 32;

@@ -100,10 +100,10 @@ void Crowd::Impl::planPaths(float dtS, CrowdStats& stats) {
 void Crowd::Impl::decidePath(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
   agent.wantsPath = false;
   runtime::NavQuery& q = scratch.query;
-  if (!q.isValid(agent.poly)) refindOnMesh(q, agent.params.filter, agent.feetM, agent.poly);
+  if (!q.isValid(agent.poly)) refindOnMesh(q, agent.moveFilter, agent.feetM, agent.poly);
   if (!agent.hasTarget) return;
   agent.sinceRepathS += dtS;
-  if (!q.isValid(agent.targetPoly) && !refindOnMesh(q, agent.params.filter, agent.targetM, agent.targetPoly)) return;
+  if (!q.isValid(agent.targetPoly) && !refindOnMesh(q, agent.moveFilter, agent.targetM, agent.targetPoly)) return;
   if (agent.pending && agent.pending->targetSerial == agent.targetSerial) return;  // in flight (fast mode)
   const bool due = agent.state != AgentState::Arrived && agent.sinceRepathS >= agent.params.repathIntervalS;
   agent.wantsPath = agent.needsPath || due || !corridorValid(q, agent.corridor);
@@ -111,7 +111,7 @@ void Crowd::Impl::decidePath(CrowdAgent& agent, WorkerScratch& scratch, float dt
 
 void Crowd::Impl::planInline(CrowdAgent& agent, WorkerScratch& scratch) {
   const runtime::PathResult path = scratch.query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
-                                                          agent.params.filter, agent.corridor, pathOptions());
+                                                          agent.planFilter, agent.corridor, pathOptions());
   ++scratch.pathsPlanned;
   takePath(agent, runtime::hasResult(path.status), path.complete());
 }
@@ -122,7 +122,7 @@ void Crowd::Impl::submitPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats
   request.start = agent.feetM;
   request.end = agent.targetM;
   request.halfExtents = kRequestHalfExtentsM;
-  request.filter = agent.params.filter;
+  request.filter = agent.planFilter;
   request.modifiers.funnel = false;    // the crowd follows the corridor's straight path itself
   request.costOverlay = densityCosts;  // null with density off
   dropPending(agent);

@@ -74,6 +74,7 @@ CrowdStatus Crowd::update(float dtS) {
   if (!std::isfinite(dtS) || dtS <= 0 || dtS > 1.0f) return CrowdStatus::InvalidInput;
   stats_ = {};
   impl_->collectLiveSlots();
+  impl_->noticeAreaChanges();
   impl_->applyPaths(stats_);
   impl_->rebuildDensity();
   impl_->planPaths(dtS, stats_);
@@ -123,8 +124,13 @@ void Crowd::Impl::refreshCorners(CrowdAgent& agent, uint32_t slot, WorkerScratch
   if (!agent.cornersStale && !due && agent.cornersPoly == agent.poly) return;
   std::vector<runtime::PathCorner>& found = scratch.corners;
   found.resize(kCornerWindow);
+  // Up to a closed door only: the corners then end at its face (the point of the last open
+  // polygon nearest the target).
+  const size_t walkable = walkablePrefix(scratch.query, agent.moveFilter, agent.corridor);
+  agent.doorAhead = walkable < agent.corridor.size();
+  const std::span<const runtime::PolyRef> open(agent.corridor.data(), std::max<size_t>(walkable, 1));
   const runtime::StraightPathResult straight =
-      scratch.query.findStraightPath(agent.feetM, agent.targetM, agent.corridor, std::span<runtime::PathCorner>(found));
+      scratch.query.findStraightPath(agent.feetM, agent.targetM, open, std::span<runtime::PathCorner>(found));
   const size_t count = runtime::hasResult(straight.status) ? straight.cornerCount : 0;
   const size_t first = count > 1 && (found[0].flags & runtime::kCornerStart) != 0 ? 1 : 0;  // keep a lone corner
   agent.corners.assign(found.begin() + static_cast<std::ptrdiff_t>(first),
@@ -170,6 +176,12 @@ void Crowd::Impl::steer(CrowdAgent& agent, uint32_t slot, WorkerScratch& scratch
       agent.corners, xz(agent.feetM), agent.params.pickNextWaypointDistanceM, agent.params.radiusM + kCornerMarginM);
   if (agent.cornersTruncated) target.remainingM = 1e9f;
   agent.remainingM = target.valid ? target.remainingM : 1e9f;
+  agent.atClosedDoor = agent.doorAhead && target.valid && target.remainingM <= agent.params.radiusM;
+  if (agent.atClosedDoor) {  // at the face of a closed door: wait for it to open
+    agent.state = AgentState::Waiting;
+    agent.velocityMps = {};
+    return;
+  }
   if (target.valid && target.remainingM <= config.arrivalDistanceM) {
     agent.state = agent.pathPartial ? AgentState::Waiting : AgentState::Arrived;
     agent.arrivedAtM = agent.targetM;
@@ -250,9 +262,9 @@ void Crowd::Impl::move(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
   const Vec3 startM = agent.feetM;
   const Vec3 goalM{startM.x + agent.chosenMps.x * dtS, startM.y, startM.z + agent.chosenMps.z * dtS};
   const detail::SurfacePosition moved =
-      detail::moveOnSurface(workerQuery, agent.params.filter, agent.poly, startM, goalM, scratch.crossed);
+      detail::moveOnSurface(workerQuery, agent.moveFilter, agent.poly, startM, goalM, scratch.crossed);
   if (!moved.ok) {
-    refindOnMesh(workerQuery, agent.params.filter, agent.feetM, agent.poly);
+    refindOnMesh(workerQuery, agent.moveFilter, agent.feetM, agent.poly);
     agent.velocityMps = {};
     return;
   }
@@ -265,6 +277,7 @@ void Crowd::Impl::move(CrowdAgent& agent, WorkerScratch& scratch, float dtS) {
     const bool wantsToMove = length(agent.desiredMps) > 0.05f * agent.params.maxSpeedMps;
     const bool blocked = wantsToMove && length(agent.velocityMps) < 0.05f * agent.params.maxSpeedMps;
     if (!agent.pathPartial || wantsToMove) agent.state = blocked ? AgentState::Waiting : AgentState::Moving;
+    if (agent.atClosedDoor) agent.state = AgentState::Waiting;
   }
   // Only a slowed agent can rest on others (and the neighbour search is left out for the rest).
   agent.mayRest = walking && length(agent.velocityMps) < kRestingSpeedFraction * agent.params.maxSpeedMps;

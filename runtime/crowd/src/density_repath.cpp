@@ -101,9 +101,9 @@ bool Crowd::Impl::takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRe
   const auto from = std::find(corridor.begin(), corridor.end(), agent.poly);
   if (from == corridor.end()) return false;
   corridor.erase(corridor.begin(), from);
-  const runtime::PathCostResult fresh = q.pathCost(corridor, agent.feetM, agent.targetM, agent.params.filter, costs);
+  const runtime::PathCostResult fresh = q.pathCost(corridor, agent.feetM, agent.targetM, agent.planFilter, costs);
   const runtime::PathCostResult current =
-      q.pathCost(agent.corridor, agent.feetM, agent.targetM, agent.params.filter, costs);
+      q.pathCost(agent.corridor, agent.feetM, agent.targetM, agent.planFilter, costs);
   const bool cheaper = fresh.status == runtime::QueryStatus::Ok &&
                        (current.status != runtime::QueryStatus::Ok || fresh.cost < current.cost);
   if (cheaper) agent.corridor.swap(corridor);
@@ -116,7 +116,7 @@ void Crowd::Impl::densityRepathInline(CrowdAgent& agent, WorkerScratch& scratch)
   ++scratch.densityRepaths;
   ++scratch.pathsPlanned;
   const runtime::PathResult path = scratch.query.findPath(agent.poly, agent.targetPoly, agent.feetM, agent.targetM,
-                                                          agent.params.filter, scratch.densityCorridor, pathOptions());
+                                                          agent.planFilter, scratch.densityCorridor, pathOptions());
   if (!runtime::hasResult(path.status) || scratch.densityCorridor.empty()) return;
   if (!takeDensityPath(agent, scratch.densityCorridor, scratch.query, densityCosts.get())) return;
   agent.pathPartial = !path.complete();

@@ -71,7 +71,7 @@ bool Crowd::Impl::pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch) {
   for (auto [agent, sign] : {std::pair{&a, -1.0f}, std::pair{&b, 1.0f}}) {
     const Vec3 goalM{agent->feetM.x + sign * nx * halfM, agent->feetM.y, agent->feetM.z + sign * nz * halfM};
     const detail::SurfacePosition moved =
-        detail::moveOnSurface(scratch.query, agent->params.filter, agent->poly, agent->feetM, goalM, scratch.crossed);
+        detail::moveOnSurface(scratch.query, agent->moveFilter, agent->poly, agent->feetM, goalM, scratch.crossed);
     if (!moved.ok) continue;
     agent->feetM = moved.pointM;
     agent->poly = moved.poly;

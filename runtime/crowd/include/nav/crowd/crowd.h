@@ -98,6 +98,7 @@ struct AgentView {
   AgentParams params;                   ///< its parameters
   float sensedDensityPerM2 = 0;         ///< the density it sensed at the last tick it sensed, agents/m^2
   uint32_t densityRepaths = 0;          ///< its density re-paths since it was added
+  bool atClosedDoor = false;            ///< Waiting at the face of a closed door its path goes through
 };
 
 /// Result of addAgent.
@@ -148,6 +149,11 @@ struct CrowdConfig {
   /// the first tick that finds it ready (update() never waits; the timing decides the result).
   bool deterministicPaths = true;
   DensityParams density;  ///< density-aware re-routing
+  /// What waiting at a closed door costs an agent's plan, metres (QueryFilter::closedDoorCostM):
+  /// a way round that is longer by less than this is taken; otherwise the agent walks to the
+  /// door, waits there (state Waiting) and walks on when it opens. Infinity: closed doors are walls
+  /// (the path ends before the door, and a re-path after the door opens goes through it).
+  float doorWaitCostM = 30.0f;
 };
 
 /// Counters of the last update(), for tests and tuning.
