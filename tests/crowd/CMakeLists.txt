@@ -21,7 +21,7 @@
 #                             path mode, [crowd][threads] (the determinism cases [concurrency])
 #   crowd_doors_test          agents at doors (a hand-made split grid): wait at a closed door and go
 #                             on when it opens, a cheaper way round taken, a door closing ahead,
-#                             [crowd][doors]
+#                             the restricted area of the paper's phase 6, [crowd][doors], [crowd][areas]
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
 #                             within a radius, the cost overlay, [crowd][density]

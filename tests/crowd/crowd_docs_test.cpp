@@ -70,6 +70,7 @@ TEST_CASE("docs/crowd.md gives every crowd setting's default", "[crowd][docs]") 
       {"separationIterations", static_cast<float>(config.separationIterations)},
       {"arrivalDistanceM", config.arrivalDistanceM},
       {"threads", static_cast<float>(config.threads)},
+      {"doorWaitCostM", config.doorWaitCostM},
   };
   for (const auto& [name, value] : fields) {
     CAPTURE(name);

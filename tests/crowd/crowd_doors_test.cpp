@@ -115,3 +115,69 @@ TEST_CASE("a door closing in front of a walking agent makes it take the way roun
   CHECK(arrived);
   CHECK(maxZM > 9.0f);  // crossed the wall column through the far gap, not the door
 }
+
+namespace {
+
+constexpr uint8_t kRestricted = 3;
+
+/// The area under the agent's feet now.
+uint8_t areaUnder(const runtime::NavMesh& mesh, const AgentView& view) {
+  const Poly* poly = mesh.snapshot()->polyOf(view.poly).second;
+  REQUIRE(poly != nullptr);
+  return poly->area;
+}
+
+}  // namespace
+
+TEST_CASE("the paper's restricted area: of two agents with one start and goal, the restricted one never enters it",
+          "[crowd][areas]") {
+  nav::test::GridSpec spec;
+  spec.cells = 10;
+  spec.area = [](int i, int j) { return i >= 4 && i <= 5 && j < 8 ? kRestricted : kAreaGround; };
+  runtime::NavMeshParams params = nav::test::gridParams(spec);
+  params.areas = {AreaName{kRestricted, "restricted"}};
+  runtime::NavMesh mesh(params);
+  REQUIRE(mesh.addTile(nav::test::makeGridTile(spec)).ok());
+  Crowd crowd(mesh);
+  AgentParams restricted = humanoidAgent();
+  restricted.filter.excludeArea(kRestricted);
+  const AgentId free = nav::crowd::test::addAt(crowd, {1.5f, 0, 2.5f});
+  const AgentId kept = nav::crowd::test::addAt(crowd, {1.5f, 0, 3.5f}, restricted);
+  for (const AgentId id : {free, kept}) REQUIRE(crowd.setTarget(id, {8.5f, 0, 3.0f}) == CrowdStatus::Ok);
+  int freeTicksInside = 0, keptTicksInside = 0;
+  bool bothArrived = false;
+  for (int t = 0; t < 900 && !bothArrived; ++t) {
+    REQUIRE(crowd.update(kDtS) == CrowdStatus::Ok);
+    if (areaUnder(mesh, viewOf(crowd, free)) == kRestricted) ++freeTicksInside;
+    if (areaUnder(mesh, viewOf(crowd, kept)) == kRestricted) ++keptTicksInside;
+    bothArrived = viewOf(crowd, free).state == AgentState::Arrived && viewOf(crowd, kept).state == AgentState::Arrived;
+  }
+  CHECK(bothArrived);
+  CHECK(keptTicksInside == 0);
+  CHECK(freeTicksInside > 10);  // the straight way crosses it
+
+  SECTION("switched off at runtime, it keeps every agent out; a filter given later does too") {
+    REQUIRE(mesh.setAreaEnabled(kRestricted, false).ok());
+    for (const AgentId id : {free, kept}) REQUIRE(crowd.setTarget(id, {1.5f, 0, 3.0f}) == CrowdStatus::Ok);
+    int inside = 0;
+    for (int t = 0; t < 900; ++t) {
+      REQUIRE(crowd.update(kDtS) == CrowdStatus::Ok);
+      for (const AgentId id : {free, kept}) inside += areaUnder(mesh, viewOf(crowd, id)) == kRestricted ? 1 : 0;
+    }
+    CHECK(inside == 0);
+    CHECK(viewOf(crowd, free).state == AgentState::Arrived);
+    REQUIRE(mesh.setAreaEnabled(kRestricted, true).ok());
+    runtime::QueryFilter bad;
+    bad.closedDoorCostM = -1.0f;
+    CHECK(crowd.setFilter(free, bad) == CrowdStatus::InvalidParams);
+    CHECK(crowd.setFilter(free, restricted.filter) == CrowdStatus::Ok);
+    REQUIRE(crowd.setTarget(free, {8.5f, 0, 3.0f}) == CrowdStatus::Ok);
+    inside = 0;
+    for (int t = 0; t < 900; ++t) {
+      REQUIRE(crowd.update(kDtS) == CrowdStatus::Ok);
+      inside += areaUnder(mesh, viewOf(crowd, free)) == kRestricted ? 1 : 0;
+    }
+    CHECK(inside == 0);
+    CHECK(viewOf(crowd, free).state == AgentState::Arrived);
+  }
+}

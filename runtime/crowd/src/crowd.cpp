@@ -133,6 +133,19 @@ CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
   return CrowdStatus::Ok;
 }
 
+CrowdStatus Crowd::setFilter(AgentId id, const runtime::QueryFilter& filter) {
+  CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return CrowdStatus::StaleId;
+  AgentParams params = agent->params;
+  params.filter = filter;
+  if (validateAgentParams(params) != CrowdStatus::Ok) return CrowdStatus::InvalidParams;
+  agent->params = params;
+  impl_->setFilters(*agent);
+  agent->cornersStale = true;
+  if (agent->hasTarget) agent->needsPath = true;
+  return CrowdStatus::Ok;
+}
+
 CrowdStatus Crowd::clearTarget(AgentId id) {
   CrowdAgent* agent = impl_->find(id);
   if (agent == nullptr) return CrowdStatus::StaleId;

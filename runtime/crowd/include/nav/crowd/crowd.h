@@ -193,6 +193,10 @@ class Crowd {
   CrowdStatus setTarget(AgentId id, const Vec3& targetM);
   /// Drops the agent's target and path; it stops (velocity 0) and is Idle.
   CrowdStatus clearTarget(AgentId id);
+  /// Gives the agent another query filter (restricted areas, area costs, its closed-door cost):
+  /// an agent with a target plans again at the next update(). InvalidParams (nothing changed)
+  /// for a filter addAgent would reject.
+  CrowdStatus setFilter(AgentId id, const runtime::QueryFilter& filter);
   /// Advances every agent by `dtS` seconds (InvalidInput, and nothing moves, when dtS is not
   /// finite or not in (0, 1]).
   CrowdStatus update(float dtS);
