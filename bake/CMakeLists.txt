@@ -10,6 +10,8 @@ set(NAV_BAKE_RASTER_SOURCES
   src/span_filters.cpp
   src/compact_build.cpp
   src/erode_areas.cpp
+  src/mark_doors.cpp
+  src/door_volumes.cpp
   src/distance_field.cpp
   src/watershed.cpp
 )

@@ -8,6 +8,7 @@ endif()
 # The level generator as a library (the tests rebuild the levels from it) and its command line.
 add_library(nav_levelgen STATIC
   levelgen/courtyard.cpp
+  levelgen/door_rooms.cpp
   levelgen/gltf_writer.cpp
   levelgen/maze.cpp
   levelgen/mesh.cpp

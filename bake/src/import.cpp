@@ -4,8 +4,11 @@
 /// matrices) and area tags on nodes are inherited by their children. Tags: a node, mesh or
 /// material name equal to or starting with "nav_exclude" removes the geometry; a name equal to
 /// a known area tag ("water", "road", ...) or starting with "nav_area_" names an area; glTF
-/// extras arrive as node metadata `nav_area` (string) and `nav_exclude` (bool). Triangles with a non-finite
-/// coordinate or zero area are dropped and counted.
+/// extras arrive as node metadata `nav_area` (string) and `nav_exclude` (bool). A node named
+/// "door..." (isDoorNodeName) or with the extras `nav_door` (string) is a door volume with its
+/// children: its triangles are not rasterized, their vertices give the volume (convex hull on
+/// XZ, y range; docs/baking.md, "Doors"). Triangles with a non-finite coordinate or zero area are
+/// dropped and counted.
 
 #include "nav/bake/import.h"
 
@@ -30,6 +33,8 @@
 #include <type_traits>
 #include <unordered_set>
 
+#include "door_volumes.h"
+#include "nav/format/doors.h"
 #include "nav/format/tile.h"
 
 namespace nav::bake {
@@ -59,6 +64,8 @@ bool startsWith(std::string_view text, std::string_view prefix) {
 struct Tag {
   bool exclude = false;   ///< geometry removed
   std::string areaName;   ///< named area, empty = none
+  std::string doorName;   ///< the node starts a door volume of this name, empty = none
+  int32_t door = -1;      ///< the door volume the geometry belongs to (walker's index), -1 = none
 };
 
 Tag tagFromName(std::string_view rawName) {
@@ -90,6 +97,15 @@ Tag tagFromNode(const aiNode& node) {
     tag.exclude = tag.exclude || fromExtras.exclude;
     tag.areaName = fromExtras.areaName.empty() ? lowerCase(area.C_Str()) : fromExtras.areaName;
   }
+  aiString door;
+  if (node.mMetaData->Get("nav_door", door) && door.length > 0) tag.doorName = door.C_Str();
+  return tag;
+}
+
+/// The door a node starts: its extras' `nav_door` name, else its own name when it is a door
+/// node's (isDoorNodeName); empty when it starts none.
+Tag withDoorName(Tag tag, const aiNode& node) {
+  if (tag.doorName.empty() && isDoorNodeName(node.mName.C_Str())) tag.doorName = node.mName.C_Str();
   return tag;
 }
 
@@ -193,12 +209,21 @@ struct PendingTriangle {
   uint32_t areaTag = 0;  ///< 0 = ground, k = the walker's areaTags()[k - 1]
 };
 
+/// One door volume as the walk gathers it: the world-space corners of its triangles.
+struct PendingDoor {
+  std::string name;                ///< the door's name
+  std::string nodeName;            ///< the node that starts it
+  std::vector<PointXZ> cornersXZ;  ///< every corner, on XZ
+  float minY = 0, maxY = 0;        ///< y range of the corners (valid when cornersXZ is not empty)
+};
+
 /// Walks the scene graph, gathering world-space triangles and counting what it drops.
 class SceneWalker {
  public:
   SceneWalker(const aiScene& scene, ImportStats& stats) : scene_(scene), stats_(stats) {}
 
-  /// Walks from the root; false when the tree is deeper than kMaxNodeDepth or has a cycle.
+  /// Walks from the root; false when the tree is deeper than kMaxNodeDepth or has a cycle, or a
+  /// door is named wrongly (doorError() says how).
   bool walk() {
     size_t faces = 0;  // each mesh once: a good guess, as most meshes have one instance
     for (unsigned m = 0; m < scene_.mNumMeshes; ++m) faces += scene_.mMeshes[m]->mNumFaces;
@@ -209,14 +234,23 @@ class SceneWalker {
   const std::vector<PendingTriangle>& triangles() const { return triangles_; }
   /// The area names the triangles' areaTag values point at (tag k is areaTags()[k - 1]).
   const std::vector<std::string>& areaTags() const { return areaTags_; }
+  /// The door volumes, in the order of the walk.
+  const std::vector<PendingDoor>& doors() const { return doors_; }
+  /// Why walk() stopped at a door, or empty.
+  const std::string& doorError() const { return doorError_; }
 
  private:
   bool visit(const aiNode& node, const NodeTransform& parentTransform, const Tag& inherited, int depth) {
     if (depth > kMaxNodeDepth || !onPath_.insert(&node).second) return false;
     const NodeTransform transform = compose(parentTransform, localTransform(node));
-    Tag tag = tagFromNode(node);
+    Tag tag = withDoorName(tagFromNode(node), node);
     tag.exclude = tag.exclude || inherited.exclude;
     if (tag.areaName.empty()) tag.areaName = inherited.areaName;
+    tag.door = inherited.door;  // the children of a door node belong to its door
+    if (tag.door < 0 && !tag.exclude && !tag.doorName.empty()) {
+      tag.door = startDoor(tag.doorName, node.mName.C_Str());
+      if (tag.door < 0) return false;
+    }
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
       if (node.mMeshes[i] < scene_.mNumMeshes) addMesh(*scene_.mMeshes[node.mMeshes[i]], transform, tag);
     }
@@ -252,6 +286,36 @@ class SceneWalker {
     return it->second;
   }
 
+  /// Starts door volume `doorName` of node `nodeName`; -1 (and doorError_) when the name is too
+  /// long or another node started a door of that name.
+  int32_t startDoor(const std::string& doorName, const std::string& nodeName) {
+    if (doorName.size() > kMaxDoorNameBytes) {
+      doorError_ = "door node \"" + nodeName + "\": the door name \"" + doorName + "\" is " +
+                   std::to_string(doorName.size()) + " bytes, at most " + std::to_string(kMaxDoorNameBytes);
+      return -1;
+    }
+    const auto [it, inserted] = doorIds_.try_emplace(doorName, static_cast<int32_t>(doors_.size()));
+    if (!inserted) {
+      doorError_ = "door nodes \"" + doors_[size_t(it->second)].nodeName + "\" and \"" + nodeName +
+                   "\" both name the door \"" + doorName + "\": give each door volume its own name";
+      return -1;
+    }
+    doors_.push_back(PendingDoor{doorName, nodeName, {}, 0, 0});
+    return it->second;
+  }
+
+  /// Adds the corners of `tri` to door volume `door`.
+  void addDoorCorners(int32_t door, const PendingTriangle& tri) {
+    PendingDoor& pending = doors_[size_t(door)];
+    for (const Vec3& p : tri.corners) {
+      if (pending.cornersXZ.empty()) pending.minY = pending.maxY = p.y;
+      pending.cornersXZ.push_back({p.x, p.z});
+      pending.minY = std::min(pending.minY, p.y);
+      pending.maxY = std::max(pending.maxY, p.y);
+    }
+    ++stats_.doorTriangles;
+  }
+
   void addMesh(const aiMesh& mesh, const NodeTransform& transform, const Tag& nodeTag) {
     const Tag tag = meshTag(mesh, nodeTag);
     const uint32_t areaTag = internArea(tag.areaName);
@@ -277,6 +341,10 @@ class SceneWalker {
       }
       if (!valid || !isFinite(tri)) {
         ++stats_.droppedNonFinite;
+        continue;
+      }
+      if (tag.door >= 0) {  // a door volume's corners, not solid geometry
+        addDoorCorners(tag.door, tri);
         continue;
       }
       if (triangleAreaM2(tri) < kMinTriangleAreaM2) {
@@ -309,6 +377,9 @@ class SceneWalker {
   std::vector<PendingTriangle> triangles_;
   std::vector<std::string> areaTags_;
   std::map<std::string, uint32_t> areaTagIds_;
+  std::vector<PendingDoor> doors_;
+  std::map<std::string, int32_t> doorIds_;  ///< door name -> index into doors_
+  std::string doorError_;
   std::unordered_set<const aiNode*> onPath_;
 };
 
@@ -383,27 +454,66 @@ class VertexWelder {
   size_t used_ = 0;
 };
 
-/// Numbers area names 2.. sorted by name and builds the indexed mesh (shared vertices welded).
-Result<InputMesh> buildMesh(const std::string& file, const std::vector<PendingTriangle>& triangles,
-                            const std::vector<std::string>& areaTags) {
-  // Only names that kept triangles carry get an id.
-  std::vector<bool> tagUsed(areaTags.size() + 1, false);
-  for (const PendingTriangle& tri : triangles) tagUsed[tri.areaTag] = true;
+/// The door volumes of the walk that have corners (a door node without triangles gets a warning
+/// instead), their area ids not yet set.
+std::vector<DoorVolume> doorVolumes(const std::vector<PendingDoor>& pending, ImportStats& stats) {
+  std::vector<DoorVolume> doors;
+  for (const PendingDoor& door : pending) {
+    if (door.cornersXZ.empty()) {
+      stats.warnings.push_back("door node \"" + door.nodeName + "\" has no triangles: it makes no door");
+      continue;
+    }
+    doors.push_back(DoorVolume{door.name, door.nodeName, 0, convexHullXZ(door.cornersXZ), door.minY, door.maxY});
+  }
+  return doors;
+}
+
+/// Per areaTag value 0 .. tagCount: whether a kept triangle carries it.
+std::vector<bool> tagsInUse(const std::vector<PendingTriangle>& triangles, size_t tagCount) {
+  std::vector<bool> used(tagCount + 1, false);
+  for (const PendingTriangle& tri : triangles) used[tri.areaTag] = true;
+  return used;
+}
+
+/// Numbers the area names 2.. sorted by name, each door's "door:NAME" among them, and sets the
+/// doors' area ids. Only area names that kept triangles carry get an id.
+Status numberAreas(const std::string& file, const std::vector<PendingTriangle>& triangles,
+                   const std::vector<std::string>& areaTags, InputMesh& mesh, std::map<std::string, uint8_t>& areaIds) {
+  const std::vector<bool> tagUsed = tagsInUse(triangles, areaTags.size());
   std::set<std::string> names;
   for (size_t tag = 1; tag < tagUsed.size(); ++tag) {
-    if (tagUsed[tag]) names.insert(areaTags[tag - 1]);
+    if (!tagUsed[tag]) continue;
+    if (isDoorAreaName(areaTags[tag - 1])) {
+      return makeError(ErrorKind::InvalidInput,
+                       file + ": the area tag \"" + areaTags[tag - 1] + "\" starts with \"" +
+                           std::string(kDoorAreaPrefix) +
+                           "\", which marks doors: name the node door_... or give it nav_door extras");
+    }
+    names.insert(areaTags[tag - 1]);
   }
+  for (const DoorVolume& door : mesh.doors) names.insert(doorAreaName(door.name));
   if (names.size() > static_cast<size_t>(kAreaCount - 2)) {
-    return makeError(ErrorKind::Limit, file + ": " + std::to_string(names.size()) +
-                                           " area tags, at most " + std::to_string(kAreaCount - 2));
+    return makeError(ErrorKind::Limit, file + ": " + std::to_string(names.size()) + " area tags and doors (" +
+                                           std::to_string(mesh.doors.size()) + " doors), at most " +
+                                           std::to_string(kAreaCount - 2) + " in all");
   }
-  InputMesh mesh;
-  std::map<std::string, uint8_t> areaIds;
   for (const std::string& name : names) {
     const auto id = static_cast<uint8_t>(2 + areaIds.size());
     areaIds[name] = id;
     mesh.areaNames.push_back(AreaName{id, name.substr(0, 31)});
   }
+  for (DoorVolume& door : mesh.doors) door.areaId = areaIds[doorAreaName(door.name)];
+  return {};
+}
+
+/// Numbers the areas and doors (numberAreas) and builds the indexed mesh (shared vertices welded).
+Result<InputMesh> buildMesh(const std::string& file, const std::vector<PendingTriangle>& triangles,
+                            const std::vector<std::string>& areaTags, std::vector<DoorVolume> doors) {
+  InputMesh mesh;
+  mesh.doors = std::move(doors);
+  std::map<std::string, uint8_t> areaIds;
+  if (Status numbered = numberAreas(file, triangles, areaTags, mesh, areaIds); !numbered.ok()) return numbered.error();
+  const std::vector<bool> tagUsed = tagsInUse(triangles, areaTags.size());
   std::vector<uint8_t> areaOfTag(areaTags.size() + 1, kAreaGround);
   for (size_t tag = 1; tag < tagUsed.size(); ++tag) {
     if (tagUsed[tag]) areaOfTag[tag] = areaIds[areaTags[tag - 1]];
@@ -455,6 +565,7 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
   level.stats.warnings = warnings.lines();
   SceneWalker walker(*scene, level.stats);
   if (!walker.walk()) {
+    if (!walker.doorError().empty()) return makeError(ErrorKind::InvalidInput, file + ": " + walker.doorError());
     return makeError(ErrorKind::InvalidInput, file + ": cannot read (node tree deeper than " +
                                                   std::to_string(kMaxNodeDepth) + " or cyclic)");
   }
@@ -463,7 +574,8 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
     return makeError(ErrorKind::InvalidInput, file + ": no usable triangles (" + std::to_string(level.stats.trianglesRead) +
                                                   " read, " + std::to_string(dropped) + " dropped)");
   }
-  Result<InputMesh> mesh = buildMesh(file, walker.triangles(), walker.areaTags());
+  Result<InputMesh> mesh =
+      buildMesh(file, walker.triangles(), walker.areaTags(), doorVolumes(walker.doors(), level.stats));
   if (!mesh.ok()) return mesh.error();
   level.mesh = std::move(mesh).value();
   return level;

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "door_volumes.h"
 #include "raster_pipeline.h"
 #include "raster_stages.h"
 #include "voxelize.h"
@@ -241,6 +242,7 @@ class EmbreeRasterLevel final : public RasterLevel {
 
     start = std::chrono::steady_clock::now();
     erodeWalkableArea(compact, agent.radiusCells);
+    markDoorVolumes(compact, mesh_.doors, doorsInTile(mesh_, config_, rect), config_.agentClimbM);
     timings.erodeMs += elapsedMs(start);
 
     start = std::chrono::steady_clock::now();
@@ -518,6 +520,17 @@ class EmbreeRasterLevel final : public RasterLevel {
 }  // namespace
 
 int32_t tileBorderCells(const BakeConfig& config) { return agentCells(config).radiusCells + 3; }
+
+std::vector<uint32_t> doorsInTile(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect) {
+  if (mesh.doors.empty()) return {};
+  const float cs = config.cellSizeM;
+  BoxXZ reach;
+  reach.minX = mesh.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
+  reach.minZ = mesh.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
+  reach.maxX = reach.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
+  reach.maxZ = reach.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+  return doorsReachingBox(mesh, reach);
+}
 
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {
   TileGrid grid;

@@ -51,6 +51,10 @@ TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config);
 /// in cells (rounded up) plus 3, so that erosion and the filters see the neighbours' cells.
 int32_t tileBorderCells(const BakeConfig& config);
 
+/// Indices into mesh.doors of the door volumes whose XZ box overlaps tile `rect` with its
+/// border (the box the tile's triangles are gathered from), ascending.
+std::vector<uint32_t> doorsInTile(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect);
+
 /// Level-wide, read-only raster state: the Embree scene over the input triangles, the global cell
 /// grid (origin = input bounds min x/z; y base = input bounds min y) and a spatial index of
 /// triangles. Created once per bake.

@@ -1,7 +1,8 @@
 #pragma once
 /// @file raster_stages.h
 /// Internal to nav::bake: the solid heightfield and the raster stage functions that RasterLevel
-/// runs in order (voxelize -> span filters -> compact -> erode -> distance field -> watershed).
+/// runs in order (voxelize -> span filters -> compact -> erode -> mark doors -> distance field ->
+/// watershed).
 /// Each stage lives in its own .cpp file.
 ///
 /// Threading: every function here works only on the data passed in; concurrent calls on
@@ -155,6 +156,12 @@ void buildCompactHeightfield(const SolidHeightfield& field, const AgentCells& ag
 /// Removes walkable spans closer than radiusCells to a non-walkable boundary (Recast's
 /// distance-based erosion with a 2/3 chamfer metric).
 void erodeWalkableArea(CompactHeightfield& field, int32_t radiusCells);
+
+/// Gives the door's area id to every walkable span of `field` whose cell centre lies inside the
+/// XZ hull of door volume doors[d] (d in `doorIds`) and whose floor lies in [minY - climbM, maxY]
+/// (mark_doors.cpp). Runs after erosion, so a door keeps the eroded outline of the walkable area.
+void markDoorVolumes(CompactHeightfield& field, std::span<const DoorVolume> doors, std::span<const uint32_t> doorIds,
+                     float climbM);
 
 /// Two-pass chamfer distance transform over the compact spans (2 per straight step, 3 per
 /// diagonal, Recast's metric). `distances` holds 0 on boundary spans and a large value

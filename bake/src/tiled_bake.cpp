@@ -59,6 +59,21 @@ uint64_t triangleRecordHash(const InputMesh& mesh, uint32_t t) {
   return h;
 }
 
+/// A 64-bit hash of door volume `door`: its area id, its y range and its hull's corners (bit
+/// patterns), through mix64.
+uint64_t doorRecordHash(const DoorVolume& door) {
+  Hasher h;
+  h.value(door.areaId);
+  h.value(door.minY);
+  h.value(door.maxY);
+  h.value(uint64_t(door.hullXZ.size()));
+  for (const PointXZ& p : door.hullXZ) {
+    h.value(p.x);
+    h.value(p.z);
+  }
+  return mix64(h.digest());
+}
+
 using Clock = std::chrono::steady_clock;
 
 /// Bumped whenever the mesh half's output for the same input changes, or the hash itself does
@@ -86,7 +101,34 @@ struct TileOutcome {
   double compressMs = 0;                  ///< compressTile time
   double totalMs = 0;                     ///< the whole tile, gathering to compression (baked tiles only)
   std::optional<Error> error;             ///< a stage failed
+  /// Polygons of each area id in the tile; counted only when the level has doors.
+  std::array<uint32_t, kAreaCount> polygonsByArea{};
 };
+
+/// Adds the polygons of `tile` to `byArea`, by area id.
+void countPolygonsByArea(const TileData& tile, std::array<uint32_t, kAreaCount>& byArea) {
+  for (const Poly& poly : tile.polys) ++byArea[poly.area % kAreaCount];
+}
+
+/// The polygons by area of the previous file's tile `tile` reuses (zero when it does not load).
+void countReusedPolygonsByArea(const NavFile& previous, const EncodedTile& tile,
+                               std::array<uint32_t, kAreaCount>& byArea) {
+  const int64_t index = previous.findTile(tile.record.x, tile.record.z, tile.record.layer);
+  if (index < 0) return;
+  const Result<TileData> data = previous.loadTile(size_t(index));
+  if (data.ok()) countPolygonsByArea(data.value(), byArea);
+}
+
+/// One warning per door volume none of whose polygons made it into the output.
+void warnAboutEmptyDoors(const InputMesh& mesh, const std::array<uint32_t, kAreaCount>& polygonsByArea,
+                         std::vector<std::string>& warnings) {
+  for (const DoorVolume& door : mesh.doors) {
+    if (polygonsByArea[door.areaId % kAreaCount] > 0) continue;
+    warnings.push_back("door node \"" + door.nodeName + "\" (door \"" + door.name +
+                       "\"): no walkable polygon inside its volume; its area id " + std::to_string(door.areaId) +
+                       " stays in the area table");
+  }
+}
 
 void hashConfig(Hasher& h, const BakeConfig& c) {
   const std::vector<uint8_t> bytes = encodeBakeConfig(c);
@@ -131,6 +173,7 @@ TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, std::sp
   const uint64_t inputHash = tileInputHash(mesh, config, rect, triangles, triangleHashes);
   if (std::optional<EncodedTile> reused = reusableTile(options.previous, configMatches, rect, inputHash)) {
     out.reused = true;
+    if (!mesh.doors.empty()) countReusedPolygonsByArea(*options.previous, *reused, out.polygonsByArea);
     out.encoded = std::move(reused);
     return out;
   }
@@ -142,6 +185,7 @@ TileOutcome processTile(const RasterLevel& level, const InputMesh& mesh, std::sp
   out.warnings = std::move(baked.value().warnings);
   out.timings = baked.value().timings;
   const TileData& tile = baked.value().tile;
+  if (!mesh.doors.empty()) countPolygonsByArea(tile, out.polygonsByArea);
   if (Status valid = validateTile(tile); !valid.ok()) {
     out.error = makeError(ErrorKind::Internal, "tile (" + std::to_string(tile.x) + ", " + std::to_string(tile.z) +
                                                    ") failed validation: " + valid.error().message);
@@ -268,6 +312,9 @@ uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const Ti
   // is a bijection of the state, and the result goes through mix64 once more.
   uint64_t state = h.digest();
   for (uint32_t t : triangles) state = (state ^ triangleHashes[t]) * 0x100000001b3ull;
+  // The door volumes reaching the tile, folded in the same way (a level without doors hashes
+  // as before): moving a door rebakes the tiles it reaches.
+  for (uint32_t d : doorsInTile(mesh, config, rect)) state = (state ^ doorRecordHash(mesh.doors[d])) * 0x100000001b3ull;
   return mix64(state);
 }
 
@@ -309,10 +356,12 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
                           "detail", "assemble", "compress"}) {
     stats.timingsMs[key] = 0;
   }
+  std::array<uint32_t, kAreaCount> polygonsByArea{};
   for (size_t index = 0; index < outcomes.size(); ++index) {
     TileOutcome& o = outcomes[index];
     if (o.error) return *o.error;
     if (!o.hasGeometry) continue;
+    for (int area = 0; area < kAreaCount; ++area) polygonsByArea[size_t(area)] += o.polygonsByArea[size_t(area)];
     ++stats.tilesTotal;
     if (o.reused) ++stats.tilesReused;
     else ++stats.tilesBaked;
@@ -326,6 +375,7 @@ Result<BakeResult> bakeTiles(const RasterLevel& level, const InputMesh& mesh, co
     stats.walkableAreaM2 += o.encoded->record.walkableAreaM2;
     result.tiles.push_back(std::move(*o.encoded));
   }
+  warnAboutEmptyDoors(mesh, polygonsByArea, stats.warnings);
   // Grid order is (z, x) already; keep the documented (z, x, layer) sort explicit.
   std::stable_sort(result.tiles.begin(), result.tiles.end(), [](const EncodedTile& a, const EncodedTile& b) {
     if (a.record.z != b.record.z) return a.record.z < b.record.z;

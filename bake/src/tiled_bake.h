@@ -22,7 +22,8 @@ std::vector<uint64_t> triangleRecordHashes(const InputMesh& mesh, int threads);
 
 /// Hash of everything a tile's bake depends on: the config, the level's grid frame, the tile's rect
 /// and the exact triangles (vertex coordinates and area) that reach the tile and its border, in
-/// order, through their record hashes (`triangleHashes`, from triangleRecordHashes).
+/// order, through their record hashes (`triangleHashes`, from triangleRecordHashes), and the door
+/// volumes that reach it (doorsInTile; none on a level without doors, whose hash is unchanged).
 uint64_t tileInputHash(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect,
                        std::span<const uint32_t> triangles, std::span<const uint64_t> triangleHashes);
 

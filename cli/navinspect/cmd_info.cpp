@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "config_json.h"
 #include "loaded_nav.h"
+#include "nav/format/doors.h"
 #include "nav_json.h"
 
 namespace nav::cli {
@@ -37,6 +38,51 @@ InfoTotals totalsOf(const LoadedNav& nav) {
     totals.walkableAreaM2 += walkableAreaXZ(tile);
   }
   return totals;
+}
+
+/// One door of the file (nav/format/doors.h): its polygons over every tile.
+struct DoorSummary {
+  DoorName door;          ///< name and area id
+  uint64_t polygons = 0;  ///< polygons carrying its area id
+  Aabb bounds;            ///< box of those polygons' vertices (empty without polygons)
+};
+
+std::vector<DoorSummary> doorsOfNav(const LoadedNav& nav) {
+  std::vector<DoorSummary> doors;
+  for (DoorName& door : doorsOf(nav.file.header.areas)) doors.push_back({std::move(door), 0, Aabb{}});
+  for (DoorSummary& summary : doors) {
+    for (const TileData& tile : nav.tiles) {
+      for (const Poly& poly : tile.polys) {
+        if (poly.area != summary.door.areaId) continue;
+        ++summary.polygons;
+        for (uint8_t v = 0; v < poly.vertCount; ++v) summary.bounds.expand(tile.verts[poly.verts[v]]);
+      }
+    }
+  }
+  return doors;
+}
+
+nlohmann::json doorsToJson(const std::vector<DoorSummary>& doors) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const DoorSummary& d : doors) {
+    list.push_back({{"name", d.door.name},
+                    {"id", d.door.areaId},
+                    {"polygons", d.polygons},
+                    {"bounds", d.polygons > 0 ? boundsToJson(d.bounds) : nlohmann::json(nullptr)}});
+  }
+  return list;
+}
+
+void printDoors(const std::vector<DoorSummary>& doors) {
+  for (const DoorSummary& d : doors) {
+    std::printf("  door      %s (area %u): %llu polygons", d.door.name.c_str(), unsigned{d.door.areaId},
+                static_cast<unsigned long long>(d.polygons));
+    if (d.polygons > 0) {
+      std::printf(", (%.6g, %.6g, %.6g) .. (%.6g, %.6g, %.6g) m", double{d.bounds.min.x}, double{d.bounds.min.y},
+                  double{d.bounds.min.z}, double{d.bounds.max.x}, double{d.bounds.max.y}, double{d.bounds.max.z});
+    }
+    std::printf("\n");
+  }
 }
 
 nlohmann::json tileToJson(const TileRecord& record, const TileData& tile) {
@@ -74,6 +120,7 @@ nlohmann::json infoToJson(const InfoOptions& options, const LoadedNav& nav) {
                {"tiles_z", header.grid.tilesZ}};
   j["areas"] = nlohmann::json::array();
   for (const AreaName& area : header.areas) j["areas"].push_back({{"id", area.id}, {"name", area.name}});
+  j["doors"] = doorsToJson(doorsOfNav(nav));
   j["tile_list"] = nlohmann::json::array();
   for (size_t i = 0; i < nav.tiles.size(); ++i) j["tile_list"].push_back(tileToJson(nav.file.tiles[i], nav.tiles[i]));
   return j;
@@ -98,6 +145,7 @@ void printText(const InfoOptions& options, const LoadedNav& nav) {
   std::printf("  areas     1 ground");
   for (const AreaName& area : h.areas) std::printf(", %u %s", unsigned{area.id}, area.name.c_str());
   std::printf("\n");
+  printDoors(doorsOfNav(nav));
   if (!options.listTiles) return;
   std::printf("  %6s %6s %5s %8s %10s  %-16s\n", "x", "z", "layer", "polygons", "area_m2", "content_hash");
   for (size_t i = 0; i < nav.tiles.size(); ++i) {
@@ -126,7 +174,7 @@ Subcommand addInfo(CLI::App& app) {
   sub->add_option("file", options->path, "The .nav file")->required();
   sub->add_flag("--json", options->json,
                 "Print JSON on stdout: format_version, tiles, polygons, vertices, walkable_area_m2, bounds, "
-                "file_bytes, config, areas, tile_list (hashes as 16-digit hex)");
+                "file_bytes, config, areas, doors, tile_list (hashes as 16-digit hex)");
   sub->add_flag("--tiles", options->listTiles, "Text mode: also list every tile");
   return {sub, [options] { return runInfo(*options); }};
 }

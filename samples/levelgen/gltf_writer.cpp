@@ -78,6 +78,7 @@ nlohmann::json nodeJson(const SceneNode& node, size_t meshIndex) {
   nlohmann::json json = {{"name", node.name}, {"mesh", meshIndex}};
   if (!node.navArea.empty()) json["extras"]["nav_area"] = node.navArea;
   if (node.navExclude) json["extras"]["nav_exclude"] = true;
+  if (!node.navDoor.empty()) json["extras"]["nav_door"] = node.navDoor;
   return json;
 }
 

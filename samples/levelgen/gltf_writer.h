@@ -22,6 +22,7 @@ struct SceneNode {
   Mesh mesh;            ///< world-space triangles (the node has an identity transform)
   std::string navArea;  ///< when not empty: extras {"nav_area": navArea}
   bool navExclude = false;  ///< when true: extras {"nav_exclude": true}
+  std::string navDoor;      ///< when not empty: extras {"nav_door": navDoor} (a door volume of that name)
 };
 
 /// A whole level: nodes in file order.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file levels.h
 /// The sample levels navbake_levelgen writes. Their feature coordinates are in
-/// courtyard_layout.h and plaza_layout.h; docs/samples.md has a map of each.
+/// courtyard_layout.h, door_rooms_layout.h and plaza_layout.h; docs/samples.md has a map of each.
 ///
 /// Threading: pure functions of their arguments; safe from any thread.
 
@@ -15,6 +15,9 @@ namespace nav::samples {
 /// courtyard.glb: two storeys and one of every analytic feature (see courtyard_layout.h).
 Scene buildCourtyard();
 
+/// door_rooms.glb: two 8 m rooms joined by a 1.6 m doorway holding the door volume `door_main`
+/// (see door_rooms_layout.h).
+Scene buildDoorRooms();
 /// maze.glb: a seeded 21 x 21 maze of 2 m wall cells on a floor (nav::samples::maze).
 Scene buildMaze(uint64_t seed);
 

@@ -1,8 +1,9 @@
 /// @file main.cpp
 /// navbake_levelgen: writes the sample levels.
-///   navbake_levelgen courtyard|maze|plaza|terrain -o FILE.glb [--size-m M] [--seed N]
-///   navbake_levelgen all --out-dir DIR      (courtyard.glb, maze.glb and plaza.glb, the
-///                                            committed levels; DIR is created when missing)
+///   navbake_levelgen courtyard|door_rooms|maze|plaza|terrain -o FILE.glb [--size-m M] [--seed N]
+///   navbake_levelgen all --out-dir DIR      (courtyard.glb, door_rooms.glb, maze.glb and
+///                                            plaza.glb, the committed levels; DIR is created
+///                                            when missing)
 /// Exit codes: 0 success, 2 bad usage, 1 the output could not be written.
 
 #include <cstdio>
@@ -20,13 +21,15 @@ namespace {
 using nav::samples::Scene;
 
 constexpr const char* kUsage =
-    "usage: navbake_levelgen courtyard|maze|plaza|terrain -o FILE.glb [--size-m M] [--seed N]\n"
+    "usage: navbake_levelgen courtyard|door_rooms|maze|plaza|terrain -o FILE.glb [--size-m M] [--seed N]\n"
     "       navbake_levelgen all --out-dir DIR\n"
     "  courtyard   the two-storey test level (samples/levels/courtyard.glb)\n"
+    "  door_rooms  two rooms joined by a doorway holding a door volume (samples/levels/door_rooms.glb)\n"
     "  maze        the 21 x 21 maze of 2 m cells (samples/levels/maze.glb)\n"
     "  plaza       the walled 100 m square with 8 pillars (samples/levels/plaza.glb)\n"
     "  terrain     a heightmap with buildings, --size-m on a side (default 1000)\n"
-    "  all         courtyard.glb, maze.glb and plaza.glb into --out-dir (created when missing)\n"
+    "  all         courtyard.glb, door_rooms.glb, maze.glb and plaza.glb into --out-dir (created when\n"
+    "              missing)\n"
     "  -o FILE     output .glb (written to FILE.tmp, then renamed)\n"
     "  --size-m M  terrain edge in metres, 10 .. 20000\n"
     "  --seed N    seed of the maze or terrain (default: the committed one)\n";
@@ -87,10 +90,10 @@ Options parseArguments(const std::vector<std::string>& args) {
       usageError("unexpected argument '" + arg + "'");
     }
   }
-  if (options.level.empty()) usageError("no level given: courtyard, maze, plaza, terrain or all");
-  if (options.level != "courtyard" && options.level != "maze" && options.level != "plaza" &&
-      options.level != "terrain" && options.level != "all") {
-    usageError("unknown level '" + options.level + "': expected courtyard, maze, plaza, terrain or all");
+  if (options.level.empty()) usageError("no level given: courtyard, door_rooms, maze, plaza, terrain or all");
+  if (options.level != "courtyard" && options.level != "door_rooms" && options.level != "maze" &&
+      options.level != "plaza" && options.level != "terrain" && options.level != "all") {
+    usageError("unknown level '" + options.level + "': expected courtyard, door_rooms, maze, plaza, terrain or all");
   }
   if (options.sizeM && options.level != "terrain") {
     usageError("--size-m applies to terrain only");
@@ -114,10 +117,11 @@ bool write(const Scene& scene, const std::filesystem::path& path) {
   return true;
 }
 
-/// The scene for a single-level command (courtyard, maze, plaza or terrain).
+/// The scene for a single-level command (courtyard, door_rooms, maze, plaza or terrain).
 Scene buildLevel(const Options& options) {
   using namespace nav::samples;
   if (options.level == "courtyard") return buildCourtyard();
+  if (options.level == "door_rooms") return buildDoorRooms();
   if (options.level == "maze") return buildMaze(options.seed.value_or(maze::kSeed));
   if (options.level == "plaza") return buildPlaza();
   return buildTerrain(options.sizeM.value_or(terrain::kDefaultSizeM), options.seed.value_or(terrain::kSeed));
@@ -136,6 +140,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const bool ok = write(nav::samples::buildCourtyard(), options.outDir / "courtyard.glb") &&
+                  write(nav::samples::buildDoorRooms(), options.outDir / "door_rooms.glb") &&
                   write(nav::samples::buildMaze(nav::samples::maze::kSeed), options.outDir / "maze.glb") &&
                   write(nav::samples::buildPlaza(), options.outDir / "plaza.glb");
   return ok ? 0 : 1;

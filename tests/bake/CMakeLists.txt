@@ -72,5 +72,20 @@ nav_add_test(nav_tests_bake_process_memory
   SOURCES process_memory_test.cpp e2e_support.cpp
   LIBS nav::bake nav::format)
 
-# Without the samples (NAV_BUILD_SAMPLES=OFF) the levelgen tests are left out.
-nav_check_test_sources(SKIPPED "^levelgen_")
+# Door volumes (tag [bake][doors]; docs/baking.md, "Doors"): the analytic corridor scene, and
+# with the samples door_rooms.glb, glTF extras and navbake's errors and warnings. Its own
+# executable, as it reads the bakes back through nav::runtime (paths with and without the door).
+nav_add_test(nav_tests_bake_doors
+  SOURCES doors_scene_test.cpp doors_support.cpp e2e_support.cpp
+  LIBS nav::bake nav::runtime nav::format)
+target_include_directories(nav_tests_bake_doors PRIVATE ${PROJECT_SOURCE_DIR}/bake/src ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET nav_levelgen)
+  target_sources(nav_tests_bake_doors PRIVATE doors_level_test.cpp levelgen_support.cpp)
+  target_link_libraries(nav_tests_bake_doors PRIVATE nav_levelgen assimp::assimp)
+endif()
+if(TARGET navbake)
+  add_dependencies(nav_tests_bake_doors navbake)
+endif()
+
+# Without the samples (NAV_BUILD_SAMPLES=OFF) the levelgen and door-level tests are left out.
+nav_check_test_sources(SKIPPED "^(levelgen_|doors_level_)")

@@ -45,6 +45,12 @@ TEST_CASE("levelgen: regenerating courtyard.glb gives the committed bytes", "[ba
   CHECK(nav::samples::encodeGlb(nav::samples::buildCourtyard()) == committed);
 }
 
+TEST_CASE("levelgen: regenerating door_rooms.glb gives the committed bytes", "[bake][samples][levelgen]") {
+  const std::vector<uint8_t> committed = readBytes(nav::test::samplePath("door_rooms.glb"));
+  REQUIRE_FALSE(committed.empty());
+  CHECK(nav::samples::encodeGlb(nav::samples::buildDoorRooms()) == committed);
+}
+
 TEST_CASE("levelgen: regenerating maze.glb gives the committed bytes", "[bake][samples][levelgen]") {
   const std::vector<uint8_t> committed = readBytes(nav::test::samplePath("maze.glb"));
   REQUIRE_FALSE(committed.empty());
@@ -189,6 +195,7 @@ TEST_CASE("levelgen: all --out-dir writes every committed level", "[bake][sample
   const std::filesystem::path outDir = scratch / "new-folder";  // created by the tool
   REQUIRE(runLevelgen("all --out-dir " + quoted(outDir), scratch, errorText) == 0);
   CHECK(readBytes(outDir / "courtyard.glb") == readBytes(nav::test::samplePath("courtyard.glb")));
+  CHECK(readBytes(outDir / "door_rooms.glb") == readBytes(nav::test::samplePath("door_rooms.glb")));
   CHECK(readBytes(outDir / "maze.glb") == readBytes(nav::test::samplePath("maze.glb")));
   CHECK(readBytes(outDir / "plaza.glb") == readBytes(nav::test::samplePath("plaza.glb")));
 }

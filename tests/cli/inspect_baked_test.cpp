@@ -1,7 +1,8 @@
 /// @file inspect_baked_test.cpp
 /// navinspect on real navbake output (samples/levels/courtyard.glb): info's totals agree with
-/// its own tile list and with navbake's summary, and the export loads in assimp. Skips with a
-/// warning when navbake is not built.
+/// its own tile list and with navbake's summary, and the export loads in assimp; on
+/// samples/levels/door_rooms.glb info lists the door. Skips with a warning when navbake is not
+/// built.
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -18,20 +19,32 @@
 using namespace nav;
 using nlohmann::json;
 
-TEST_CASE("navinspect reads navbake's output of the courtyard sample", "[cli][inspect][baked]") {
+namespace {
+
+/// Bakes the sample `sampleGlb` with navbake's defaults into `nav`; navbake's output goes to
+/// dir/bake.txt. False when navbake is not built.
+bool bakeSample(const std::string& sampleGlb, const std::filesystem::path& nav, const std::filesystem::path& dir) {
   const auto navbake = test::binaryDir() / "cli" / "navbake";
-  if (!std::filesystem::exists(navbake)) {
-    WARN("skipped: navbake not built");
-    return;
-  }
-  auto dir = test::scratchDir("inspect_baked");
-  const auto nav = dir / "courtyard.nav";
+  if (!std::filesystem::exists(navbake)) return false;
   std::string bake;
-  for (const std::string& part : {navbake.string(), test::samplePath("courtyard.glb").string(), std::string("-o"), nav.string()}) {
+  for (const std::string& part :
+       {navbake.string(), test::samplePath(sampleGlb).string(), std::string("-o"), nav.string()}) {
     bake.append("'").append(part).append("' ");
   }
   bake.append(">'").append((dir / "bake.txt").string()).append("' 2>&1");
   REQUIRE(std::system(bake.c_str()) == 0);
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("navinspect reads navbake's output of the courtyard sample", "[cli][inspect][baked]") {
+  auto dir = test::scratchDir("inspect_baked");
+  const auto nav = dir / "courtyard.nav";
+  if (!bakeSample("courtyard.glb", nav, dir)) {
+    WARN("skipped: navbake not built");
+    return;
+  }
   const std::string summary = test::readText(dir / "bake.txt");
 
   test::ToolRun run = test::runNavinspect({"info", nav.string(), "--json"}, dir);
@@ -50,6 +63,7 @@ TEST_CASE("navinspect reads navbake's output of the courtyard sample", "[cli][in
   CHECK(j["polygons"].get<uint64_t>() > 10);
   CHECK(j["file_bytes"] == std::filesystem::file_size(nav));
   CHECK(j["areas"].size() >= 1);  // the courtyard tags water
+  CHECK(j["doors"] == json::array());  // and has no door
   std::smatch match;
   if (std::regex_search(summary, match, std::regex(R"((\d+) polygons)"))) {
     CHECK(std::stoull(match[1]) == polygons);
@@ -63,4 +77,31 @@ TEST_CASE("navinspect reads navbake's output of the courtyard sample", "[cli][in
   size_t tilesWithPolygons = 0;
   for (const json& tile : j["tile_list"]) tilesWithPolygons += tile["polygons"].get<int>() > 0;
   CHECK(scene->mNumMeshes == tilesWithPolygons);
+}
+
+TEST_CASE("navinspect info lists the door of the baked door_rooms sample", "[cli][inspect][baked][doors]") {
+  auto dir = test::scratchDir("inspect_baked_doors");
+  const auto nav = dir / "door_rooms.nav";
+  if (!bakeSample("door_rooms.glb", nav, dir)) {
+    WARN("skipped: navbake not built");
+    return;
+  }
+  test::ToolRun run = test::runNavinspect({"info", nav.string(), "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  const json j = json::parse(run.out);
+  REQUIRE(j["doors"].size() == 1);
+  const json& door = j["doors"][0];
+  CHECK(door["name"] == "door_main");
+  CHECK(door["id"] == 2);
+  CHECK(door["polygons"].get<int>() > 0);
+  // The doorway spans x -1 .. 1 at floor height y = 0 (its z eroded by the agent radius).
+  CHECK(door["bounds"]["min"][0].get<double>() == Approx(-1.0).margin(0.11));
+  CHECK(door["bounds"]["max"][0].get<double>() == Approx(1.0).margin(0.11));
+  CHECK(door["bounds"]["min"][1].get<double>() == Approx(0.0).margin(0.11));
+  CHECK(j["areas"] == json::parse(R"([{"id": 2, "name": "door:door_main"}])"));
+
+  test::ToolRun text = test::runNavinspect({"info", nav.string()}, dir);
+  REQUIRE(text.exitCode == 0);
+  CHECK(text.out.find("door      door_main (area 2): " + std::to_string(door["polygons"].get<int>()) + " polygons") !=
+        std::string::npos);
 }
