@@ -35,6 +35,17 @@ AgentCells agentCells(const BakeConfig& config) {
 
 namespace {
 
+/// The world XZ box of tile `rect` with its border, on the grid of cells of `cellSizeM` from
+/// the level's bounds min.
+BoxXZ tileBoxXZ(const InputMesh& mesh, float cellSizeM, const TileCellRect& rect) {
+  BoxXZ box;
+  box.minX = mesh.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cellSizeM;
+  box.minZ = mesh.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cellSizeM;
+  box.maxX = box.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cellSizeM;
+  box.maxZ = box.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cellSizeM;
+  return box;
+}
+
 /// Cells per side of one triangle-index bucket.
 constexpr int32_t kBucketCells = 32;
 
@@ -271,12 +282,12 @@ class EmbreeRasterLevel final : public RasterLevel {
   static bool reaches(const XZBox& box, const TileReach& reach) { return reachesAlongX(box, reach) && reachesAlongZ(box, reach); }
 
   TileReach tileReach(const TileCellRect& rect) const {
-    const float cs = config_.cellSizeM;
+    const BoxXZ box = tileBoxXZ(mesh_, config_.cellSizeM, rect);
     TileReach reach;
-    reach.minX = mesh_.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
-    reach.minZ = mesh_.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
-    reach.maxX = reach.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
-    reach.maxZ = reach.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
+    reach.minX = box.minX;
+    reach.minZ = box.minZ;
+    reach.maxX = box.maxX;
+    reach.maxZ = box.maxZ;
     if (scanAll_) return reach;  // no bucket index
     reach.bucketX0 = bucketOf(reach.minX, mesh_.bounds.min.x, bucketsX_);
     reach.bucketX1 = bucketOf(reach.maxX, mesh_.bounds.min.x, bucketsX_);
@@ -523,13 +534,7 @@ int32_t tileBorderCells(const BakeConfig& config) { return agentCells(config).ra
 
 std::vector<uint32_t> doorsInTile(const InputMesh& mesh, const BakeConfig& config, const TileCellRect& rect) {
   if (mesh.doors.empty()) return {};
-  const float cs = config.cellSizeM;
-  BoxXZ reach;
-  reach.minX = mesh.bounds.min.x + static_cast<float>(rect.minCellX - rect.borderCells) * cs;
-  reach.minZ = mesh.bounds.min.z + static_cast<float>(rect.minCellZ - rect.borderCells) * cs;
-  reach.maxX = reach.minX + static_cast<float>(rect.widthCells + 2 * rect.borderCells) * cs;
-  reach.maxZ = reach.minZ + static_cast<float>(rect.depthCells + 2 * rect.borderCells) * cs;
-  return doorsReachingBox(mesh, reach);
+  return doorsReachingBox(mesh, tileBoxXZ(mesh, config.cellSizeM, rect));
 }
 
 TileGrid tileGridFor(const InputMesh& mesh, const BakeConfig& config) {

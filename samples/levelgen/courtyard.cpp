@@ -8,29 +8,16 @@
 
 #include "courtyard_layout.h"
 #include "levels.h"
+#include "scene_parts.h"
 
 namespace nav::samples {
 namespace {
 
 namespace cy = courtyard;
 
-float asFloat(double metres) { return static_cast<float>(metres); }
-
-/// A box over rectangle `rect` from height y0 to y1.
-Box boxOver(const RectXZ& rect, double y0, double y1) {
-  return {{asFloat(rect.minX), asFloat(y0), asFloat(rect.minZ)}, {asFloat(rect.maxX), asFloat(y1), asFloat(rect.maxZ)}};
-}
-
 /// A wall-height box from (x0, z0) to (x1, z1).
 Box wallBox(double x0, double z0, double x1, double z1) {
   return boxOver({x0, z0, x1, z1}, 0.0, cy::kWallHeightM);
-}
-
-/// An empty node called `name`.
-SceneNode node(std::string name) {
-  SceneNode result;
-  result.name = std::move(name);
-  return result;
 }
 
 /// The footprint of a ramp and its landing together.
@@ -42,7 +29,7 @@ RectXZ rampAndLandingRect(double runM, double minZ) {
 /// and the pool (so they replace the ground), and the ramps, landings and stairs (so that no
 /// ground floor is left enclosed inside them, under a ceiling high enough to look walkable).
 SceneNode ground() {
-  SceneNode result = node("ground");
+  SceneNode result = namedNode("ground");
   const Box slab = boxOver(cy::kGround, -cy::kGroundThicknessM, 0.0);
   std::vector<Box> holes;
   for (const RectXZ& rect : {cy::kExcludedRect, cy::kWaterRect, cy::kStairsRect,
@@ -56,7 +43,7 @@ SceneNode ground() {
 }
 
 SceneNode perimeterWalls() {
-  SceneNode result = node("perimeter_walls");
+  SceneNode result = namedNode("perimeter_walls");
   const double t = cy::kWallThicknessM;
   const RectXZ g = cy::kGround;
   addBox(result.mesh, wallBox(g.minX, g.minZ, g.minX + t, g.maxZ));          // west
@@ -68,7 +55,7 @@ SceneNode perimeterWalls() {
 
 /// The five walls between the six north rooms; they reach the rooms' south wall line.
 SceneNode roomDividers() {
-  SceneNode result = node("room_dividers");
+  SceneNode result = namedNode("room_dividers");
   const double half = cy::kWallThicknessM / 2;
   for (int k = 1; k < 6; ++k) {
     const double x = cy::kRoomWidthM * k;
@@ -94,7 +81,7 @@ void addWallWithGap(Mesh& mesh, int k, double gapM) {
 }
 
 SceneNode doorwayWall(int k, double doorM, const char* name) {
-  SceneNode result = node(name);
+  SceneNode result = namedNode(name);
   addWallWithGap(result.mesh, k, doorM);
   return result;
 }
@@ -102,7 +89,7 @@ SceneNode doorwayWall(int k, double doorM, const char* name) {
 /// Room k's south wall with a tunnel through it: two side walls and a roof from `heightM` up,
 /// gabled above the wall height so that it leaves no unreachable flat island on top.
 SceneNode tunnel(int k, double heightM, const char* name) {
-  SceneNode result = node(name);
+  SceneNode result = namedNode(name);
   const double sideM = 0.3;
   const double outerM = cy::kTunnelClearWidthM + 2 * sideM;
   addWallWithGap(result.mesh, k, outerM);
@@ -117,7 +104,7 @@ SceneNode tunnel(int k, double heightM, const char* name) {
 }
 
 SceneNode thinWall() {
-  SceneNode result = node("wall_5cm");
+  SceneNode result = namedNode("wall_5cm");
   const double half = cy::kThinWallThicknessM / 2;
   addBox(result.mesh, wallBox(roomWallWestX(4), cy::kRoomSouthWallZ - half, roomWallEastX(4),
                               cy::kRoomSouthWallZ + half));
@@ -125,7 +112,7 @@ SceneNode thinWall() {
 }
 
 SceneNode oneSidedWall() {
-  SceneNode result = node("wall_one_sided");
+  SceneNode result = namedNode("wall_one_sided");
   const float z = asFloat(cy::kRoomSouthWallZ);
   const float x0 = asFloat(roomWallWestX(5));
   const float x1 = asFloat(roomWallEastX(5));
@@ -138,30 +125,30 @@ SceneNode oneSidedWall() {
 void addRampWithLanding(Scene& scene, double runM, double minZ, const char* rampName, const char* landingName) {
   const double maxZ = minZ + cy::kRampWidthM;
   const double topX = cy::kRampFootX + runM;
-  SceneNode ramp = node(rampName);
+  SceneNode ramp = namedNode(rampName);
   const auto bottom = asFloat(-cy::kGroundThicknessM);  // down through the hole in the ground
   addRampRisingX(ramp.mesh, boxOver({cy::kRampFootX, minZ, topX, maxZ}, 0.0, cy::kUpperFloorY), bottom);
-  SceneNode landing = node(landingName);
+  SceneNode landing = namedNode(landingName);
   addBox(landing.mesh, boxOver({topX, minZ, topX + cy::kLandingLengthM, maxZ}, -cy::kGroundThicknessM, cy::kUpperFloorY));
   scene.nodes.push_back(std::move(ramp));
   scene.nodes.push_back(std::move(landing));
 }
 
 SceneNode platform(const RectXZ& rect, double bottomY, double topY, const char* name) {
-  SceneNode result = node(name);
+  SceneNode result = namedNode(name);
   addBox(result.mesh, boxOver(rect, bottomY, topY));
   return result;
 }
 
 SceneNode stairs() {
-  SceneNode result = node("stairs");
+  SceneNode result = namedNode("stairs");
   addStairsRisingZ(result.mesh, boxOver(cy::kStairsRect, 0.0, cy::kUpperFloorY), cy::kStairSteps,
                    asFloat(-cy::kGroundThicknessM));  // down through the hole in the ground
   return result;
 }
 
 SceneNode slabA() {
-  SceneNode result = node("upper_slab_a");
+  SceneNode result = namedNode("upper_slab_a");
   const double bottom = cy::kUpperFloorY - cy::kSlabThicknessM;
   addSlabWithHoles(result.mesh, boxOver(cy::kSlabARect, bottom, cy::kUpperFloorY), {boxOver(cy::kHoleRect, 0, 0)});
   return result;

@@ -8,29 +8,16 @@
 
 #include "door_rooms_layout.h"
 #include "levels.h"
+#include "scene_parts.h"
 
 namespace nav::samples {
 namespace {
 
 namespace dr = door_rooms;
 
-float asFloat(double metres) { return static_cast<float>(metres); }
-
-/// The box over `rect` from height y0 to y1.
-Box boxOver(const RectXZ& rect, double y0, double y1) {
-  return {{asFloat(rect.minX), asFloat(y0), asFloat(rect.minZ)}, {asFloat(rect.maxX), asFloat(y1), asFloat(rect.maxZ)}};
-}
-
-/// An empty node called `name`.
-SceneNode node(std::string name) {
-  SceneNode result;
-  result.name = std::move(name);
-  return result;
-}
-
 /// The floor slab of both rooms and the doorway, the wall block's footprint cut out.
 SceneNode floorSlab() {
-  SceneNode result = node("floor");
+  SceneNode result = namedNode("floor");
   const std::vector<Box> holes = {boxOver(dr::kWallBlockNorth, dr::kWallBottomY, dr::kFloorY),
                                   boxOver(dr::kWallBlockSouth, dr::kWallBottomY, dr::kFloorY)};
   addSlabWithHoles(result.mesh, boxOver(dr::kFloor, dr::kWallBottomY, dr::kFloorY), holes);
@@ -39,7 +26,7 @@ SceneNode floorSlab() {
 
 /// Four walls round the outside of the floor; west and east run the full length, corners included.
 SceneNode outerWalls() {
-  SceneNode result = node("outer_walls");
+  SceneNode result = namedNode("outer_walls");
   const RectXZ f = dr::kFloor;
   const double t = dr::kWallThicknessM;
   const double y0 = dr::kWallBottomY, y1 = dr::kWallHeightM;
@@ -52,7 +39,7 @@ SceneNode outerWalls() {
 
 /// The solid block between the rooms, either side of the doorway.
 SceneNode wallBlock() {
-  SceneNode result = node("middle_wall");
+  SceneNode result = namedNode("middle_wall");
   addBox(result.mesh, boxOver(dr::kWallBlockNorth, dr::kWallBottomY, dr::kWallHeightM));
   addBox(result.mesh, boxOver(dr::kWallBlockSouth, dr::kWallBottomY, dr::kWallHeightM));
   return result;
@@ -60,7 +47,7 @@ SceneNode wallBlock() {
 
 /// The door volume filling the doorway (navbake marks the floor inside it, never rasterizes it).
 SceneNode doorVolume() {
-  SceneNode result = node(dr::kDoorNodeName);
+  SceneNode result = namedNode(dr::kDoorNodeName);
   addBox(result.mesh, boxOver(dr::kDoorVolume, dr::kDoorBottomY, dr::kDoorTopY));
   return result;
 }

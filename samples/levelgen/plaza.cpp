@@ -9,13 +9,12 @@
 
 #include "levels.h"
 #include "plaza_layout.h"
+#include "scene_parts.h"
 
 namespace nav::samples {
 namespace {
 
 namespace pz = plaza;
-
-float asFloat(double metres) { return static_cast<float>(metres); }
 
 /// A box over (x0, z0) .. (x1, z1) from height y0 to y1.
 Box boxFrom(double x0, double z0, double x1, double z1, double y0, double y1) {
@@ -30,16 +29,9 @@ Box pillarBox(int k) {
                  pz::kPillarRidgeY);
 }
 
-/// An empty node called `name`.
-SceneNode node(std::string name) {
-  SceneNode result;
-  result.name = std::move(name);
-  return result;
-}
-
 /// The ground slab with a hole under each pillar.
 SceneNode ground() {
-  SceneNode result = node("ground");
+  SceneNode result = namedNode("ground");
   const RectXZ g = pz::kGround;
   std::vector<Box> holes;
   for (int k = 0; k < pz::kPillarCount; ++k) holes.push_back(pillarBox(k));
@@ -49,7 +41,7 @@ SceneNode ground() {
 
 /// Four walls just outside the ground square; east and west run the full length, corners included.
 SceneNode perimeterWalls() {
-  SceneNode result = node("perimeter_walls");
+  SceneNode result = namedNode("perimeter_walls");
   const double in = pz::kGroundHalfSizeM;
   const double out = pz::kGroundHalfSizeM + pz::kWallThicknessM;
   const double y0 = pz::kWallBottomY;
@@ -63,7 +55,7 @@ SceneNode perimeterWalls() {
 
 /// Pillar k: node "pillar_k", vertical sides to the eave, then the 60 degree gable.
 SceneNode pillar(int k) {
-  SceneNode result = node("pillar_" + std::to_string(k));
+  SceneNode result = namedNode("pillar_" + std::to_string(k));
   addGabledBlock(result.mesh, pillarBox(k), asFloat(pz::kPillarEaveY));
   return result;
 }
