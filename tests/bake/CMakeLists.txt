@@ -77,7 +77,7 @@ nav_add_test(nav_tests_bake_process_memory
 # executable, as it reads the bakes back through nav::runtime (paths with and without the door).
 nav_add_test(nav_tests_bake_doors
   SOURCES doors_scene_test.cpp doors_support.cpp e2e_support.cpp
-  LIBS nav::bake nav::runtime nav::format)
+  LIBS nav::bake nav::runtime nav::format nlohmann_json::nlohmann_json)
 target_include_directories(nav_tests_bake_doors PRIVATE ${PROJECT_SOURCE_DIR}/bake/src ${CMAKE_CURRENT_SOURCE_DIR})
 if(TARGET nav_levelgen)
   target_sources(nav_tests_bake_doors PRIVATE doors_level_test.cpp levelgen_support.cpp)

@@ -5,11 +5,14 @@
 /// doors than area ids) and its warning for a door over no floor, each naming the node.
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <functional>
 
 #include "door_rooms_layout.h"
 #include "door_volumes.h"
@@ -68,6 +71,34 @@ NavbakeRun runNavbake(const std::filesystem::path& input) {
   run.err.assign(bytes.begin(), bytes.end());
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -2;
   return run;
+}
+
+uint32_t readU32(const std::vector<uint8_t>& bytes, size_t at) {
+  return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 |
+         uint32_t(bytes[at + 3]) << 24;
+}
+
+void appendU32(std::vector<uint8_t>& out, uint32_t value) {
+  for (int shift = 0; shift < 32; shift += 8) out.push_back(uint8_t(value >> shift));
+}
+
+/// `glb` (as encodeGlb writes it: a JSON chunk, then a BIN chunk) with its JSON changed by `edit`.
+std::vector<uint8_t> editGlbJson(const std::vector<uint8_t>& glb, const std::function<void(nlohmann::json&)>& edit) {
+  const uint32_t jsonBytes = readU32(glb, 12);
+  nlohmann::json gltf = nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + jsonBytes);
+  edit(gltf);
+  std::string text = gltf.dump();
+  while (text.size() % 4 != 0) text.push_back(' ');
+  const std::vector<uint8_t> binChunk(glb.begin() + 20 + jsonBytes, glb.end());  // length, type, data
+  std::vector<uint8_t> out;
+  appendU32(out, 0x46546C67u);  // "glTF"
+  appendU32(out, 2);
+  appendU32(out, uint32_t(12 + 8 + text.size() + binChunk.size()));
+  appendU32(out, uint32_t(text.size()));
+  appendU32(out, 0x4E4F534Au);  // "JSON"
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), binChunk.begin(), binChunk.end());
+  return out;
 }
 
 int countLines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
@@ -148,6 +179,40 @@ TEST_CASE("doors: node names starting with the word door mark door volumes", "[b
   REQUIRE(door.ok());
   REQUIRE(door.value().mesh.doors.size() == 1);
   CHECK(door.value().mesh.doors[0].name == "Door01");
+}
+
+TEST_CASE("doors: the children of a door node belong to its door, in world space", "[bake][doors]") {
+  // A parent node "door_turned" (no mesh of its own), turned 45 degrees about +Y and moved to
+  // x = 2, over the box node "panel" (x -0.5 .. 0.5, z -1 .. 1): the volume is the box's turned
+  // outline, a rectangle whose corners lie at the turned box corners.
+  const std::filesystem::path dir = nav::test::scratchDir("doors_children");
+  const std::vector<uint8_t> flat = nav::samples::encodeGlb(floorAndBox("panel", kDoorBox));
+  const double s = std::sqrt(0.5);
+  const std::vector<uint8_t> nested = editGlbJson(flat, [](nlohmann::json& gltf) {
+    const nlohmann::json turn = {0.0, std::sin(M_PI / 8), 0.0, std::cos(M_PI / 8)};  // quaternion x y z w
+    gltf["nodes"].push_back(
+        {{"name", "door_turned"}, {"children", {1}}, {"rotation", turn}, {"translation", {2.0, 0.0, 0.0}}});
+    gltf["scenes"][0]["nodes"] = {0, 2};
+  });
+  const std::filesystem::path path = dir / "nested.glb";
+  REQUIRE(nav::samples::writeFileAtomically(path, nested).ok());
+  nav::Result<nav::bake::ImportedLevel> level = nav::bake::importLevel(path);
+  REQUIRE(level.ok());
+  REQUIRE(level.value().mesh.doors.size() == 1);
+  const nav::bake::DoorVolume& door = level.value().mesh.doors[0];
+  CHECK(door.name == "door_turned");
+  CHECK(door.nodeName == "door_turned");
+  CHECK(level.value().mesh.triangleCount() == 12);  // the floor only
+  REQUIRE(door.hullXZ.size() == 4);
+  // A rotation by +45 degrees about +Y maps (x, z) to (x c + z s, -x s + z c).
+  for (const auto& [x, z] : {std::pair{-0.5, -1.0}, {0.5, -1.0}, {0.5, 1.0}, {-0.5, 1.0}}) {
+    const double wx = 2.0 + x * s + z * s, wz = -x * s + z * s;
+    bool found = false;
+    for (const nav::bake::PointXZ& p : door.hullXZ)
+      found = found || (std::abs(p.x - wx) < 1e-4 && std::abs(p.z - wz) < 1e-4);
+    INFO("corner " << wx << ", " << wz);
+    CHECK(found);
+  }
 }
 
 TEST_CASE("doors: a door name too long, or one name for two volumes, is an error naming the node", "[bake][doors]") {
