@@ -33,7 +33,10 @@ void appendChain(Iterator first, Iterator last, std::vector<PointXZ>& hull) {
 
 bool isDoorNodeName(std::string_view nodeName) {
   constexpr std::string_view kDoorWord = "door";
-  if (nodeName.size() < kDoorWord.size()) return false;
+  // assimp's FBX importer puts pivot helpers "NAME_$AssimpFbx$_Translation" (and the like) above
+  // the node NAME: the node itself starts the door, below them.
+  constexpr std::string_view kAssimpFbxHelper = "$AssimpFbx$";
+  if (nodeName.size() < kDoorWord.size() || nodeName.find(kAssimpFbxHelper) != std::string_view::npos) return false;
   for (size_t i = 0; i < kDoorWord.size(); ++i) {
     if (std::tolower(static_cast<unsigned char>(nodeName[i])) != kDoorWord[i]) return false;
   }

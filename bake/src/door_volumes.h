@@ -17,7 +17,8 @@ namespace nav::bake {
 
 /// True when a level node called `nodeName` is a door volume: its lower-case name is "door" or
 /// starts with "door" followed by a character that is not a letter ("door_main", "Door01",
-/// "door.001"; not "doorway_1.6m").
+/// "door.001"; not "doorway_1.6m"), and it is not one of assimp's FBX pivot helpers (a name
+/// holding "$AssimpFbx$", whose child is the door node).
 bool isDoorNodeName(std::string_view nodeName);
 
 /// The convex hull of `points` on XZ (Andrew's monotone chain), counter-clockwise in (x, z),

@@ -164,7 +164,8 @@ TEST_CASE("doors: node names starting with the word door mark door volumes", "[b
     INFO(name);
     CHECK(isDoorNodeName(name));
   }
-  for (const char* name : {"doorway_1.6m", "doors", "Doorframe", "backdoor", "do", ""}) {
+  for (const char* name :
+       {"doorway_1.6m", "doors", "Doorframe", "backdoor", "do", "", "door_main_$AssimpFbx$_Translation"}) {
     INFO(name);
     CHECK_FALSE(isDoorNodeName(name));
   }
@@ -234,6 +235,7 @@ TEST_CASE("doors: a door name too long, or one name for two volumes, is an error
   CHECK(level.error().message.find("\"side_gate\"") != std::string::npos);
   CHECK(level.error().message.find("\"door_a\"") != std::string::npos);
 
+  const std::filesystem::path twicePath = dir / "twice.glb";
   const NavbakeRun run = runNavbake(tooLong);
   if (run.exitCode == -1) {
     WARN("navbake not built: its exit code is not checked");
@@ -242,6 +244,29 @@ TEST_CASE("doors: a door name too long, or one name for two volumes, is an error
   CHECK(run.exitCode == 2);
   CHECK(countLines(run.err) == 1);
   CHECK(run.err.find(longName) != std::string::npos);
+  const NavbakeRun sameName = runNavbake(twicePath);
+  CHECK(sameName.exitCode == 2);
+  CHECK(countLines(sameName.err) == 1);
+  CHECK(sameName.err.find("\"side_gate\"") != std::string::npos);
+}
+
+TEST_CASE("doors: a door node without triangles makes no door and says so", "[bake][doors]") {
+  const std::filesystem::path dir = nav::test::scratchDir("doors_empty_node");
+  const std::vector<uint8_t> glb =
+      editGlbJson(nav::samples::encodeGlb(floorAndBox("crate", kDoorBox)), [](nlohmann::json& gltf) {
+        gltf["nodes"].push_back({{"name", "door_empty"}});
+        gltf["scenes"][0]["nodes"].push_back(gltf["nodes"].size() - 1);
+      });
+  const std::filesystem::path path = dir / "empty_door.glb";
+  REQUIRE(nav::samples::writeFileAtomically(path, glb).ok());
+  nav::Result<nav::bake::ImportedLevel> level = nav::bake::importLevel(path);
+  REQUIRE(level.ok());
+  CHECK(level.value().mesh.doors.empty());
+  CHECK(level.value().mesh.areaNames.empty());
+  const std::vector<std::string>& warnings = level.value().stats.warnings;
+  CHECK(std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+          return w.find("door node \"door_empty\" has no triangles") != std::string::npos;
+        }) == 1);
 }
 
 TEST_CASE("doors: more doors and areas than the 62 area ids is an error", "[bake][doors]") {

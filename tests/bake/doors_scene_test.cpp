@@ -112,6 +112,15 @@ TEST_CASE("doors: the door joins the two halves of the corridor, and excluding i
   CHECK(blocked.lastCorner.x == Approx(kDoorMinX).margin(2 * kCellM));
 }
 
+TEST_CASE("doors: a door bakes the same bytes on one thread and on four", "[bake][doors]") {
+  const nav::bake::InputMesh mesh = corridor(doorAcross(kDoorMinX, 0, kDoorTopY));
+  nav::bake::BakeOptions one, four;
+  one.threads = 1;
+  four.threads = 4;
+  CHECK(nav::test::bakeToNavBytes(mesh, corridorConfig(), one) ==
+        nav::test::bakeToNavBytes(mesh, corridorConfig(), four));
+}
+
 TEST_CASE("doors: moving a door volume rebakes the tiles it reaches, and only those", "[bake][doors][incremental]") {
   // Tiles of 6.4 m with a 0.8 m border: the tile at x 0 .. 6.4 reaches x 7.2, so a door at x 9 ..
   // 10 (and at 9.3 .. 10.3 after the move) reaches only the tile at x 6.4 .. 12.8.
