@@ -11,6 +11,7 @@
 #include <assimp/scene.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <regex>
 
 #include "inspect_support.h"
@@ -104,4 +105,44 @@ TEST_CASE("navinspect info lists the door of the baked door_rooms sample", "[cli
   REQUIRE(text.exitCode == 0);
   CHECK(text.out.find("door      door_main (area 2): " + std::to_string(door["polygons"].get<int>()) + " polygons") !=
         std::string::npos);
+}
+
+TEST_CASE(
+    "navinspect query --close-door: door_rooms' room-to-room path is complete through the open door and "
+    "ends at the closed one",
+    "[cli][inspect][baked][doors]") {
+  auto dir = test::scratchDir("inspect_query_doors");
+  const auto nav = dir / "door_rooms.nav";
+  if (!bakeSample("door_rooms.glb", nav, dir)) {
+    WARN("skipped: navbake not built");
+    return;
+  }
+  const auto pairs = dir / "pairs.txt";
+  std::ofstream(pairs) << "-5 0 0 5 0 0\n";
+  test::ToolRun open = test::runNavinspect({"query", nav.string(), "--pairs", pairs.string(), "--json"}, dir);
+  REQUIRE(open.exitCode == 0);
+  const json through = json::parse(open.out)[0];
+  CHECK(through["complete"] == true);
+  CHECK(through["length_m"].get<double>() == Approx(10.0).margin(0.01));
+
+  test::ToolRun closed = test::runNavinspect(
+      {"query", nav.string(), "--pairs", pairs.string(), "--close-door", "door_main", "--json"}, dir);
+  REQUIRE(closed.exitCode == 0);
+  const json blocked = json::parse(closed.out)[0];
+  CHECK(blocked["found"] == true);
+  CHECK(blocked["complete"] == false);
+  const json& last = blocked["points"].back();
+  CHECK(last[0].get<double>() == Approx(-1.0).margin(0.05));  // at the door's west face
+  CHECK(std::abs(last[2].get<double>()) <= 0.3 + 1e-3);
+
+  test::ToolRun twice = test::runNavinspect({"query", nav.string(), "--pairs", pairs.string(), "--close-door",
+                                             "door_main", "--close-door", "door_main", "--json"},
+                                            dir);
+  CHECK(twice.exitCode == 0);
+  test::ToolRun unknown = test::runNavinspect(
+      {"query", nav.string(), "--pairs", pairs.string(), "--close-door", "door_side", "--json"}, dir);
+  CHECK(unknown.exitCode == 2);
+  CHECK(unknown.out.empty());
+  CHECK(unknown.err.find("no door named 'door_side'") != std::string::npos);
+  CHECK(unknown.err.find(nav.string()) != std::string::npos);
 }

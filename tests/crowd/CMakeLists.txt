@@ -35,6 +35,9 @@
 #                             crossing scenarios (100 agents) on the baked plaza sample, with the
 #                             bench's own trips (cli/navbench/crowd_scenarios.cpp), [crowd][plaza]
 #                             (the crossing's 1.5x arrival check, not met yet, is [!mayfail])
+#   crowd_door_rooms_test     an agent at the closed door of the baked door_rooms sample waits
+#                             there and arrives after it opens, [crowd][doors][door_rooms]
+# Both bake their sample in memory (baked_sample.cpp).
 nav_add_test(nav_tests_crowd
   SOURCES
     agent_grid_test.cpp
@@ -57,6 +60,8 @@ target_include_directories(nav_tests_crowd PRIVATE ${PROJECT_SOURCE_DIR}/runtime
 
 nav_add_test(nav_tests_crowd_plaza
   SOURCES
+    baked_sample.cpp
+    crowd_door_rooms_test.cpp
     crowd_plaza_test.cpp
     ${PROJECT_SOURCE_DIR}/cli/navbench/crowd_scenarios.cpp
   LIBS nav::crowd nav::bake nav::format)

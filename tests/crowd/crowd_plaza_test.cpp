@@ -16,9 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "baked_sample.h"
 #include "crowd_scenarios.h"
-#include "nav/bake/bake.h"
-#include "nav/bake/import.h"
 #include "nav/crowd/crowd.h"
 #include "nav/crowd/crowd_metrics.h"
 #include "nav/format/container.h"
@@ -40,19 +39,7 @@ constexpr float kSettledSpeedMps = 0.05f;
 
 /// plaza.glb baked with the default config, once per test process.
 const runtime::NavMesh& plazaMesh() {
-  static const std::unique_ptr<runtime::NavMesh> mesh = [] {
-    Result<bake::ImportedLevel> level = bake::importLevel(nav::test::samplePath("plaza.glb"));
-    if (!level.ok()) FAIL("import of plaza.glb failed: " << level.error().message);
-    Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, BakeConfig{}, {});
-    if (!baked.ok()) FAIL("bake failed: " << baked.error().message);
-    Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-    if (!bytes.ok()) FAIL("encode failed: " << bytes.error().message);
-    Result<NavFile> file = parseNavFile(std::move(bytes).value(), "plaza.nav");
-    if (!file.ok()) FAIL("decode failed: " << file.error().message);
-    Result<std::unique_ptr<runtime::NavMesh>> loaded = runtime::NavMesh::fromNavFile(file.value());
-    if (!loaded.ok()) FAIL("load failed: " << loaded.error().message);
-    return std::move(loaded).value();
-  }();
+  static const std::unique_ptr<runtime::NavMesh> mesh = nav::crowd::test::bakeSampleMesh("plaza.glb");
   return *mesh;
 }
 
