@@ -5,12 +5,15 @@ add_library(nav_runtime STATIC
   src/bezier.cpp
   src/find_path.cpp
   src/islands.cpp
+  src/json_value.cpp
   src/mesh_access.cpp
   src/nav_mesh.cpp
   src/nav_mesh_load.cpp
   src/nav_query.cpp
   src/path_modifiers.cpp
   src/path_request.cpp
+  src/point_graph.cpp
+  src/point_graph_json.cpp
   src/poly_cost.cpp
   src/poly_geometry.cpp
   src/query_service.cpp

@@ -211,7 +211,7 @@ step_fuzz() {
   local dir="$ROOT/build-fuzz" status=0 navPid tilePid
   configure "$dir" "address,undefined" "$FUZZ_CC_BIN" "$FUZZ_CXX_BIN" -DNAV_BUILD_FUZZERS=ON -DNAV_BUILD_TESTS=OFF -DNAV_BUILD_TOOLS=OFF \
     -DNAV_BUILD_SAMPLES=OFF -DNAV_BUILD_BAKE=OFF || return 1
-  run cmake --build "$dir" -j "$JOBS" --target fuzz_nav_file fuzz_tile nav_fuzz_corpus || return 1
+  run cmake --build "$dir" -j "$JOBS" --target fuzz_nav_file fuzz_tile fuzz_point_graph nav_fuzz_corpus || return 1
   rm -rf "$dir/seeds"
   run "$dir/tests/fuzz/nav_fuzz_corpus" "$dir/seeds" || return 1
   # Real files beside the hand-made ones: the golden v1 file of the format tests, and the sample
@@ -230,7 +230,13 @@ step_fuzz() {
   run_fuzzer fuzz_tile "$dir/seeds/tile" & tilePid=$!
   wait "$navPid" || { status=1; note "fuzz_nav_file failed:"; tail -n 60 "$dir/fuzz_nav_file.log" >&2; }
   wait "$tilePid" || { status=1; note "fuzz_tile failed:"; tail -n 60 "$dir/fuzz_tile.log" >&2; }
-  grep -h -E "^Done|stat::number_of_executed_units|cov:.*DONE" "$dir/fuzz_nav_file.log" "$dir/fuzz_tile.log" >&2 || true
+  # The point-graph reader after them, for half the time (a small grammar).
+  local fullSeconds="$FUZZ_SECONDS"
+  FUZZ_SECONDS=$(( (FUZZ_SECONDS + 1) / 2 ))
+  run_fuzzer fuzz_point_graph "$ROOT/tests/fuzz/graph_seeds" || { status=1; note "fuzz_point_graph failed:"; tail -n 60 "$dir/fuzz_point_graph.log" >&2; }
+  FUZZ_SECONDS="$fullSeconds"
+  grep -h -E "^Done|stat::number_of_executed_units|cov:.*DONE" "$dir/fuzz_nav_file.log" "$dir/fuzz_tile.log" \
+    "$dir/fuzz_point_graph.log" >&2 || true
   if [ "$status" -ne 0 ]; then
     note "crashing inputs are in $dir/artifacts/: copy them to tests/fuzz/regressions/ (see its README.md)"
   fi
@@ -256,7 +262,7 @@ main() {
     case "$step" in
       asan) require_tool "$CXX_BIN" "g++"; timed "asan+ubsan: build + ctest" step_asan ;;
       tsan) require_tool "$CXX_BIN" "g++"; timed "tsan: [concurrency] tests" step_tsan ;;
-      fuzz) require_tool "$FUZZ_CXX_BIN" "clang libclang-rt-14-dev"; timed "fuzz: 2 x ${FUZZ_SECONDS}s (asan+ubsan)" step_fuzz ;;
+      fuzz) require_tool "$FUZZ_CXX_BIN" "clang libclang-rt-14-dev"; timed "fuzz: 2 x ${FUZZ_SECONDS}s + $(( (FUZZ_SECONDS + 1) / 2 ))s (asan+ubsan)" step_fuzz ;;
       *) note "unknown step '$step' (steps: asan tsan fuzz)"; exit 2 ;;
     esac
   done

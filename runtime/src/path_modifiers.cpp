@@ -44,7 +44,9 @@ std::optional<PathPoint> walkClear(NavQuery& query, const PathPoint& from, const
 
 /// The edge polygon `from` shares with `to` (inside a tile or through a cross-tile link).
 std::optional<std::pair<Vec3, Vec3>> sharedEdge(const Snapshot& snapshot, PolyRef from, PolyRef to) {
-  const auto [tile, poly] = snapshot.polyOf(from);
+  const std::pair<const TileData*, const Poly*> owner = snapshot.polyOf(from);
+  const TileData* tile = owner.first;
+  const Poly* poly = owner.second;
   if (tile == nullptr || !snapshot.isValid(to)) return std::nullopt;
   auto vertex = [&](uint32_t i) { return tile->verts[poly->verts[i % poly->vertCount]]; };
   if (slotOf(from) == slotOf(to)) {

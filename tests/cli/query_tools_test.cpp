@@ -182,3 +182,33 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
   CHECK(run.exitCode == 2);  // nothing differs: nothing to swap
   CHECK(nav::test::lineCount(run.err) == 1);
 }
+
+TEST_CASE("navinspect query GRAPH.json: a point graph answers with the .nav query's JSON", "[cli][query][graph]") {
+  const auto dir = nav::test::scratchDir("cli_query_graph");
+  // A 10 m square 0-1-2-3 and a dearer shortcut through node 4 in its middle.
+  const auto graph = writeText(dir / "ring.json",
+                               R"({"nodes": [[0,0,0],[10,0,0],[10,0,10],[0,0,10],[5,0,5]],)"
+                               R"( "edges": [[0,1],[1,2],[2,3],[3,0],[0,4,20],[4,2,20]]})");
+  const auto pairs = writeText(dir / "pairs.txt", "0.2 0 0.1 9.9 0 10.2\n100 0 0 0 0 0\n");
+  const ToolRun run = nav::test::runNavinspect({"query", graph.string(), "--pairs", pairs.string(), "--json"}, dir);
+  REQUIRE(run.exitCode == 0);
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  REQUIRE(out.size() == 2);
+  for (const auto& path : out) {
+    for (const char* key : {"found", "complete", "length_m", "corridor_polygons", "nodes", "points"}) {
+      CHECK(path.contains(key));
+    }
+  }
+  CHECK(out[0]["complete"] == true);
+  CHECK(out[0]["length_m"].get<double>() == Approx(20.0));
+  CHECK(out[0]["corridor_polygons"] == 3);
+  CHECK(out[0]["points"][1] == nlohmann::json::parse("[10.0, 0.0, 0.0]"));
+  CHECK(out[1]["found"] == false);
+
+  const auto bad = writeText(dir / "bad.json", R"({"nodes": [[0,0,0]], "edges": [[0,3]]})");
+  const ToolRun broken = nav::test::runNavinspect({"query", bad.string(), "--pairs", pairs.string(), "--json"}, dir);
+  CHECK(broken.exitCode == 2);
+  CHECK(broken.out.empty());
+  CHECK(nav::test::lineCount(broken.err) == 1);
+  CHECK(broken.err.find("bad.json: edges[0]: node index 3 is not a node (1 nodes)") != std::string::npos);
+}

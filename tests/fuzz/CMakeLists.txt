@@ -4,6 +4,8 @@
 # scripts/fuzz.sh runs them longer. docs/robustness.md (Fuzzing) says how.
 #   fuzz_nav_file   parseNavFile + loadTile of every tile (container, checksums, zstd, tiles)
 #   fuzz_tile       decodeTile on raw blob bytes (no checksum in the way)
+#   fuzz_point_graph  PointGraph::fromJson (the runtime's JSON reader and the graph checks);
+#                   seeds in graph_seeds/
 #   nav_fuzz_corpus writes the seed corpus (hand-made tiles, seed_files.h)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "NAV_BUILD_FUZZERS=ON needs clang's libFuzzer: configure with "
@@ -30,6 +32,13 @@ endfunction()
 
 nav_add_fuzzer(fuzz_nav_file fuzz_nav_file.cpp)
 nav_add_fuzzer(fuzz_tile fuzz_tile.cpp)
+# The reader's own sources, compiled into the fuzzer with its coverage hooks (the rest of
+# nav::runtime is not needed, and the fuzz tree's clang need not build all of it).
+nav_add_fuzzer(fuzz_point_graph fuzz_point_graph.cpp)
+target_sources(fuzz_point_graph PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src/json_value.cpp
+                                        ${PROJECT_SOURCE_DIR}/runtime/src/point_graph.cpp
+                                        ${PROJECT_SOURCE_DIR}/runtime/src/point_graph_json.cpp)
+target_include_directories(fuzz_point_graph PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src)
 
 add_executable(nav_fuzz_corpus make_corpus.cpp)
 target_link_libraries(nav_fuzz_corpus PRIVATE nav_fuzz_support)

@@ -38,7 +38,7 @@ struct CrowdAgent {
   AgentParams params;
   runtime::QueryFilter moveFilter;  // params.filter with closed doors as walls: moves, nearest points
   runtime::QueryFilter planFilter;  // params.filter planning through closed doors at the wait cost
-  runtime::PolyRef poly;  // under the feet
+  runtime::PolyRef poly;            // under the feet
   Vec3 feetM;
   Vec2 velocityMps;
   float headingRad = 0;
