@@ -10,6 +10,7 @@ add_library(nav_crowd STATIC
   src/crowd_doors.cpp
   src/crowd_metrics.cpp
   src/crowd_paths.cpp
+  src/crowd_routes.cpp
   src/crowd_update.cpp
   src/density_field.cpp
   src/density_repath.cpp

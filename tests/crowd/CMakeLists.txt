@@ -22,6 +22,8 @@
 #   crowd_doors_test          agents at doors (a hand-made split grid): wait at a closed door and go
 #                             on when it opens, a cheaper way round taken, a door closing ahead,
 #                             the restricted area of the paper's phase 6, [crowd][doors], [crowd][areas]
+#   crowd_routes_test         an agent follows a point graph's nine-node curved path through every
+#                             waypoint in order (the paper's phase 3), [crowd][routes]
 #   crowd_metrics_test        measureOverlaps against every pair, [crowd][metrics]
 #   density_field_test  the density field with known answers: agents per m^2 per polygon, counts
 #                             within a radius, the cost overlay, [crowd][density]
@@ -51,6 +53,7 @@ nav_add_test(nav_tests_crowd
     crowd_threads_test.cpp
     crowd_docs_test.cpp
     crowd_metrics_test.cpp
+    crowd_routes_test.cpp
     density_field_test.cpp
     crowd_density_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/runtime/service_fixture.cpp

@@ -123,12 +123,29 @@ CrowdStatus Crowd::setTarget(AgentId id, const Vec3& targetM) {
   if (!finite(targetM)) return CrowdStatus::InvalidInput;
   const runtime::NearestPoly nearest = impl_->query.findNearestPoly(targetM, kTargetHalfExtentsM, agent->planFilter);
   if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
-  agent->hasTarget = true;
-  ++agent->targetSerial;
-  agent->cornersStale = true;
-  agent->targetM = nearest.point;
-  agent->targetPoly = nearest.ref;
-  agent->needsPath = true;
+  agent->route.clear();
+  agent->routeNext = 0;
+  aimAt(*agent, nearest.point, nearest.ref);
+  agent->state = AgentState::WaitingForPath;
+  return CrowdStatus::Ok;
+}
+
+CrowdStatus Crowd::setRoute(AgentId id, std::span<const Vec3> waypointsM) {
+  CrowdAgent* agent = impl_->find(id);
+  if (agent == nullptr) return CrowdStatus::StaleId;
+  if (waypointsM.empty() || !std::all_of(waypointsM.begin(), waypointsM.end(), finite))
+    return CrowdStatus::InvalidInput;
+  std::vector<RoutePoint> route;
+  route.reserve(waypointsM.size());
+  for (const Vec3& waypointM : waypointsM) {
+    const runtime::NearestPoly nearest =
+        impl_->query.findNearestPoly(waypointM, kTargetHalfExtentsM, agent->planFilter);
+    if (nearest.status != runtime::QueryStatus::Ok) return CrowdStatus::NotOnMesh;
+    route.push_back({nearest.point, nearest.ref});
+  }
+  agent->route = std::move(route);
+  agent->routeNext = 1;
+  aimAt(*agent, agent->route[0].pointM, agent->route[0].poly);
   agent->state = AgentState::WaitingForPath;
   return CrowdStatus::Ok;
 }
@@ -150,6 +167,8 @@ CrowdStatus Crowd::clearTarget(AgentId id) {
   CrowdAgent* agent = impl_->find(id);
   if (agent == nullptr) return CrowdStatus::StaleId;
   agent->hasTarget = false;
+  agent->route.clear();
+  agent->routeNext = 0;
   ++agent->targetSerial;
   impl_->dropPending(*agent);
   agent->needsPath = false;

@@ -31,6 +31,12 @@ struct PendingPathRequest {
   std::shared_ptr<const runtime::PolyCostOverlay> densityCosts;
 };
 
+/// A waypoint of a route (Crowd::setRoute), on the mesh.
+struct RoutePoint {
+  Vec3 pointM;
+  runtime::PolyRef poly;
+};
+
 /// One agent slot.
 struct CrowdAgent {
   bool alive = false;
@@ -47,6 +53,8 @@ struct CrowdAgent {
   uint32_t targetSerial = 0;  // bumped by setTarget and clearTarget: older requests are dropped
   Vec3 targetM;               // on the mesh
   runtime::PolyRef targetPoly;
+  std::vector<RoutePoint> route;           // setRoute's waypoints; the target is route[routeNext - 1]
+  size_t routeNext = 0;                    // the waypoint after the current target (route.size(): none left)
   std::vector<runtime::PolyRef> corridor;  // corridor[0] is the agent's polygon once planned
   bool pathPartial = false;
   bool needsPath = false;
@@ -169,6 +177,8 @@ struct Crowd::Impl {
   void submitDensityPath(CrowdAgent& agent, uint32_t slot, CrowdStats& stats);
   bool takeDensityPath(CrowdAgent& agent, std::vector<runtime::PolyRef>& corridor, runtime::NavQuery& query,
                        const runtime::PolyCostOverlay* costs);
+  // Routes (crowd_routes.cpp).
+  void advanceRoutes();
   // Doors and area changes (crowd_doors.cpp).
   void noticeAreaChanges();
   void setFilters(CrowdAgent& agent) const;
@@ -177,6 +187,9 @@ struct Crowd::Impl {
   void findOverlaps(uint32_t i, WorkerScratch& scratch);
   bool pushApart(uint32_t i, uint32_t j, WorkerScratch& scratch);
 };
+
+/// Points the agent at a new target on the mesh (planned at the next tick); the state is the caller's.
+void aimAt(CrowdAgent& agent, const Vec3& pointM, runtime::PolyRef poly);
 
 /// Puts a point whose polygon went stale (a tile swap) back on the mesh (false: none near).
 bool refindOnMesh(runtime::NavQuery& query, const runtime::QueryFilter& filter, Vec3& pointM, runtime::PolyRef& poly);

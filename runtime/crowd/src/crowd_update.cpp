@@ -75,6 +75,7 @@ CrowdStatus Crowd::update(float dtS) {
   stats_ = {};
   impl_->collectLiveSlots();
   impl_->noticeAreaChanges();
+  impl_->advanceRoutes();
   impl_->applyPaths(stats_);
   impl_->rebuildDensity();
   impl_->planPaths(dtS, stats_);

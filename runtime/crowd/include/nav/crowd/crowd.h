@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "nav/crowd/avoidance.h"
@@ -191,6 +192,12 @@ class Crowd {
   /// Sends the agent to `targetM` (put on the nearest polygon within 2 m x 4 m x 2 m); its path is
   /// planned at the next update(). NotOnMesh when no polygon is near the target.
   CrowdStatus setTarget(AgentId id, const Vec3& targetM);
+  /// Sends the agent along `waypointsM` in order, each put on the mesh like a target (e.g. the
+  /// nodes of a PointGraph path): it walks to each and goes on to the next once its path to it is
+  /// shorter than max(pickNextWaypointDistanceM, radiusM), and arrives at the last. InvalidInput
+  /// for an empty route or a non-finite point, NotOnMesh when a waypoint has no polygon near;
+  /// nothing changes then. setTarget and clearTarget drop the route.
+  CrowdStatus setRoute(AgentId id, std::span<const Vec3> waypointsM);
   /// Drops the agent's target and path; it stops (velocity 0) and is Idle.
   CrowdStatus clearTarget(AgentId id);
   /// Gives the agent another query filter (restricted areas, area costs, its closed-door cost):
