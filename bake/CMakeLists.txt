@@ -14,6 +14,7 @@ set(NAV_BAKE_RASTER_SOURCES
   src/door_volumes.cpp
   src/distance_field.cpp
   src/watershed.cpp
+  src/waypoint_graph.cpp
 )
 # Mesh half: contours .. tile blobs, the tile pipeline and the tiled parallel bake.
 set(NAV_BAKE_MESH_SOURCES

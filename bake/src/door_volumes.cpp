@@ -31,17 +31,26 @@ void appendChain(Iterator first, Iterator last, std::vector<PointXZ>& hull) {
 
 }  // namespace
 
-bool isDoorNodeName(std::string_view nodeName) {
-  constexpr std::string_view kDoorWord = "door";
+namespace {
+
+/// True when `nodeName`, in lower case, is `word` or starts with it followed by a non-letter,
+/// and is not an assimp FBX helper.
+bool isMarkerWord(std::string_view nodeName, std::string_view word) {
   // assimp's FBX importer puts pivot helpers "NAME_$AssimpFbx$_Translation" (and the like) above
   // the node NAME: the node itself starts the door, below them.
   constexpr std::string_view kAssimpFbxHelper = "$AssimpFbx$";
-  if (nodeName.size() < kDoorWord.size() || nodeName.find(kAssimpFbxHelper) != std::string_view::npos) return false;
-  for (size_t i = 0; i < kDoorWord.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(nodeName[i])) != kDoorWord[i]) return false;
+  if (nodeName.size() < word.size() || nodeName.find(kAssimpFbxHelper) != std::string_view::npos) return false;
+  for (size_t i = 0; i < word.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(nodeName[i])) != word[i]) return false;
   }
-  return nodeName.size() == kDoorWord.size() || !std::isalpha(static_cast<unsigned char>(nodeName[kDoorWord.size()]));
+  return nodeName.size() == word.size() || !std::isalpha(static_cast<unsigned char>(nodeName[word.size()]));
 }
+
+}  // namespace
+
+bool isDoorNodeName(std::string_view nodeName) { return isMarkerWord(nodeName, "door"); }
+
+bool isWaypointNodeName(std::string_view nodeName) { return isMarkerWord(nodeName, "waypoint"); }
 
 std::vector<PointXZ> convexHullXZ(std::vector<PointXZ> points) {
   std::sort(points.begin(), points.end(),

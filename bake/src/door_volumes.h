@@ -20,6 +20,9 @@ namespace nav::bake {
 /// "door.001"; not "doorway_1.6m"), and it is not one of assimp's FBX pivot helpers (a name
 /// holding "$AssimpFbx$", whose child is the door node).
 bool isDoorNodeName(std::string_view nodeName);
+/// True when a level node called `nodeName` is a waypoint: the same rule with the word
+/// "waypoint" ("waypoint_03", "Waypoint.A"; not "waypoints").
+bool isWaypointNodeName(std::string_view nodeName);
 
 /// The convex hull of `points` on XZ (Andrew's monotone chain), counter-clockwise in (x, z),
 /// without repeated or collinear corners; fewer than 3 corners when the points span no area.

@@ -66,6 +66,7 @@ struct Tag {
   std::string areaName;   ///< named area, empty = none
   std::string doorName;   ///< the node starts a door volume of this name, empty = none
   int32_t door = -1;      ///< the door volume the geometry belongs to (walker's index), -1 = none
+  int32_t marker = -1;    ///< the waypoint (walker's index) the geometry marks (isWaypointNodeName), -1 = none
 };
 
 Tag tagFromName(std::string_view rawName) {
@@ -236,6 +237,16 @@ class SceneWalker {
   const std::vector<std::string>& areaTags() const { return areaTags_; }
   /// The door volumes, in the order of the walk.
   const std::vector<PendingDoor>& doors() const { return doors_; }
+  /// The waypoint nodes, in the order of the walk: each at the bottom centre of its marker's
+  /// triangles, or at the node's origin when it has none.
+  std::vector<Waypoint> waypoints() const {
+    std::vector<Waypoint> out = waypoints_;
+    for (size_t i = 0; i < out.size(); ++i) {
+      const Aabb& box = markerBounds_[i];
+      if (!box.empty()) out[i].posM = {(box.min.x + box.max.x) * 0.5f, box.min.y, (box.min.z + box.max.z) * 0.5f};
+    }
+    return out;
+  }
   /// Why walk() stopped at a door, or empty.
   const std::string& doorError() const { return doorError_; }
 
@@ -250,6 +261,12 @@ class SceneWalker {
     if (tag.door < 0 && !tag.exclude && !tag.doorName.empty()) {
       tag.door = startDoor(tag.doorName, node.mName.C_Str());
       if (tag.door < 0) return false;
+    }
+    tag.marker = inherited.marker;  // a waypoint's children are its marker too
+    if (tag.marker < 0 && tag.door < 0 && !tag.exclude && isWaypointNodeName(node.mName.C_Str())) {
+      tag.marker = static_cast<int32_t>(waypoints_.size());
+      waypoints_.push_back(Waypoint{node.mName.C_Str(), transformPoint(transform, aiVector3D(0, 0, 0))});
+      markerBounds_.emplace_back();
     }
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
       if (node.mMeshes[i] < scene_.mNumMeshes) addMesh(*scene_.mMeshes[node.mMeshes[i]], transform, tag);
@@ -329,6 +346,17 @@ class SceneWalker {
         ++stats_.excluded;
         continue;
       }
+      if (tag.marker >= 0) {
+        ++stats_.markerTriangles;
+        for (unsigned k = 0; k < face.mNumIndices; ++k) {
+          if (face.mIndices[k] < mesh.mNumVertices) {
+            const Vec3 p = transformPoint(transform, mesh.mVertices[face.mIndices[k]]);
+            if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+              markerBounds_[size_t(tag.marker)].expand(p);
+          }
+        }
+        continue;
+      }
       PendingTriangle tri;
       bool valid = true;
       for (int k = 0; k < 3; ++k) {
@@ -375,6 +403,8 @@ class SceneWalker {
   const aiScene& scene_;
   ImportStats& stats_;
   std::vector<PendingTriangle> triangles_;
+  std::vector<Waypoint> waypoints_;
+  std::vector<Aabb> markerBounds_;  // per waypoint: its marker triangles' box
   std::vector<std::string> areaTags_;
   std::map<std::string, uint32_t> areaTagIds_;
   std::vector<PendingDoor> doors_;
@@ -544,9 +574,12 @@ Result<InputMesh> buildMesh(const std::string& file, const std::vector<PendingTr
 Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return makeError(ErrorKind::InvalidInput, file + ": cannot read (no such file)");
-  if (std::filesystem::is_directory(path, ec)) return makeError(ErrorKind::InvalidInput, file + ": cannot read (is a directory)");
-  if (std::filesystem::file_size(path, ec) == 0 && !ec) return makeError(ErrorKind::InvalidInput, file + ": cannot read (empty file)");
+  if (!std::filesystem::exists(path, ec))
+    return makeError(ErrorKind::InvalidInput, file + ": cannot read (no such file)");
+  if (std::filesystem::is_directory(path, ec))
+    return makeError(ErrorKind::InvalidInput, file + ": cannot read (is a directory)");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec)
+    return makeError(ErrorKind::InvalidInput, file + ": cannot read (empty file)");
 
   AssimpWarningStream warnings;
   ScopedAssimpLog log(warnings);
@@ -578,6 +611,9 @@ Result<ImportedLevel> importLevel(const std::filesystem::path& path) {
       buildMesh(file, walker.triangles(), walker.areaTags(), doorVolumes(walker.doors(), level.stats));
   if (!mesh.ok()) return mesh.error();
   level.mesh = std::move(mesh).value();
+  level.mesh.waypoints = walker.waypoints();
+  std::stable_sort(level.mesh.waypoints.begin(), level.mesh.waypoints.end(),
+                   [](const Waypoint& a, const Waypoint& b) { return a.name < b.name; });
   return level;
 }
 

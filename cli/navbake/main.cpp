@@ -1,7 +1,7 @@
 /// @file main.cpp
 /// navbake: bake a level into a tiled .nav file.
 ///   navbake INPUT -o OUTPUT.nav [--preset paper|default|recast-demo] [--config FILE.json] [--<field> VALUE]...
-///           [--threads N] [--incremental] [--stats-json FILE] [--quiet] [--json]
+///           [--threads N] [--incremental] [--stats-json FILE] [--graph-out FILE.json] [--quiet] [--json]
 /// Exit codes: 0 ok, 2 bad input or usage, 1 any other failure (see cli_common.h).
 
 #include "cli_common.h"

@@ -93,6 +93,9 @@ void addNavbakeOptions(CLI::App& app, NavbakeOptions& options) {
       ->check(CLI::Range(0, 1024));
   app.add_flag("--quiet,-q", options.quiet, "no progress bar, no summary line, no notes on stderr");
   app.add_option("--stats-json", options.statsJsonPath, "write bake statistics as JSON to this file");
+  app.add_option("--graph-out", options.graphOutPath,
+                 "also write the point graph of the level's waypoint nodes (edges where they see each other) "
+                 "to this .json file (docs/point-graphs.md)");
   app.add_flag("--incremental", options.incremental,
                "reuse the tiles of the existing OUTPUT whose input is unchanged (same bytes as a full bake)");
   app.add_flag("--json", options.json, "print the statistics JSON on stdout instead of the summary line");

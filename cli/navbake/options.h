@@ -23,6 +23,7 @@ struct NavbakeOptions {
   std::string preset = "paper";  ///< a name of presetNames() (config_json.h)
   std::string configPath;     ///< --config FILE.json, or empty
   std::string statsJsonPath;  ///< --stats-json FILE, or empty
+  std::string graphOutPath;   ///< --graph-out FILE.json: the waypoint nodes' point graph, or empty
   int threads = 0;            ///< worker threads; 0 = every core
   bool quiet = false;         ///< no progress bar, no summary, no notes
   bool incremental = false;   ///< reuse unchanged tiles of the existing output

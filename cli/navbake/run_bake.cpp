@@ -15,6 +15,7 @@
 #include "nav/bake/bake.h"
 #include "nav/bake/import.h"
 #include "nav/bake/process_memory.h"
+#include "nav/bake/waypoint_graph.h"
 #include "nav/format/container.h"
 #include "progress.h"
 #include "stats_json.h"
@@ -135,6 +136,21 @@ Result<bake::BakeResult> bakeWithProgress(const NavbakeOptions& options, const b
   return baked;
 }
 
+/// The point graph file of the level's waypoint nodes, sight lines at half the agent height;
+/// an error naming the level when it has no waypoint node.
+Result<std::string> waypointGraph(const NavbakeOptions& options, const bake::InputMesh& mesh,
+                                  const BakeConfig& config) {
+  if (mesh.waypoints.empty()) {
+    return makeError(ErrorKind::InvalidInput,
+                     options.inputPath + ": --graph-out: the level has no waypoint nodes (nodes named waypoint...)");
+  }
+  bake::WaypointGraphParams params;
+  params.liftM = config.agentHeightM * 0.5f;
+  Result<std::string> json = bake::waypointGraphJson(mesh, params);
+  if (!json.ok()) return namingFile(json.error(), options.inputPath);
+  return json;
+}
+
 /// Encodes and writes the .nav atomically; returns its size in bytes.
 Result<size_t> writeNavFile(const fs::path& path, const bake::BakeResult& baked) {
   Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.header, baked.tiles);
@@ -151,6 +167,9 @@ int runNavbake(const NavbakeOptions& options) {
   if (!config.ok()) return fail(kTool, config.error());
   if (Status s = checkInputFile(options.inputPath); !s.ok()) return fail(kTool, s.error());
   if (Status s = checkOutputPath(options.outputPath); !s.ok()) return fail(kTool, s.error());
+  if (!options.graphOutPath.empty()) {
+    if (Status s = checkOutputPath(options.graphOutPath); !s.ok()) return fail(kTool, s.error());
+  }
   removeStaleTemporaries(options.outputPath);
 
   // The allocator policy, and Embree's one-time start beside the import instead of in the bake.
@@ -160,6 +179,14 @@ int runNavbake(const NavbakeOptions& options) {
   if (!level.ok()) return fail(kTool, namingFile(level.error(), options.inputPath));
   const double importMs = importClock.elapsedMs();
   startup.finish();
+
+  // The waypoint graph before the bake, so that a level without waypoints fails with nothing written.
+  std::optional<std::string> graph;
+  if (!options.graphOutPath.empty()) {
+    Result<std::string> made = waypointGraph(options, level.value().mesh, config.value());
+    if (!made.ok()) return fail(kTool, made.error());
+    graph = std::move(made).value();
+  }
 
   std::optional<NavFile> previous;
   if (options.incremental) previous = loadPrevious(options, config.value());
@@ -171,6 +198,11 @@ int runNavbake(const NavbakeOptions& options) {
   const Stopwatch writeClock;
   Result<size_t> outputBytes = writeNavFile(options.outputPath, baked.value());
   if (!outputBytes.ok()) return fail(kTool, outputBytes.error());
+  if (graph) {
+    const std::vector<uint8_t> bytes(graph->begin(), graph->end());
+    if (Status s = writeFileAtomic(options.graphOutPath, bytes); !s.ok())
+      return fail(kTool, namingFile(s.error(), options.graphOutPath));
+  }
   const double writeMs = writeClock.elapsedMs();
 
   for (const std::string& warning : level.value().stats.warnings) note(options, "warning: " + warning);

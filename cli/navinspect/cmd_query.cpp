@@ -110,7 +110,8 @@ int runGraphQuery(const QueryOptions& options, const std::vector<QueryPair>& pai
 }
 
 bool isPointGraphPath(const std::string& path) {
-  return path.size() >= 5 && (path.compare(path.size() - 5, 5, ".json") == 0 || path.compare(path.size() - 5, 5, ".JSON") == 0);
+  return path.size() >= 5 &&
+         (path.compare(path.size() - 5, 5, ".json") == 0 || path.compare(path.size() - 5, 5, ".JSON") == 0);
 }
 
 int runQuery(const QueryOptions& options) {
@@ -154,7 +155,9 @@ int runQuery(const QueryOptions& options) {
 Subcommand addQueryCommand(CLI::App& app) {
   auto options = std::make_shared<QueryOptions>();
   CLI::App* sub = app.add_subcommand("query", "find a path for each line of a PAIRS file");
-  sub->add_option("FILE", options->path, ".nav file (or point graph .json) to query")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", options->path, ".nav file (or point graph .json) to query")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--pairs", options->pairsPath, "file with one query a line: sx sy sz ex ey ez (metres)")
       ->required()
       ->check(CLI::ExistingFile);

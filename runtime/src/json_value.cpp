@@ -57,13 +57,27 @@ class Parser {
     if (pos_ >= text_.size()) return fail("unexpected end of the text (expected a JSON value)");
     out.offset = pos_;
     switch (text_[pos_]) {
-      case '{': return parseObject(out, depth);
-      case '[': return parseArray(out, depth);
-      case '"': out.kind = Value::Kind::String; return parseString(out.text);
-      case 't': out.kind = Value::Kind::Bool; out.boolean = true; return literal("true");
-      case 'f': out.kind = Value::Kind::Bool; out.boolean = false; return literal("false");
-      case 'n': out.kind = Value::Kind::Null; return literal("null");
-      default: out.kind = Value::Kind::Number; return parseNumber(out.number);
+      case '{':
+        return parseObject(out, depth);
+      case '[':
+        return parseArray(out, depth);
+      case '"':
+        out.kind = Value::Kind::String;
+        return parseString(out.text);
+      case 't':
+        out.kind = Value::Kind::Bool;
+        out.boolean = true;
+        return literal("true");
+      case 'f':
+        out.kind = Value::Kind::Bool;
+        out.boolean = false;
+        return literal("false");
+      case 'n':
+        out.kind = Value::Kind::Null;
+        return literal("null");
+      default:
+        out.kind = Value::Kind::Number;
+        return parseNumber(out.number);
     }
   }
 
@@ -165,14 +179,30 @@ class Parser {
     if (pos_ >= text_.size()) return fail("unterminated string");
     const char c = text_[pos_++];
     switch (c) {
-      case '"': out.push_back('"'); return true;
-      case '\\': out.push_back('\\'); return true;
-      case '/': out.push_back('/'); return true;
-      case 'b': out.push_back('\b'); return true;
-      case 'f': out.push_back('\f'); return true;
-      case 'n': out.push_back('\n'); return true;
-      case 'r': out.push_back('\r'); return true;
-      case 't': out.push_back('\t'); return true;
+      case '"':
+        out.push_back('"');
+        return true;
+      case '\\':
+        out.push_back('\\');
+        return true;
+      case '/':
+        out.push_back('/');
+        return true;
+      case 'b':
+        out.push_back('\b');
+        return true;
+      case 'f':
+        out.push_back('\f');
+        return true;
+      case 'n':
+        out.push_back('\n');
+        return true;
+      case 'r':
+        out.push_back('\r');
+        return true;
+      case 't':
+        out.push_back('\t');
+        return true;
       case 'u': {
         uint32_t code = 0;
         if (!hexDigits(code)) return false;
@@ -189,7 +219,9 @@ class Parser {
         appendUtf8(out, code);
         return true;
       }
-      default: --pos_; return fail("unknown escape in a string");
+      default:
+        --pos_;
+        return fail("unknown escape in a string");
     }
   }
 

@@ -59,20 +59,24 @@ bool costsValid(const QueryFilter& filter) {
 Result<PointGraph> PointGraph::build(std::vector<GraphNode> nodes, std::span<const GraphEdgeInput> edges,
                                      bool bidirectional) {
   try {
-    if (nodes.size() > kMaxGraphNodes) return makeError(ErrorKind::Limit, "more than " + std::to_string(kMaxGraphNodes) + " nodes");
+    if (nodes.size() > kMaxGraphNodes)
+      return makeError(ErrorKind::Limit, "more than " + std::to_string(kMaxGraphNodes) + " nodes");
     if (edges.size() * (bidirectional ? 2 : 1) > kMaxGraphEdges) {
       return makeError(ErrorKind::Limit, "more than " + std::to_string(kMaxGraphEdges) + " arcs");
     }
     for (size_t i = 0; i < nodes.size(); ++i) {
-      if (!finitePoint(nodes[i].posM)) return makeError(ErrorKind::InvalidInput, "nodes[" + std::to_string(i) + "]: a coordinate is not finite");
+      if (!finitePoint(nodes[i].posM))
+        return makeError(ErrorKind::InvalidInput, "nodes[" + std::to_string(i) + "]: a coordinate is not finite");
       if (nodes[i].area == 0 || nodes[i].area >= kAreaCount) {
-        return makeError(ErrorKind::InvalidInput, "nodes[" + std::to_string(i) + "]: area " + std::to_string(nodes[i].area) + " is not 1 .. 63");
+        return makeError(ErrorKind::InvalidInput,
+                         "nodes[" + std::to_string(i) + "]: area " + std::to_string(nodes[i].area) + " is not 1 .. 63");
       }
     }
     PointGraph graph;
     std::vector<uint32_t> counts(nodes.size() + 1, 0);
     for (size_t i = 0; i < edges.size(); ++i) {
-      if (const std::string problem = edgeProblem(edges[i], nodes.size()); !problem.empty()) return edgeError(i, problem);
+      if (const std::string problem = edgeProblem(edges[i], nodes.size()); !problem.empty())
+        return edgeError(i, problem);
       ++counts[edges[i].a];
       if (bidirectional) ++counts[edges[i].b];
     }
@@ -96,11 +100,28 @@ Result<PointGraph> PointGraph::build(std::vector<GraphNode> nodes, std::span<con
   }
 }
 
+Result<PointGraph> PointGraph::withNames(std::vector<std::string> names) && {
+  if (!names.empty() && names.size() != nodes_.size()) {
+    return makeError(ErrorKind::InvalidInput, "names: " + std::to_string(names.size()) + " names for " +
+                                                  std::to_string(nodes_.size()) + " nodes");
+  }
+  names_ = std::move(names);
+  return std::move(*this);
+}
+
+uint32_t PointGraph::nodeNamed(std::string_view name) const noexcept {
+  for (uint32_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) return i;
+  }
+  return nodeCount();
+}
+
 GraphQuery::GraphQuery(const PointGraph& graph) : graph_(&graph) {}
 
 NearestNode GraphQuery::findNearestNode(const Vec3& center, const Vec3& halfExtents,
                                         const QueryFilter& filter) const noexcept {
-  if (!finitePoint(center) || !finitePoint(halfExtents) || halfExtents.x < 0 || halfExtents.y < 0 || halfExtents.z < 0) {
+  if (!finitePoint(center) || !finitePoint(halfExtents) || halfExtents.x < 0 || halfExtents.y < 0 ||
+      halfExtents.z < 0) {
     return {QueryStatus::InvalidInput, 0};
   }
   NearestNode best;
@@ -196,7 +217,9 @@ GraphPathResult GraphQuery::findPath(uint32_t start, uint32_t goal, const QueryF
     result.costM = costM_[last];
     result.nodesTouched = touched;
     result.status = reached ? QueryStatus::Ok : QueryStatus::Partial;
-    result.partialReason = reached ? PartialReason::None : budgetHit ? PartialReason::NodeBudget : PartialReason::Unreachable;
+    result.partialReason = reached     ? PartialReason::None
+                           : budgetHit ? PartialReason::NodeBudget
+                                       : PartialReason::Unreachable;
     return result;
   } catch (const std::bad_alloc&) {
     path.clear();

@@ -53,7 +53,8 @@ std::string numberText(const Value& value) {
 Result<std::vector<GraphNode>> readNodes(const Value& root) {
   const Value* nodes = root.find("nodes");
   if (nodes == nullptr || nodes->kind != Value::Kind::Array) return fieldError("nodes", "missing, or not an array");
-  if (nodes->items.size() > kMaxGraphNodes) return fieldError("nodes", "more than " + std::to_string(kMaxGraphNodes) + " nodes");
+  if (nodes->items.size() > kMaxGraphNodes)
+    return fieldError("nodes", "more than " + std::to_string(kMaxGraphNodes) + " nodes");
   std::vector<GraphNode> out(nodes->items.size());
   for (size_t i = 0; i < out.size(); ++i) {
     const Value& node = nodes->items[i];
@@ -82,7 +83,8 @@ Result<std::vector<GraphNode>> readNodes(const Value& root) {
 Result<std::vector<GraphEdgeInput>> readEdges(const Value& root, size_t nodeCount) {
   const Value* edges = root.find("edges");
   if (edges == nullptr || edges->kind != Value::Kind::Array) return fieldError("edges", "missing, or not an array");
-  if (edges->items.size() > kMaxGraphEdges) return fieldError("edges", "more than " + std::to_string(kMaxGraphEdges) + " edges");
+  if (edges->items.size() > kMaxGraphEdges)
+    return fieldError("edges", "more than " + std::to_string(kMaxGraphEdges) + " edges");
   std::vector<GraphEdgeInput> out(edges->items.size());
   for (size_t i = 0; i < out.size(); ++i) {
     const Value& edge = edges->items[i];
@@ -104,12 +106,29 @@ Result<std::vector<GraphEdgeInput>> readEdges(const Value& root, size_t nodeCoun
   return out;
 }
 
+/// The optional "names": one string a node (empty when absent).
+Result<std::vector<std::string>> readNames(const Value& root, size_t nodeCount) {
+  const Value* names = root.find("names");
+  if (names == nullptr) return std::vector<std::string>{};
+  if (names->kind != Value::Kind::Array || names->items.size() != nodeCount) {
+    return fieldError("names", "not an array with one name a node");
+  }
+  std::vector<std::string> out;
+  out.reserve(nodeCount);
+  for (size_t i = 0; i < nodeCount; ++i) {
+    if (names->items[i].kind != Value::Kind::String)
+      return fieldError("names[" + std::to_string(i) + "]", "not a string");
+    out.push_back(names->items[i].text);
+  }
+  return out;
+}
+
 Result<PointGraph> graphOf(const Value& root) {
   if (root.kind != Value::Kind::Object) return fieldError("the document", "not a JSON object");
   for (const json::Member& member : root.members) {
     const std::string& key = member.name;
-    if (key != "nodes" && key != "edges" && key != "bidirectional" && key != "areas") {
-      return fieldError(key, "unknown member (expected nodes, edges, bidirectional, areas)");
+    if (key != "nodes" && key != "edges" && key != "bidirectional" && key != "areas" && key != "names") {
+      return fieldError(key, "unknown member (expected nodes, edges, bidirectional, areas, names)");
     }
   }
   bool bidirectional = true;
@@ -121,7 +140,11 @@ Result<PointGraph> graphOf(const Value& root) {
   if (!nodes.ok()) return nodes.error();
   Result<std::vector<GraphEdgeInput>> edges = readEdges(root, nodes.value().size());
   if (!edges.ok()) return edges.error();
-  return PointGraph::build(std::move(nodes).value(), edges.value(), bidirectional);
+  Result<std::vector<std::string>> names = readNames(root, nodes.value().size());
+  if (!names.ok()) return names.error();
+  Result<PointGraph> graph = PointGraph::build(std::move(nodes).value(), edges.value(), bidirectional);
+  if (!graph.ok()) return graph.error();
+  return std::move(graph).value().withNames(std::move(names).value());
 }
 
 }  // namespace

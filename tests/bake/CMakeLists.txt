@@ -80,12 +80,14 @@ nav_add_test(nav_tests_bake_doors
   LIBS nav::bake nav::runtime nav::format nlohmann_json::nlohmann_json)
 target_include_directories(nav_tests_bake_doors PRIVATE ${PROJECT_SOURCE_DIR}/bake/src ${CMAKE_CURRENT_SOURCE_DIR})
 if(TARGET nav_levelgen)
-  target_sources(nav_tests_bake_doors PRIVATE doors_level_test.cpp levelgen_support.cpp)
+  target_sources(nav_tests_bake_doors PRIVATE doors_level_test.cpp levelgen_support.cpp waypoints_test.cpp)
   target_link_libraries(nav_tests_bake_doors PRIVATE nav_levelgen assimp::assimp)
 endif()
 if(TARGET navbake)
   add_dependencies(nav_tests_bake_doors navbake)
 endif()
 
-# Without the samples (NAV_BUILD_SAMPLES=OFF) the levelgen and door-level tests are left out.
-nav_check_test_sources(SKIPPED "^(levelgen_|doors_level_)")
+# Waypoint nodes (waypoints_test, [bake][waypoints]) ride in the same executable: their scene
+# comes from the level generator and their graph is read back by nav::runtime.
+# Without the samples (NAV_BUILD_SAMPLES=OFF) the levelgen, door-level and waypoint tests are left out.
+nav_check_test_sources(SKIPPED "^(levelgen_|doors_level_|waypoints_)")

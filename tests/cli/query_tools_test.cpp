@@ -186,9 +186,8 @@ TEST_CASE("navbench hotswap --json: queries while tiles swap, none failed", "[cl
 TEST_CASE("navinspect query GRAPH.json: a point graph answers with the .nav query's JSON", "[cli][query][graph]") {
   const auto dir = nav::test::scratchDir("cli_query_graph");
   // A 10 m square 0-1-2-3 and a dearer shortcut through node 4 in its middle.
-  const auto graph = writeText(dir / "ring.json",
-                               R"({"nodes": [[0,0,0],[10,0,0],[10,0,10],[0,0,10],[5,0,5]],)"
-                               R"( "edges": [[0,1],[1,2],[2,3],[3,0],[0,4,20],[4,2,20]]})");
+  const auto graph = writeText(dir / "ring.json", R"({"nodes": [[0,0,0],[10,0,0],[10,0,10],[0,0,10],[5,0,5]],)"
+                                                  R"( "edges": [[0,1],[1,2],[2,3],[3,0],[0,4,20],[4,2,20]]})");
   const auto pairs = writeText(dir / "pairs.txt", "0.2 0 0.1 9.9 0 10.2\n100 0 0 0 0 0\n");
   const ToolRun run = nav::test::runNavinspect({"query", graph.string(), "--pairs", pairs.string(), "--json"}, dir);
   REQUIRE(run.exitCode == 0);

@@ -61,7 +61,8 @@ PointGraph randomGraph(uint32_t count, uint64_t seed, bool bidirectional) {
       if (b == a) continue;
       GraphEdgeInput edge{a, b, -1.0f};
       const auto kind = rng() % 10;
-      if (kind < 3) edge.costM = std::hypot(nodes[a].posM.x - nodes[b].posM.x, nodes[a].posM.z - nodes[b].posM.z) * 3.0f;
+      if (kind < 3)
+        edge.costM = std::hypot(nodes[a].posM.x - nodes[b].posM.x, nodes[a].posM.z - nodes[b].posM.z) * 3.0f;
       if (kind == 9) edge.costM = 0.5f;
       edges.push_back(edge);
     }
@@ -226,10 +227,18 @@ TEST_CASE("the point graph reader survives random corruption of a valid file", "
     for (int e = 0; e < edits && !text.empty(); ++e) {
       const size_t at = rng() % text.size();
       switch (rng() % 4) {
-        case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
-        case 1: text.erase(at, 1 + rng() % 8); break;
-        case 2: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        default: text.resize(at); break;
+        case 0:
+          text[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + rng() % 8);
+          break;
+        case 2:
+          text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          text.resize(at);
+          break;
       }
     }
     Result<PointGraph> graph = PointGraph::fromJson(text, "fuzz.json");

@@ -25,6 +25,7 @@ struct ImportStats {
   int64_t droppedDegenerate = 0;  ///< dropped: zero area
   int64_t excluded = 0;           ///< removed by nav_exclude tags
   int64_t doorTriangles = 0;      ///< triangles of door volumes (their corners make the volume, not geometry)
+  int64_t markerTriangles = 0;    ///< triangles of waypoint nodes (markers, not geometry)
   /// assimp's warnings while reading ("assimp: ..."), e.g. faces it dropped for bad indices;
   /// one line each, at most 20 plus a count of the rest.
   std::vector<std::string> warnings;

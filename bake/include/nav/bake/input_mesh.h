@@ -34,6 +34,14 @@ struct DoorVolume {
   float maxY = 0;               ///< top of the volume, metres
 };
 
+/// A waypoint node of the level (docs/point-graphs.md, "From a level"): its name and where it is:
+/// the bottom centre of its marker triangles (its own and its children's), or its origin when it
+/// has none.
+struct Waypoint {
+  std::string name;  ///< the node's name
+  Vec3 posM;         ///< world space, metres
+};
+
 /// Triangles with per-triangle area ids. Counter-clockwise triangles face outwards.
 struct InputMesh {
   std::vector<Vec3> verts;          ///< vertex positions, metres
@@ -41,6 +49,7 @@ struct InputMesh {
   std::vector<uint8_t> triAreas;    ///< one per triangle: kAreaGround, a named area id (>= 2)
   std::vector<AreaName> areaNames;  ///< names of the area ids >= 2 used in triAreas or doors
   std::vector<DoorVolume> doors;    ///< door volumes (never rasterized), each with its own area id
+  std::vector<Waypoint> waypoints;  ///< waypoint nodes, sorted by name (never rasterized)
   Aabb bounds;                      ///< box of every vertex
 
   /// Number of triangles.

@@ -4,6 +4,7 @@
 /// places a navmesh does not suit (the paper's curved path network), and GraphQuery, its A*.
 /// The file format is docs/point-graphs.md:
 ///   {"nodes": [[x, y, z], ...], "edges": [[a, b], ...] or [[a, b, cost], ...], "bidirectional": true}
+/// with optional "areas" (an area id a node) and "names" (a string a node).
 /// Queries follow the navmesh's rules: a QueryFilter decides which nodes may be used (their area)
 /// and what reaching one costs (its area's cost multiplier), PathOptions::maxNodes bounds the
 /// search, an unreachable goal gives a Partial path to the reached node nearest the goal.
@@ -28,19 +29,19 @@ namespace nav::runtime {
 
 /// A node of a point graph.
 struct GraphNode {
-  Vec3 posM;                     ///< position, metres
-  uint8_t area = kAreaGround;    ///< area id (1 .. kAreaCount-1): filters include or exclude it
+  Vec3 posM;                   ///< position, metres
+  uint8_t area = kAreaGround;  ///< area id (1 .. kAreaCount-1): filters include or exclude it
 };
 /// An edge as given to PointGraph::build.
 struct GraphEdgeInput {
-  uint32_t a = 0;        ///< from node
-  uint32_t b = 0;        ///< to node
-  float costM = -1.0f;   ///< cost, metres (>= 0); negative = the 3D distance between the nodes
+  uint32_t a = 0;       ///< from node
+  uint32_t b = 0;       ///< to node
+  float costM = -1.0f;  ///< cost, metres (>= 0); negative = the 3D distance between the nodes
 };
 /// An edge as stored: from the node whose arcs hold it to `to`.
 struct GraphArc {
-  uint32_t to = 0;   ///< target node
-  float costM = 0;   ///< cost before the target's area cost multiplier, metres
+  uint32_t to = 0;  ///< target node
+  float costM = 0;  ///< cost before the target's area cost multiplier, metres
 };
 
 /// Most nodes and edges a graph may have.
@@ -74,6 +75,12 @@ class PointGraph {
   std::span<const GraphArc> arcsOf(uint32_t node) const noexcept {
     return std::span<const GraphArc>(arcs_).subspan(firstArc_[node], firstArc_[node + 1] - firstArc_[node]);
   }
+  /// The node names (the file's "names"), empty when it has none.
+  std::span<const std::string> names() const noexcept { return names_; }
+  /// This graph with node names (one a node, or none); an error when the count differs.
+  Result<PointGraph> withNames(std::vector<std::string> names) &&;
+  /// The node called `name` (the first), or nodeCount() when none is.
+  uint32_t nodeNamed(std::string_view name) const noexcept;
   /// The smallest ratio of an arc's cost to the distance it spans (<= 1 when some arc costs less
   /// than its length; 1 for a graph without arcs): scales the A* heuristic to stay admissible.
   float minCostPerM() const noexcept { return minCostPerM_; }
@@ -82,6 +89,7 @@ class PointGraph {
   std::vector<GraphNode> nodes_;
   std::vector<uint32_t> firstArc_{0};  // node count + 1 offsets into arcs_
   std::vector<GraphArc> arcs_;
+  std::vector<std::string> names_;
   float minCostPerM_ = 1.0f;
 };
 
@@ -93,7 +101,7 @@ struct NearestNode {
 
 /// Result of GraphQuery::findPath: the nodes start .. last in the caller's vector.
 struct GraphPathResult {
-  QueryStatus status = QueryStatus::InvalidInput;    ///< Ok, Partial, NoPath, InvalidInput, OutOfMemory
+  QueryStatus status = QueryStatus::InvalidInput;     ///< Ok, Partial, NoPath, InvalidInput, OutOfMemory
   PartialReason partialReason = PartialReason::None;  ///< why it is Partial
   float costM = 0;                                    ///< the path's cost (area costs applied), metres
   float lengthM = 0;                                  ///< the 3D length of the node polyline, metres
@@ -117,9 +125,9 @@ class GraphQuery {
 
  private:
   const PointGraph* graph_;
-  std::vector<float> costM_;       // per node: best cost found this search
-  std::vector<uint32_t> parent_;   // per node: the node it was reached from
-  std::vector<uint32_t> stamp_;    // per node: the search that last touched it
+  std::vector<float> costM_;                      // per node: best cost found this search
+  std::vector<uint32_t> parent_;                  // per node: the node it was reached from
+  std::vector<uint32_t> stamp_;                   // per node: the search that last touched it
   std::vector<std::pair<float, uint32_t>> open_;  // heap of (f, node), lazy deletion
   uint32_t search_ = 0;
 };
