@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "navbake_run.h"
+#include "packing.h"
 #include "test_paths.h"
 
 namespace {
@@ -87,9 +88,6 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
   CHECK(out["detour_polygons"].get<int>() > 0);
 }
 
-/// The radius of the densest packing of `agents` discs of `radiusM` (hexagonal, density 0.9069).
-double packingRadiusM(int agents, double radiusM) { return radiusM * std::sqrt(agents / 0.9069); }
-
 }  // namespace
 
 TEST_CASE("navbench crowd --engine detour: opposing groups come within a radius of their goals",
@@ -127,7 +125,7 @@ TEST_CASE("navbench crowd --engine detour: crossing and convergence on few ticks
   const json convergence = detourJson({"--scenario", "convergence", "--agents", "30", "--ticks", "300"}, dir);
   checkFields(convergence, "convergence", 30, 300);
   const double settledM = convergence["settled_radius_m"].get<double>();
-  CHECK(settledM >= packingRadiusM(30, 0.3));
+  CHECK(settledM >= nav::test::packingRadiusM(30, 0.3));
   CHECK(settledM <= 20.0 + 1.5 + 0.3);  // the rings start at 20 m; no agent walks outwards
 }
 

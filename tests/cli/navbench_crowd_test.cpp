@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "navbake_run.h"
+#include "packing.h"
 #include "test_paths.h"
 
 namespace {
@@ -49,9 +50,6 @@ void checkFields(const json& out, const std::string& scenario, int agents, int t
   CHECK(out["max_penetration_m"].get<double>() >= 0);
   CHECK(out["arrived_within_radius"].get<int>() >= 0);
 }
-
-/// The radius of the densest packing of `agents` discs of `radiusM` (hexagonal, density 0.9069).
-double packingRadiusM(int agents, double radiusM) { return radiusM * std::sqrt(agents / 0.9069); }
 
 }  // namespace
 
@@ -116,9 +114,9 @@ TEST_CASE("navbench crowd: convergence packs the agents round the centre", "[cli
   checkFields(out, "convergence", 30, 1500);
   CHECK(out["overlaps"] == 0);
   const double settledM = out["settled_radius_m"].get<double>();
-  CHECK(settledM >= packingRadiusM(30, 0.3));
-  CHECK(settledM <= 2.0 * packingRadiusM(30, 0.3));         // measured: 1.81x (deterministic)
-  CHECK_NOFAIL(settledM <= 1.3 * packingRadiusM(30, 0.3));  // the goal, not met yet
+  CHECK(settledM >= nav::test::packingRadiusM(30, 0.3));
+  CHECK(settledM <= 2.0 * nav::test::packingRadiusM(30, 0.3));         // measured: 1.81x (deterministic)
+  CHECK_NOFAIL(settledM <= 1.3 * nav::test::packingRadiusM(30, 0.3));  // the goal, not met yet
 }
 
 TEST_CASE("navbench crowd: random goals, a new one on arrival, and the replay file", "[cli][bench][crowd]") {

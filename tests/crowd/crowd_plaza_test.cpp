@@ -23,6 +23,7 @@
 #include "nav/format/container.h"
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/nav_query.h"
+#include "packing.h"
 #include "test_paths.h"
 
 namespace {
@@ -42,10 +43,6 @@ const runtime::NavMesh& plazaMesh() {
   static const std::unique_ptr<runtime::NavMesh> mesh = nav::crowd::test::bakeSampleMesh("plaza.glb");
   return *mesh;
 }
-
-/// The radius of the densest packing of `agents` discs of `radiusM` (hexagonal, density 0.9069),
-/// as tests/cli/navbench_crowd_test.cpp defines it.
-double packingRadiusM(int agents, double radiusM) { return radiusM * std::sqrt(agents / 0.9069); }
 
 /// What a scenario run measured.
 struct PlazaRun {
@@ -167,7 +164,7 @@ TEST_CASE("plaza: 100 agents converging on the centre settle in a tight pack wit
     settledM = std::max(settledM, std::hypot(view.feetM.x, view.feetM.z) + view.params.radiusM);
     fastestMps = std::max(fastestMps, std::hypot(view.velocityMps.x, view.velocityMps.z));
   }
-  const double packingM = packingRadiusM(kAgents, crowd::humanoidAgent().radiusM);
+  const double packingM = nav::test::packingRadiusM(kAgents, crowd::humanoidAgent().radiusM);
   std::printf(
       "crowd plaza convergence, %d agents: settled within %.3f m (%.3fx the packing radius), fastest "
       "%.4f m/s, %llu overlaps, deepest %.4f m, off the mesh %.4f m\n",

@@ -2,6 +2,7 @@
 /// Wall segments near an agent (see boundary.h).
 
 #include "boundary.h"
+#include "vec2_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,6 @@ namespace {
 /// Polygons visited at most per agent and tick (a local neighbourhood, not a flood fill).
 constexpr size_t kMaxVisitedPolys = 64;
 
-Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
 /// Distance from `pointM` to polygon `poly` of `tile` in XZ (0 inside).
 float distanceToPolyM(const TileData& tile, const Poly& poly, Vec2 pointM) {

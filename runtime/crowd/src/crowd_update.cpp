@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "boundary.h"
+#include "vec2_math.h"
 #include "crowd_arrival.h"
 #include "crowd_impl.h"
 #include "steering.h"
@@ -65,8 +66,6 @@ constexpr float kArrivalReleaseGapM = 0.2f;
 constexpr float kNearTargetM = 2.0f;
 constexpr float kMinHorizonFraction = 0.25f;
 
-float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
-Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "crowd_impl.h"
+#include "vec2_math.h"
 
 namespace nav::crowd {
 namespace {
@@ -22,7 +23,6 @@ namespace {
 /// 30 ticks a second, quick against minRepathIntervalS.
 constexpr uint64_t kSenseTicks = 4;
 
-Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
 /// The XZ centre (vertex mean) of polygon `ref`; false when the snapshot does not hold it.
 bool polyCentre(const runtime::Snapshot& snapshot, runtime::PolyRef ref, Vec2& centreM) {

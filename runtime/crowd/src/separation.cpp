@@ -12,12 +12,12 @@
 #include <cmath>
 
 #include "crowd_impl.h"
+#include "vec2_math.h"
 #include "surface_move.h"
 
 namespace nav::crowd {
 namespace {
 
-Vec2 xz(const Vec3& v) { return {v.x, v.z}; }
 
 /// Overlap of two discs at `a` and `b` whose radii sum to `radiusSumM`, metres (< 0: apart).
 float overlapM(Vec2 a, Vec2 b, float radiusSumM) {

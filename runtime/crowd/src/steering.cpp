@@ -2,6 +2,7 @@
 /// Path following for one agent (see steering.h).
 
 #include "steering.h"
+#include "vec2_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace nav::crowd::detail {
 namespace {
 
-float length(Vec2 v) { return std::sqrt(v.x * v.x + v.z * v.z); }
 Vec2 sub(Vec2 a, Vec2 b) { return {a.x - b.x, a.z - b.z}; }
 
 /// `angleRad` wrapped into (-pi, pi].
