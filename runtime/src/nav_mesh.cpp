@@ -178,6 +178,31 @@ Status NavMesh::replaceTile(const PreparedTile& tile) noexcept {
   });
 }
 
+Status NavMesh::replaceTiles(std::span<const PreparedTile> tiles) noexcept {
+  if (tiles.empty()) return {};
+  try {
+    std::vector<TileKey> keys;
+    keys.reserve(tiles.size());
+    for (const PreparedTile& tile : tiles) {
+      if (!tile.valid()) return makeError(ErrorKind::InvalidInput, "replaceTiles: empty PreparedTile");
+      keys.push_back({tile.data().x, tile.data().z, tile.data().layer});
+    }
+    std::sort(keys.begin(), keys.end());
+    if (auto twice = std::adjacent_find(keys.begin(), keys.end()); twice != keys.end()) {
+      return makeError(ErrorKind::InvalidInput,
+                       "replaceTiles: " + keyName(twice->x, twice->z, twice->layer) + " given twice");
+    }
+  } catch (const std::bad_alloc&) {
+    return makeError(ErrorKind::Limit, "replaceTiles: out of memory");
+  }
+  return edit([&](SnapshotBuilder& builder) -> Status {
+    for (const PreparedTile& tile : tiles) {
+      if (!builder.put(tile.tile_)) return tileError(tile.data(), "too many tiles resident");
+    }
+    return {};
+  });
+}
+
 Status NavMesh::addTile(TileData tile, uint64_t contentHash) noexcept {
   Result<PreparedTile> prepared = prepareTile(std::move(tile), contentHash);
   if (!prepared.ok()) return prepared.error();

@@ -1,7 +1,8 @@
 # Tests of nav::runtime (tag [runtime]), in one executable. Hand-made tiles need nav::runtime
 # only; the level tests bake samples/levels/courtyard.glb and the ../shared levels in memory with
 # nav::bake (a test may link the baker; a game never does).
-#   core_*           tile store, hot-swap snapshots, queries, [runtime][core]; core_alloc_test.cpp
+#   core_*           tile store, hot-swap snapshots (core_batch_swap_test: replaceTiles, one
+#                    snapshot a batch), queries, [runtime][core]; core_alloc_test.cpp
 #                    replaces the global operator new for this executable (it counts allocations
 #                    while a window is open and passes every other one through)
 #   geometry_test    point-query geometry: detail heights, nearest polygon against a brute force,
@@ -33,6 +34,7 @@ nav_add_test(nav_tests_runtime
     core_alloc_test.cpp
     core_bad_input_test.cpp
     core_level_test.cpp
+    core_batch_swap_test.cpp
     core_mesh_test.cpp
     core_query_test.cpp
     geometry_test.cpp

@@ -10,7 +10,7 @@
 /// docs/runtime.md explains the mechanism and its memory cost.
 ///
 /// Threading: every NavMesh member function is safe to call from any thread at any time.
-/// Writers (addTile, replaceTile, removeTile, updateFrom, addTileFromFile) are serialised among
+/// Writers (addTile, replaceTile, replaceTiles, removeTile, updateFrom, addTileFromFile) are serialised among
 /// themselves. A NavQuery never waits for a writer: it pins the current snapshot lock-free,
 /// through a per-query hazard slot (an atomic pointer the writers read before freeing). The
 /// shared_ptr snapshot() (for holders outside NavQuery) copies a pointer under a short critical
@@ -24,6 +24,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -157,6 +158,10 @@ class NavMesh {
   Status addTile(const PreparedTile& tile) noexcept;
   /// Replaces the resident tile at the prepared tile's (x, z, layer) (or adds it).
   Status replaceTile(const PreparedTile& tile) noexcept;
+  /// Replaces (or adds) every tile of `tiles`, published as ONE snapshot: a reader sees all of
+  /// the batch or none of it. An empty handle or two tiles at one key reject the whole batch
+  /// (nothing changes); an empty batch publishes nothing.
+  Status replaceTiles(std::span<const PreparedTile> tiles) noexcept;
   /// Replaces the resident tile at the same (x, z, layer) (or adds it): refs into the old tile
   /// become stale.
   Status replaceTile(TileData tile, uint64_t contentHash = 0) noexcept;
