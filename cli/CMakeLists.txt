@@ -46,11 +46,14 @@ add_executable(navbench
   navbench/crowd_report.cpp
   navbench/crowd_scenarios.cpp
   navbench/detour_crowd.cpp
+  navbench/obstacle_run.cpp
+  navbench/obstacle_scenario.cpp
   navbench/bench_hotswap.cpp
+  navbench/bench_obstacles.cpp
   navbench/bench_query.cpp
   navbench/recast_solo.cpp
 )
-target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime nav::crowd)
+target_link_libraries(navbench PRIVATE nav_cli_common nav::bake nav::runtime nav::crowd nav::dynamic)
 nav_target_warnings(navbench)
 # Recast/Detour/DetourCrowd (Debian's librecast-dev, no CMake package of its own) for `navbench
 # bake --recast`, the side-by-side comparison with Recast's solo bake, and `navbench crowd

@@ -33,3 +33,6 @@ nav_target_warnings(nav_runtime)
 
 # nav::crowd (runtime/crowd): agents and local avoidance on top of the runtime.
 add_subdirectory(crowd)
+
+# nav::dynamic (runtime/dynamic): obstacles cut into a NavMesh at run time.
+add_subdirectory(dynamic)

@@ -19,6 +19,10 @@ Subcommand addBenchHotswap(CLI::App& app);
 /// in the navbake Crowd or DetourCrowd (bench_crowd.cpp, detour_crowd.h).
 Subcommand addBenchCrowd(CLI::App& app);
 
+/// `navbench obstacles LEVEL.nav [--obstacles N] [--hz H] [--seconds S] [--threads K] [--json]`:
+/// swinging boxes cut into the mesh each frame, update times, checked queries (bench_obstacles.cpp).
+Subcommand addBenchObstacles(CLI::App& app);
+
 /// `navbench bake LEVEL ...`: median bake time and per-stage times (bench_bake.cpp).
 Subcommand addBenchBake(CLI::App& app);
 

@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
   subcommands.push_back(nav::cli::addBenchHotswap(app));
   subcommands.push_back(nav::cli::addBenchBake(app));
   subcommands.push_back(nav::cli::addBenchCrowd(app));
+  subcommands.push_back(nav::cli::addBenchObstacles(app));
   return nav::cli::runTool("navbench", app, argc, argv, subcommands);
 }

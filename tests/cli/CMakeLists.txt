@@ -11,7 +11,9 @@
 #                 scheduling figures (--tile-size, slowest_tile_ms), [cli][bench][schedule];
 #                 navbench crowd on the baked plaza: every scenario, the replay file, bad
 #                 input, [cli][bench][crowd]; the same with --engine detour (DetourCrowd on
-#                 Recast's navmesh of plaza.glb) and its errors, [cli][bench][crowd][detour]
+#                 Recast's navmesh of plaza.glb) and its errors, [cli][bench][crowd][detour];
+#                 navbench obstacles on the baked plaza: its JSON, no path through an
+#                 obstacle, no failed query, bad input, [cli][bench][obstacles]
 #   robustness_*  navbake on hostile input (docs/robustness.md), [cli][robustness]: assimp's
 #                 broken glTF files, empty, random and truncated files, NaN and degenerate
 #                 triangles, a partly usable level, SIGKILL at random moments over an existing
@@ -28,6 +30,7 @@ nav_add_test(nav_tests_cli
     navbench_schedule_test.cpp
     navbench_crowd_test.cpp
     navbench_crowd_detour_test.cpp
+    navbench_obstacles_test.cpp
     robustness_process.cpp
     robustness_support.cpp
     robustness_assimp_test.cpp
