@@ -2,6 +2,7 @@
 add_library(nav_format STATIC
   src/assert.cpp
   src/bake_config.cpp
+  src/bv_tree.cpp
   src/config_fields.cpp
   src/container_codec.cpp
   src/file_io.cpp

@@ -20,8 +20,4 @@ namespace nav::bake {
 TileData assembleTile(int32_t tileX, int32_t tileZ, const PolyMesh& mesh, const DetailMesh& detail,
                       const CompactHeightfield& chf);
 
-/// The BV tree over `boxes` (one per polygon): median split on the longest axis, depth-first
-/// layout, internal nodes store -(subtree size including themselves).
-std::vector<BvNode> buildBvTree(const std::vector<Aabb>& boxes);
-
 }  // namespace nav::bake
