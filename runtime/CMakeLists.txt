@@ -33,3 +33,5 @@ nav_target_warnings(nav_runtime)
 
 # nav::crowd (runtime/crowd): agents and local avoidance on top of the runtime.
 add_subdirectory(crowd)
+# nav::dynamic (runtime/dynamic): runtime obstacles cut out of the tiles.
+add_subdirectory(dynamic)

@@ -56,7 +56,8 @@ target_include_directories(nav_tests_runtime PRIVATE
 # 1. runtime.link_check.make_nav writes a hand-made .nav (no baker needed);
 # 2. runtime.link_check.example runs the example on it and expects a found path;
 # 3. runtime.link_check.dependencies checks with ldd that the example loads no Embree/assimp/
-#    CLI11, and that nav_runtime's and nav_format's CMake link libraries name none of them.
+#    CLI11, and that nav_runtime's, nav_dynamic's and nav_format's CMake link libraries name none of
+#    them.
 if(TARGET navbake_runtime_example)
   add_executable(nav_link_check_make_nav link_check_make_nav.cpp service_fixture.cpp)
   target_link_libraries(nav_link_check_make_nav PRIVATE nav::runtime)
@@ -72,7 +73,7 @@ if(TARGET navbake_runtime_example)
 
   set(nav_link_check_libs ${CMAKE_CURRENT_BINARY_DIR}/link_check_runtime_libs.txt)
   file(GENERATE OUTPUT ${nav_link_check_libs} CONTENT
-    "nav_runtime: $<TARGET_PROPERTY:nav_runtime,LINK_LIBRARIES>\nnav_format: $<TARGET_PROPERTY:nav_format,LINK_LIBRARIES>\nexample: $<TARGET_PROPERTY:navbake_runtime_example,LINK_LIBRARIES>\n")
+    "nav_runtime: $<TARGET_PROPERTY:nav_runtime,LINK_LIBRARIES>\nnav_dynamic: $<TARGET_PROPERTY:nav_dynamic,LINK_LIBRARIES>\nnav_format: $<TARGET_PROPERTY:nav_format,LINK_LIBRARIES>\nexample: $<TARGET_PROPERTY:navbake_runtime_example,LINK_LIBRARIES>\n")
   add_test(NAME runtime.link_check.dependencies
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/link_check.sh $<TARGET_FILE:navbake_runtime_example> ${nav_link_check_libs})
 endif()
