@@ -55,6 +55,7 @@ nav_add_test(nav_tests_crowd_plaza
   SOURCES
     crowd_plaza_test.cpp
     ${PROJECT_SOURCE_DIR}/cli/navbench/crowd_scenarios.cpp
+    ${PROJECT_SOURCE_DIR}/tests/sample_bake.cpp
   LIBS nav::crowd nav::bake nav::format)
 target_include_directories(nav_tests_crowd_plaza PRIVATE ${PROJECT_SOURCE_DIR}/cli/navbench)
 

@@ -17,14 +17,12 @@
 #include <vector>
 
 #include "crowd_scenarios.h"
-#include "nav/bake/bake.h"
-#include "nav/bake/import.h"
 #include "nav/crowd/crowd.h"
 #include "nav/crowd/crowd_metrics.h"
 #include "nav/format/container.h"
 #include "nav/runtime/nav_mesh.h"
 #include "nav/runtime/nav_query.h"
-#include "test_paths.h"
+#include "sample_bake.h"
 
 namespace {
 
@@ -41,15 +39,8 @@ constexpr float kSettledSpeedMps = 0.05f;
 /// plaza.glb baked with the default config, once per test process.
 const runtime::NavMesh& plazaMesh() {
   static const std::unique_ptr<runtime::NavMesh> mesh = [] {
-    Result<bake::ImportedLevel> level = bake::importLevel(nav::test::samplePath("plaza.glb"));
-    if (!level.ok()) FAIL("import of plaza.glb failed: " << level.error().message);
-    Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, BakeConfig{}, {});
-    if (!baked.ok()) FAIL("bake failed: " << baked.error().message);
-    Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-    if (!bytes.ok()) FAIL("encode failed: " << bytes.error().message);
-    Result<NavFile> file = parseNavFile(std::move(bytes).value(), "plaza.nav");
-    if (!file.ok()) FAIL("decode failed: " << file.error().message);
-    Result<std::unique_ptr<runtime::NavMesh>> loaded = runtime::NavMesh::fromNavFile(file.value());
+    const NavFile file = nav::test::bakeSampleNavFile("plaza.glb");
+    Result<std::unique_ptr<runtime::NavMesh>> loaded = runtime::NavMesh::fromNavFile(file);
     if (!loaded.ok()) FAIL("load failed: " << loaded.error().message);
     return std::move(loaded).value();
   }();

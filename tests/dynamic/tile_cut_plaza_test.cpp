@@ -1,0 +1,194 @@
+/// @file tile_cut_plaza_test.cpp
+/// cutTile on tiles of the baked plaza (samples/levels/plaza.glb, default config, baked in
+/// memory once per process): a box cut out of open ground in one tile and one across a tile
+/// border pass validation and NavMesh::prepareTile; with the cut tiles swapped in, findPath
+/// leads round the box (no straight-path segment crosses it) and findNearestPoly finds nothing
+/// inside it; 500 seeded random footprints over baked tiles (pillars included) always give
+/// tiles that pass every check.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "nav/dynamic/tile_cut.h"
+#include "nav/format/container.h"
+#include "nav/runtime/nav_mesh.h"
+#include "nav/runtime/nav_query.h"
+#include "sample_bake.h"
+#include "tile_cut_checks.h"
+
+namespace {
+
+using namespace nav;
+using dynamic::CutParams;
+using dynamic::Footprint;
+
+/// plaza.glb baked with the default config, once per test process.
+const NavFile& plazaFile() {
+  static const NavFile file = nav::test::bakeSampleNavFile("plaza.glb");
+  return file;
+}
+
+/// A baked tile with the params that cut it.
+struct PlazaTile {
+  TileData tile;
+  CutParams params;
+  int winding = 1;  ///< the sign of the baked polygons' XZ area
+};
+
+PlazaTile loadTile(int32_t tx, int32_t tz) {
+  const NavFile& file = plazaFile();
+  const int64_t index = file.findTile(tx, tz, 0);
+  REQUIRE(index >= 0);
+  Result<TileData> tile = file.loadTile(size_t(index));
+  REQUIRE(tile.ok());
+  PlazaTile out;
+  out.tile = std::move(tile).value();
+  REQUIRE(!out.tile.polys.empty());
+  const TileGrid& grid = file.header.grid;
+  out.params.maxVertsPerPoly = file.header.config.maxVertsPerPoly;
+  out.params.tileMinX = grid.originX + float(tx) * grid.tileSizeM;
+  out.params.tileMinZ = grid.originZ + float(tz) * grid.tileSizeM;
+  out.params.tileSizeM = grid.tileSizeM;
+  out.winding = nav::test::twiceAreaXZ(out.tile, out.tile.polys[0]) > 0 ? 1 : -1;
+  return out;
+}
+
+/// The grid cell (tile) holding world (x, z).
+std::pair<int32_t, int32_t> tileOf(float x, float z) {
+  const TileGrid& grid = plazaFile().header.grid;
+  return {int32_t(std::floor((x - grid.originX) / grid.tileSizeM)),
+          int32_t(std::floor((z - grid.originZ) / grid.tileSizeM))};
+}
+
+/// Cuts `footprints` out of tile (tx, tz), checks the result and returns it.
+TileData cutChecked(int32_t tx, int32_t tz, const std::vector<Footprint>& footprints) {
+  const PlazaTile baked = loadTile(tx, tz);
+  Result<TileData> cut = dynamic::cutTile(baked.tile, footprints, baked.params);
+  REQUIRE(cut.ok());
+  CHECK(nav::test::cutTileProblem(cut.value(), footprints, baked.params, baked.winding) == "");
+  CHECK(runtime::NavMesh::prepareTile(cut.value()).ok());
+  return std::move(cut).value();
+}
+
+/// Finds the straight path a -> b on `mesh` and checks that no segment crosses `footprint`.
+void checkPathRound(const runtime::NavMesh& mesh, const Vec3& a, const Vec3& b, const Footprint& footprint) {
+  runtime::NavQuery query(mesh);
+  const runtime::QueryFilter filter;
+  const runtime::NearestPoly start = query.findNearestPoly(a, filter);
+  const runtime::NearestPoly end = query.findNearestPoly(b, filter);
+  REQUIRE(start.status == runtime::QueryStatus::Ok);
+  REQUIRE(end.status == runtime::QueryStatus::Ok);
+  std::vector<runtime::PolyRef> corridor;
+  const runtime::PathResult path = query.findPath(start.ref, end.ref, start.point, end.point, filter, corridor);
+  REQUIRE(path.status == runtime::QueryStatus::Ok);
+  REQUIRE(path.complete());
+  std::vector<runtime::PathCorner> corners;
+  REQUIRE(query.findStraightPath(start.point, end.point, corridor, corners).status == runtime::QueryStatus::Ok);
+  REQUIRE(corners.size() >= 3);  // it has to turn round the box
+  for (size_t i = 0; i + 1 < corners.size(); ++i) {
+    INFO("segment " << i << " (" << corners[i].pos.x << ", " << corners[i].pos.z << ") -> (" << corners[i + 1].pos.x
+                    << ", " << corners[i + 1].pos.z << ")");
+    CHECK_FALSE(nav::test::segmentCrossesOutline(footprint.outline, corners[i].pos, corners[i + 1].pos, 0.01));
+  }
+  // Nothing is found inside the box.
+  const runtime::NearestPoly inside = query.findNearestPoly(
+      Vec3{0.5f * (a.x + b.x), 0.5f * (a.y + b.y), 0.5f * (a.z + b.z)}, Vec3{0.2f, 1.0f, 0.2f}, filter);
+  if (inside.status == runtime::QueryStatus::Ok)
+    CHECK_FALSE(nav::test::insideOutline(footprint.outline, inside.point, 0.01));
+}
+
+std::unique_ptr<runtime::NavMesh> plazaMesh() {
+  Result<std::unique_ptr<runtime::NavMesh>> mesh = runtime::NavMesh::fromNavFile(plazaFile());
+  REQUIRE(mesh.ok());
+  return std::move(mesh).value();
+}
+
+/// A small deterministic generator (splitmix64), the same on every platform.
+struct Random {
+  uint64_t state;
+  uint64_t next() {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  float uniform(float lo, float hi) { return lo + (hi - lo) * float(next() >> 11) * float(1.0 / 9007199254740992.0); }
+};
+
+/// A random convex footprint: 3 .. 12 points on a turned ellipse.
+Footprint randomFootprint(Random& random, const CutParams& params) {
+  Footprint f;
+  const int n = 3 + int(random.next() % 10);
+  const float cx = random.uniform(params.tileMinX - 2, params.tileMinX + params.tileSizeM + 2);
+  const float cz = random.uniform(params.tileMinZ - 2, params.tileMinZ + params.tileSizeM + 2);
+  const float rx = random.uniform(0.05f, 5), rz = random.uniform(0.05f, 5), turn = random.uniform(0, 3.14159f);
+  for (int i = 0; i < n; ++i) {
+    const float angle = 6.2831853f * float(i) / float(n) + random.uniform(0, 0.3f);
+    const float ex = rx * std::cos(angle), ez = rz * std::sin(angle);
+    f.outline.push_back(
+        Vec3{cx + ex * std::cos(turn) - ez * std::sin(turn), 0, cz + ex * std::sin(turn) + ez * std::cos(turn)});
+  }
+  const bool above = random.next() % 8 == 0;
+  f.minYM = above ? 1.0f : -1.0f;
+  f.maxYM = above ? 3.0f : 2.0f;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("cutTile on the plaza: a box on open ground sends paths round it", "[dynamic][cut][plaza]") {
+  const TileGrid& grid = plazaFile().header.grid;
+  const auto [tx, tz] = tileOf(7, 7);  // open ground between the centre and the pillar circle
+  const float cx = grid.originX + (float(tx) + 0.5f) * grid.tileSizeM,
+              cz = grid.originZ + (float(tz) + 0.5f) * grid.tileSizeM;
+  const Footprint box = nav::test::boxFootprint(cx, cz, 1.5f, 1.5f, 0.3f, -1, 2);
+  const PlazaTile baked = loadTile(tx, tz);
+  const TileData cut = cutChecked(tx, tz, {box});
+  CHECK(walkableAreaXZ(cut) == Approx(walkableAreaXZ(baked.tile) - 9).margin(1e-3));
+  std::unique_ptr<runtime::NavMesh> mesh = plazaMesh();
+  REQUIRE(mesh->replaceTile(cut).ok());
+  checkPathRound(*mesh, Vec3{cx - 4, 0, cz}, Vec3{cx + 4, 0, cz}, box);
+}
+
+TEST_CASE("cutTile on the plaza: a box across a tile border, cut from both tiles", "[dynamic][cut][plaza]") {
+  const TileGrid& grid = plazaFile().header.grid;
+  const auto [tx, tz] = tileOf(7, 7);
+  const float borderX = grid.originX + float(tx + 1) * grid.tileSizeM;
+  const float cz = grid.originZ + (float(tz) + 0.5f) * grid.tileSizeM;
+  const Footprint box = nav::test::boxFootprint(borderX, cz, 1.5f, 1.5f, 0, -1, 2);
+  std::unique_ptr<runtime::NavMesh> mesh = plazaMesh();
+  REQUIRE(mesh->replaceTile(cutChecked(tx, tz, {box})).ok());
+  REQUIRE(mesh->replaceTile(cutChecked(tx + 1, tz, {box})).ok());
+  checkPathRound(*mesh, Vec3{borderX, 0, cz - 4}, Vec3{borderX, 0, cz + 4}, box);
+}
+
+TEST_CASE("cutTile on the plaza: 500 random footprints always give valid tiles", "[dynamic][cut][plaza][fuzz]") {
+  // Open ground, a pillar's tile, and a corner tile with the perimeter wall.
+  const std::vector<std::pair<int32_t, int32_t>> tiles = {tileOf(7, 7), tileOf(30, 0), tileOf(-45, -45)};
+  std::vector<PlazaTile> baked;
+  for (const auto& [tx, tz] : tiles) baked.push_back(loadTile(tx, tz));
+  Random random{20251224};
+  for (int run = 0; run < 500; ++run) {
+    const PlazaTile& tile = baked[size_t(run) % baked.size()];
+    std::vector<Footprint> footprints;
+    const int count = 1 + int(random.next() % 3);
+    for (int k = 0; k < count; ++k) footprints.push_back(randomFootprint(random, tile.params));
+    CutParams params = tile.params;
+    params.maxVertsPerPoly = 3 + int(random.next() % 6);
+    INFO("run " << run << ", maxVertsPerPoly " << params.maxVertsPerPoly);
+    Result<TileData> cut = dynamic::cutTile(tile.tile, footprints, params);
+    REQUIRE(cut.ok());
+    REQUIRE(nav::test::cutTileProblem(cut.value(), footprints, params, tile.winding) == "");
+    REQUIRE(runtime::NavMesh::prepareTile(cut.value()).ok());
+    CHECK(walkableAreaXZ(cut.value()) <= walkableAreaXZ(tile.tile) + 1e-3);
+    // Cutting the cut tile again (many T-junctions, collinear vertices) holds up as well.
+    const std::vector<Footprint> more{randomFootprint(random, tile.params)};
+    Result<TileData> again = dynamic::cutTile(cut.value(), more, params);
+    REQUIRE(again.ok());
+    REQUIRE(nav::test::cutTileProblem(again.value(), more, params, tile.winding) == "");
+    REQUIRE(runtime::NavMesh::prepareTile(again.value()).ok());
+  }
+}

@@ -1,0 +1,17 @@
+#pragma once
+/// @file sample_bake.h
+/// A bundled sample level baked in memory and read back as a .nav file is read, for the tests
+/// of the modules above the baker (the test executable links nav::bake; the module never does).
+
+#include <string>
+
+#include "nav/format/bake_config.h"
+#include "nav/format/container.h"
+
+namespace nav::test {
+
+/// samplePath(sampleGlb) imported, baked with `config`, encoded and parsed; FAILs the running
+/// test with the step's message when a step fails.
+NavFile bakeSampleNavFile(const std::string& sampleGlb, const BakeConfig& config = {});
+
+}  // namespace nav::test
