@@ -7,8 +7,7 @@
 
 #include <map>
 
-#include "nav/bake/bake.h"
-#include "nav/bake/import.h"
+#include "sample_bake.h"
 #include "test_paths.h"
 
 namespace nav::test {
@@ -18,24 +17,12 @@ namespace {
 using runtime::QueryFilter;
 using runtime::QueryStatus;
 
-BakedLevel bake(const std::filesystem::path& path, const BakeConfig& config) {
-  Result<bake::ImportedLevel> level = bake::importLevel(path);
-  if (!level.ok()) FAIL("import of " << path << " failed: " << level.error().message);
-  Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config, {});
-  if (!baked.ok()) FAIL("bake of " << path << " failed: " << baked.error().message);
-  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-  if (!bytes.ok()) FAIL("encode failed: " << bytes.error().message);
-  Result<NavFile> file = parseNavFile(std::move(bytes).value(), path.filename().string());
-  if (!file.ok()) FAIL("decode failed: " << file.error().message);
-  return {std::move(file).value()};
-}
-
 }  // namespace
 
 const BakedLevel& bakedSample(const std::string& name) {
   static std::map<std::string, BakedLevel> baked;
   auto it = baked.find(name);
-  if (it == baked.end()) it = baked.emplace(name, bake(samplePath(name), BakeConfig{})).first;
+  if (it == baked.end()) it = baked.emplace(name, BakedLevel{bakeSampleNavFile(name)}).first;
   return it->second;
 }
 
@@ -44,7 +31,8 @@ const BakedLevel* bakedShared(const std::string& name) {
   const std::optional<std::filesystem::path> shared = sharedDir();
   if (!shared) return nullptr;
   auto it = baked.find(name);
-  if (it == baked.end()) it = baked.emplace(name, bake(*shared / "levels" / name, recastDemoPreset())).first;
+  if (it == baked.end())
+    it = baked.emplace(name, BakedLevel{bakeLevelNavFile(*shared / "levels" / name, recastDemoPreset())}).first;
   return &it->second;
 }
 
