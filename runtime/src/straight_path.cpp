@@ -176,10 +176,12 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     sink.add(*apex, corridor[std::min(apexIndex, n - 1)], 0);
   };
   for (size_t i = 1; i <= n; ++i) {
-    // Narrow the right side: r is on or left of apex->funnelRight.
+    // Narrow the right side: r is on or left of apex->funnelRight. A side still at the apex
+    // (within kSamePointM: a portal point a hair from the corner just taken) has no direction
+    // to test against, so any point narrows it; else its rounding noise could keep it forever.
     const Vec3& r = right[i];
     const float rx = r.x - apex->x, rz = r.z - apex->z;
-    if (funnelRight.orient(rx, rz) >= 0) {
+    if (funnelRight.atApex() || funnelRight.orient(rx, rz) >= 0) {
       if (funnelRight.atApex() || funnelLeft.orient(rx, rz) < kCollinearM2) {
         funnelRight = FunnelSide{&r, rx, rz, i};
       } else {  // r crosses the left side: the left point is a corner
@@ -191,7 +193,7 @@ StraightPathResult NavQuery::findStraightPath(const Vec3& startPos, const Vec3& 
     // Narrow the left side: l is on or right of apex->funnelLeft.
     const Vec3& l = left[i];
     const float lx = l.x - apex->x, lz = l.z - apex->z;
-    if (funnelLeft.orient(lx, lz) <= 0) {
+    if (funnelLeft.atApex() || funnelLeft.orient(lx, lz) <= 0) {
       if (funnelLeft.atApex() || funnelRight.orient(lx, lz) > -kCollinearM2) {
         funnelLeft = FunnelSide{&l, lx, lz, i};
       } else {  // l crosses the right side: the right point is a corner

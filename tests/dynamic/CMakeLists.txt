@@ -7,7 +7,8 @@
 #   obstacle_world_test   the ObstacleWorld on the baked plaza: paths round a box and a
 #                         cylinder, a move, restoring the original tiles byte for byte, stale
 #                         ids, bad input changing nothing, the update interval, memory,
-#                         query threads while 8 obstacles move ([concurrency]), [dynamic][obstacles]
+#                         query threads while 8 obstacles move ([concurrency]), a path round a
+#                         footprint on a tile corner (the funnel's near-apex side), [dynamic][obstacles]
 #   obstacle_levels_test  navbench obstacles' scenario on the generated levels and the five
 #                         ../shared levels (skipped when absent): no path through an obstacle,
 #                         no failed query, the original bytes back, [dynamic][obstacles][levels]

@@ -248,3 +248,20 @@ TEST_CASE("query threads never see a path through an obstacle of their snapshot 
   REQUIRE(world.flush().published);
   CHECK(test::matchesOriginal(*mesh, plaza()));
 }
+
+TEST_CASE("a path round a footprint's corner on a tile corner turns there", "[dynamic][obstacles][straight_path]") {
+  // The box straddles the corner of 4 tiles; the corridor from the south-east to the north-west
+  // enters the cut north tile through a cross-tile portal whose end lies a hair (1e-6 m) from
+  // the previous portal's: the funnel's apex. The funnel once kept that hair-long side as its
+  // left boundary (its direction was rounding noise) and cut straight across the footprint.
+  std::unique_ptr<runtime::NavMesh> mesh = test::loadMesh(plaza());
+  ObstacleWorld world(*mesh, plazaConfig());
+  NavQuery query(*mesh);
+  REQUIRE(world.addObstacle(ObstacleShape::box(kCubeHalf), onGround(-0.1373165f, -0.2419884f)).ok());
+  REQUIRE(world.flush().published);
+  bool complete = false;
+  const std::vector<PathCorner> path =
+      test::straightPath(query, {13.2379627f, 0, -5.6588640f}, {-47.5718536f, 0, 23.9753170f}, &complete);
+  CHECK(complete);
+  CHECK_FALSE(crossesAny(path, world.footprints()));
+}
