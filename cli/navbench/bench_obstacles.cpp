@@ -1,17 +1,19 @@
 /// @file bench_obstacles.cpp
 /// `navbench obstacles LEVEL.nav [--obstacles N] [--hz H] [--seconds S] [--threads K]
-/// [--size M] [--amplitude A] [--period P] [--seed SEED] [--json]`: N boxes (M m cubes, 1 m by
+/// [--size M] [--amplitude A] [--period P] [--seed SEED] [--realtime] [--json]`: N boxes (M m cubes, 1 m by
 /// default: the paper's cubes) placed deterministically on open walkable ground spread over the
 /// level, each swinging along x or z alternately (amplitude A m, period P s); simulated time
-/// advances in frames of 1/H s for S s, each frame moves every box and calls
-/// ObstacleWorld::update (updateIntervalS = 1/H: one apply a frame), timed. Meanwhile K threads
+/// advances in frames of 1/H s for S s (back to back; --realtime: each frame on its wall-clock
+/// boundary), each frame moves every box and calls ObstacleWorld::update (updateIntervalS =
+/// 1/H: one apply a frame), timed in wall time and in the driving thread's CPU time (the
+/// difference is time the thread waited for a core). Meanwhile K threads
 /// run path queries between random walkable points (seeded), each checked against the
 /// footprints of the snapshot version it ran on (obstacle_run.cpp, obstacle_scenario.cpp).
 /// JSON (a contract: keys may be added, never renamed or dropped; docs/benchmarks.md):
 /// {"obstacles", "updates", "update_ms_median", "update_ms_p99", "tiles_rebuilt", "queries",
-/// "failed_queries", "paths_through_obstacles"} plus "update_ms_max", "publishes", "hz",
-/// "seconds", "threads", "size_m", "memory_bytes_per_obstacle", "tiles_held".
-/// A bad argument or file: one line naming the problem, exit 2.
+/// "failed_queries", "paths_through_obstacles"} plus "update_ms_max", "update_cpu_ms_median", "update_cpu_ms_p99",
+/// "publishes", "hz", "seconds", "threads", "size_m", "realtime", "memory_bytes_per_obstacle", "tiles_held". A bad
+/// argument or file: one line naming the problem, exit 2.
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +45,7 @@ struct BenchObstaclesOptions {
   float amplitudeM = 2.0f;
   float periodS = 2.0f;
   uint64_t seed = 1;
+  bool realtime = false;
   bool json = false;
 };
 
@@ -56,6 +59,8 @@ nlohmann::json report(ObstacleRunResult& run, const BenchObstaclesOptions& optio
           {"update_ms_median", percentile(run.updateMs, 0.5)},
           {"update_ms_p99", percentile(run.updateMs, 0.99)},
           {"update_ms_max", percentile(run.updateMs, 1.0)},
+          {"update_cpu_ms_median", percentile(run.updateCpuMs, 0.5)},
+          {"update_cpu_ms_p99", percentile(run.updateCpuMs, 0.99)},
           {"tiles_rebuilt", run.tilesRebuilt},
           {"publishes", run.publishes},
           {"queries", run.queries},
@@ -66,7 +71,8 @@ nlohmann::json report(ObstacleRunResult& run, const BenchObstaclesOptions& optio
           {"hz", options.hz},
           {"seconds", options.seconds},
           {"threads", options.threads},
-          {"size_m", options.sizeM}};
+          {"size_m", options.sizeM},
+          {"realtime", options.realtime}};
 }
 
 int runBenchObstacles(const BenchObstaclesOptions& options) {
@@ -98,6 +104,7 @@ int runBenchObstacles(const BenchObstaclesOptions& options) {
   params.seconds = options.seconds;
   params.threads = options.threads;
   params.seed = options.seed;
+  params.realtime = options.realtime;
   params.halfExtentsM = placement.halfExtentsM;
   std::vector<dynamic::ObstacleId> ids;
   ObstacleRunResult run = runObstacles(*mesh.value(), world, swings.value(), params, ids);
@@ -133,6 +140,8 @@ Subcommand addBenchObstacles(CLI::App& app) {
   sub->add_option("--amplitude", options->amplitudeM, "half the swing, m (default 2)")->check(CLI::Range(0.0, 1000.0));
   sub->add_option("--period", options->periodS, "one full swing, s (default 2)")->check(CLI::Range(0.01, 3600.0));
   sub->add_option("--seed", options->seed, "seed of the query threads' random points (default 1)");
+  sub->add_flag("--realtime", options->realtime,
+                "start frames on the wall clock's 1/H s boundaries (default: back to back)");
   sub->add_flag("--json", options->json,
                 "print {obstacles, updates, update_ms_median, update_ms_p99, tiles_rebuilt, queries, failed_queries, "
                 "paths_through_obstacles, ...}");

@@ -3,7 +3,10 @@
 
 #include "obstacle_run.h"
 
+#include <time.h>
+
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -41,6 +44,13 @@ void waitForQueries(const QueryCounters& counters, uint64_t atLeast) {
   }
 }
 
+/// CPU time the calling thread has used, milliseconds (preemption does not count).
+double threadCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
 dynamic::ObstaclePose poseAt(const ObstacleSwing& swing, double tS) { return {swing.centerAt(tS), 0}; }
 
 Status addAll(dynamic::ObstacleWorld& world, const std::vector<ObstacleSwing>& swings, const Vec3& halfExtentsM,
@@ -71,12 +81,16 @@ ObstacleRunResult runObstacles(runtime::NavMesh& mesh, dynamic::ObstacleWorld& w
   }
   if (params.minQueriesPerThread > 0) waitForQueries(counters, 1);
   const auto frames = static_cast<int>(std::llround(params.hz * params.seconds));
+  const auto firstFrame = std::chrono::steady_clock::now();
   for (int frame = 1; frame <= frames && result.status.ok(); ++frame) {
     const double tS = frame / params.hz;
+    if (params.realtime) std::this_thread::sleep_until(firstFrame + std::chrono::duration<double>(tS));
     for (size_t i = 0; i < swings.size(); ++i) {
       if (Status s = world.moveObstacle(ids[i], poseAt(swings[i], tS)); !s.ok()) result.status = s;
     }
+    const double cpuBeforeMs = threadCpuMs();
     const dynamic::UpdateStats stats = world.update(tS);
+    result.updateCpuMs.push_back(threadCpuMs() - cpuBeforeMs);
     if (stats.published) history.record(stats.version, world.footprints());
     if (!stats.status.ok()) result.status = stats.status;
     result.updateMs.push_back(stats.milliseconds);

@@ -25,6 +25,9 @@ struct ObstacleRunParams {
   /// Before the first frame every query thread has run one query, and after the last it runs
   /// until it has run this many (0: no waiting): tests use it so queries overlap the updates.
   uint64_t minQueriesPerThread = 0;
+  /// Frames start on the wall clock's frame boundaries (frame f at f / hz s after the first),
+  /// as in a game; false: one after another, as fast as they go.
+  bool realtime = false;
 };
 
 /// What the run measured.
@@ -34,6 +37,7 @@ struct ObstacleRunResult {
   int updates = 0;                     ///< frames (one update call each)
   int publishes = 0;                   ///< updates that published a snapshot
   std::vector<double> updateMs;        ///< each update's wall time, milliseconds
+  std::vector<double> updateCpuMs;     ///< each update's CPU time on the driving thread, milliseconds
   uint64_t tilesRebuilt = 0;           ///< over every update
   uint64_t queries = 0;                ///< checked path queries over every thread
   uint64_t failedQueries = 0;          ///< queries with no usable result
