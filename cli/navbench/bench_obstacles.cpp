@@ -12,8 +12,9 @@
 /// JSON (a contract: keys may be added, never renamed or dropped; docs/benchmarks.md):
 /// {"obstacles", "updates", "update_ms_median", "update_ms_p99", "tiles_rebuilt", "queries",
 /// "failed_queries", "paths_through_obstacles"} plus "update_ms_max", "update_cpu_ms_median", "update_cpu_ms_p99",
-/// "publishes", "hz", "seconds", "threads", "size_m", "realtime", "memory_bytes_per_obstacle", "tiles_held". A bad
-/// argument or file: one line naming the problem, exit 2.
+/// "publishes", "hz", "seconds", "threads", "size_m", "realtime", "memory_bytes_per_obstacle", "tiles_held",
+/// "memory_record_bytes", "memory_original_tile_bytes", "memory_cut_tile_bytes" (ObstacleMemory after the last update).
+/// A bad argument or file: one line naming the problem, exit 2.
 
 #include <nlohmann/json.hpp>
 
@@ -68,6 +69,9 @@ nlohmann::json report(ObstacleRunResult& run, const BenchObstaclesOptions& optio
           {"paths_through_obstacles", run.pathsThroughObstacles},
           {"memory_bytes_per_obstacle", run.memory.bytesPerObstacle()},
           {"tiles_held", run.memory.tilesHeld},
+          {"memory_record_bytes", run.memory.recordBytes},
+          {"memory_original_tile_bytes", run.memory.originalTileBytes},
+          {"memory_cut_tile_bytes", run.memory.cutTileBytes},
           {"hz", options.hz},
           {"seconds", options.seconds},
           {"threads", options.threads},

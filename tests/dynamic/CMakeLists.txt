@@ -8,7 +8,8 @@
 #                         cylinder, a move, restoring the original tiles byte for byte, stale
 #                         ids, bad input changing nothing, the update interval, memory,
 #                         query threads while 8 obstacles move ([concurrency]), a path round a
-#                         footprint on a tile corner (the funnel's near-apex side), [dynamic][obstacles]
+#                         footprint on a tile corner (the funnel's near-apex side), the crossing
+#                         test itself (XZ and the height along the segment), [dynamic][obstacles]
 #   obstacle_levels_test  navbench obstacles' scenario on the generated levels and the five
 #                         ../shared levels (skipped when absent): no path through an obstacle,
 #                         no failed query, the original bytes back, [dynamic][obstacles][levels]

@@ -265,3 +265,23 @@ TEST_CASE("a path round a footprint's corner on a tile corner turns there", "[dy
   CHECK(complete);
   CHECK_FALSE(crossesAny(path, world.footprints()));
 }
+
+TEST_CASE("segmentCrossesFootprint: inside the shrunk outline in XZ, at a height the footprint blocks",
+          "[dynamic][obstacles][footprint]") {
+  // A 1 m cube on the ground at the origin for an agent of 0.5 x 2 m: x, z in [-1, 1], y in [-2, 1].
+  const Footprint cube = obstacleFootprint(ObstacleShape::box(kCubeHalf), onGround(0, 0), {0.5f, 2.0f});
+  REQUIRE(cube.outline.size() == 4);
+  CHECK(cube.minYM == Approx(-2.0f));
+  CHECK(cube.maxYM == Approx(1.0f));
+  CHECK(segmentCrossesFootprint({-3, 0, 0}, {3, 0, 0}, cube, 0.02f));              // straight through
+  CHECK_FALSE(segmentCrossesFootprint({-3, 0, 1}, {3, 0, 1}, cube, 0.02f));        // along its edge
+  CHECK_FALSE(segmentCrossesFootprint({-3, 0, 1.5f}, {3, 0, 1.5f}, cube, 0.02f));  // beside it
+  CHECK_FALSE(segmentCrossesFootprint({-3, 0, 0}, {-1.01f, 0, 0}, cube, 0.02f));   // stops short
+  CHECK(segmentCrossesFootprint({0, 0, 0}, {0.1f, 0, 0}, cube, 0.02f));            // wholly inside
+  CHECK_FALSE(segmentCrossesFootprint({-3, 3, 0}, {3, 3, 0}, cube, 0.02f));        // a storey above
+  CHECK_FALSE(segmentCrossesFootprint({-3, -3, 0}, {3, -3, 0}, cube, 0.02f));      // far below
+  // A ramp from the ground at x = -9 to y = 3 at x = 3: over the footprint it is at y 2 .. 2.5.
+  CHECK_FALSE(segmentCrossesFootprint({-9, 0, 0}, {3, 3, 0}, cube, 0.02f));
+  // The same ramp the other way round, low over the footprint (y 0.5 .. 1): it crosses.
+  CHECK(segmentCrossesFootprint({-3, 0, 0}, {9, 3, 0}, cube, 0.02f));
+}

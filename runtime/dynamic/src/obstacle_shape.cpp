@@ -102,7 +102,12 @@ bool segmentCrossesFootprint(const Vec3& a, const Vec3& b, const Footprint& foot
     else leaveT = std::min(leaveT, t);
     if (enterT >= leaveT) return false;
   }
-  return enterT < leaveT;
+  if (enterT >= leaveT) return false;
+  // The part inside in XZ must also meet the footprint's height range (a path on a storey or a
+  // ramp above the obstacle passes over it).
+  const float enterY = a.y + (b.y - a.y) * enterT;
+  const float leaveY = a.y + (b.y - a.y) * leaveT;
+  return std::max(enterY, leaveY) >= footprint.minYM && std::min(enterY, leaveY) <= footprint.maxYM;
 }
 
 }  // namespace nav::dynamic

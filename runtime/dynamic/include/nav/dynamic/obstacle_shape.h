@@ -60,8 +60,9 @@ Footprint obstacleFootprint(const ObstacleShape& shape, const ObstaclePose& pose
 /// The XZ box of a footprint's outline (y: the footprint's y range).
 Aabb footprintBounds(const Footprint& footprint);
 /// True when the segment a -> b passes through the inside of `footprint` shrunk by `toleranceM`
-/// in XZ (touching its shrunk border does not count), and the segment's y range overlaps the
-/// footprint's y range. A path that follows a cut edge exactly does not cross.
+/// in XZ (touching its shrunk border does not count) and the part of it inside, its height
+/// interpolated along the segment, meets the footprint's y range (a path on a storey or a ramp
+/// above the obstacle passes over it). A path that follows a cut edge exactly does not cross.
 bool segmentCrossesFootprint(const Vec3& a, const Vec3& b, const Footprint& footprint, float toleranceM);
 
 }  // namespace nav::dynamic
