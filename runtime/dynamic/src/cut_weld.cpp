@@ -15,7 +15,7 @@ namespace nav::dynamic::detail {
 namespace {
 
 constexpr double kWeldCellM = 0.01;
-constexpr int kRepairGridCells = 128;  // per axis, at most
+constexpr int kRepairGridCells = 128;  // per axis, at most (about one used vertex a cell)
 constexpr double kEdgeEndT = 1e-7;     // parameters this close to an end are the end itself
 
 /// A uniform XZ grid of the vertices some polygon uses.
@@ -37,15 +37,19 @@ UsedVertexGrid buildUsedGrid(const CutMesh& mesh) {
   UsedVertexGrid grid;
   double maxX = -1e300, maxZ = -1e300;
   grid.minX = grid.minZ = 1e300;
+  size_t usedCount = 0;
   for (size_t v = 0; v < mesh.verts.size(); ++v) {
     if (!used[v]) continue;
+    ++usedCount;
     grid.minX = std::min(grid.minX, double(mesh.verts[v].x));
     grid.minZ = std::min(grid.minZ, double(mesh.verts[v].z));
     maxX = std::max(maxX, double(mesh.verts[v].x));
     maxZ = std::max(maxZ, double(mesh.verts[v].z));
   }
   if (grid.minX > maxX) return grid;
-  grid.cellM = std::max({(maxX - grid.minX) / kRepairGridCells, (maxZ - grid.minZ) / kRepairGridCells, 0.05});
+  // About one vertex a cell: sqrt(used) cells an axis, at most kRepairGridCells.
+  const double cellsPerAxis = std::clamp(std::ceil(std::sqrt(double(usedCount))), 1.0, double(kRepairGridCells));
+  grid.cellM = std::max({(maxX - grid.minX) / cellsPerAxis, (maxZ - grid.minZ) / cellsPerAxis, 0.05});
   grid.cellsX = std::max(1, static_cast<int>(std::ceil((maxX - grid.minX) / grid.cellM)) + 1);
   grid.cellsZ = std::max(1, static_cast<int>(std::ceil((maxZ - grid.minZ) / grid.cellM)) + 1);
   grid.cells.resize(size_t(grid.cellsX) * size_t(grid.cellsZ));
