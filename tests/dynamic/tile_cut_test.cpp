@@ -4,8 +4,8 @@
 /// box, a 12-gon) removes exactly its overlap area, leaves convex polygons of the tile's winding
 /// with symmetric neighbours, portal edges on the border only (their length shortened by exactly
 /// what the footprint covers), one connected surface, and detail meshes covering each polygon;
-/// heights at new corners come from the detail surface; height ranges, whole-tile footprints,
-/// empty input, determinism, limits and bad input.
+/// heights at new corners come from the detail surface; height ranges, layers, whole-tile
+/// footprints, empty input, determinism, limits and bad input.
 
 #include <catch2/catch.hpp>
 
@@ -371,5 +371,38 @@ TEST_CASE("cutTile: a cut beyond the vertex or polygon limits is a Limit error",
     REQUIRE(cut.ok());
     CHECK(cut.value().polys.size() == 7200);
     CHECK(walkableAreaXZ(cut.value()) == Approx(3600 * 0.8).margin(1e-2));
+  }
+}
+
+TEST_CASE("cutTile: a footprint cuts only the layer its height range holds", "[dynamic][cut][layers]") {
+  // A 10 m floor at y = 0 and a 2 m wide bridge over it at y = 3 (z 4 .. 6), not linked.
+  TileData tile;
+  tile.verts = {{0, 0, 0}, {10, 0, 0}, {10, 0, 10}, {0, 0, 10}, {0, 3, 4}, {10, 3, 4}, {10, 3, 6}, {0, 3, 6}};
+  for (uint16_t p = 0; p < 2; ++p) {
+    Poly poly;
+    poly.vertCount = 4;
+    for (uint16_t i = 0; i < 4; ++i) poly.verts[i] = uint16_t(4 * p + i);
+    tile.polys.push_back(poly);
+  }
+  for (const Vec3& v : tile.verts) tile.bounds.expand(v);
+  const Footprint onFloor = nav::test::boxFootprint(5, 5, 1, 1, 0, -0.5f, 1);  // its edges cross the bridge's in XZ
+  const Footprint onBridge = nav::test::boxFootprint(3, 5, 0.5f, 0.5f, 0, 2.5f, 4);
+  for (const auto& footprints :
+       {std::vector<Footprint>{onFloor}, std::vector<Footprint>{onBridge}, std::vector<Footprint>{onFloor, onBridge}}) {
+    Result<TileData> cut = dynamic::cutTile(tile, footprints, CutParams{});
+    REQUIRE(cut.ok());
+    const TileData& out = cut.value();
+    double floorM2 = 0, bridgeM2 = 0;
+    for (const Poly& poly : out.polys) {
+      const double area = 0.5 * nav::test::twiceAreaXZ(out, poly);
+      for (int i = 0; i < poly.vertCount; ++i) {
+        CHECK(out.verts[poly.verts[i]].y == out.verts[poly.verts[0]].y);  // no vertex from the other layer
+      }
+      (out.verts[poly.verts[0]].y > 1 ? bridgeM2 : floorM2) += area;
+    }
+    const bool floorCut = footprints.front().minYM<0, bridgeCut = footprints.back().minYM> 2;
+    CHECK(floorM2 == Approx(floorCut ? 96 : 100).margin(1e-4));
+    CHECK(bridgeM2 == Approx(bridgeCut ? 19 : 20).margin(1e-4));
+    CHECK(nav::test::cutTileProblem(out, footprints, CutParams{}, 1) == "");
   }
 }
