@@ -5,6 +5,7 @@ add_library(nav_dynamic STATIC
   src/cut_clip.cpp
   src/cut_detail.cpp
   src/cut_links.cpp
+  src/cut_merge.cpp
   src/cut_split.cpp
   src/cut_weld.cpp
   src/tile_cut.cpp

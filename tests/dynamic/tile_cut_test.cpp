@@ -406,3 +406,13 @@ TEST_CASE("cutTile: a footprint cuts only the layer its height range holds", "[d
     CHECK(nav::test::cutTileProblem(out, footprints, CutParams{}, 1) == "");
   }
 }
+
+TEST_CASE("cutTile: pieces whose union is convex are merged", "[dynamic][cut][merge]") {
+  // Every footprint kind at once leaves 30 polygons at 8 vertices a polygon before pieces of one
+  // source are merged back where their union is convex, 27 after.
+  std::vector<Footprint> all;
+  for (const AnalyticCase& c : analyticCases()) all.push_back(c.footprint);
+  Result<TileData> cut = dynamic::cutTile(threePolyTile(), all, tileParams(8));
+  REQUIRE(cut.ok());
+  CHECK(cut.value().polys.size() == 27);
+}

@@ -4,8 +4,9 @@
 /// the convex pieces of polygon minus footprints (cut_clip.cpp); new vertices get heights on the
 /// source's edges or surface and are welded (cut_weld.cpp); the T-junction repair splices
 /// vertices into the edges they lie on (cut_weld.cpp); oversized polygons are split
-/// (cut_split.cpp); neighbour codes are derived from vertex pairs and the source's edges
-/// (cut_links.cpp); detail meshes, bounds and BV tree are rebuilt (tile_cut_assemble.cpp).
+/// (cut_split.cpp) and pieces merged back where their union is convex (cut_merge.cpp); neighbour codes are derived from
+/// vertex pairs and the source's edges (cut_links.cpp); detail meshes, bounds and BV tree are rebuilt
+/// (tile_cut_assemble.cpp).
 
 #include "nav/dynamic/tile_cut.h"
 
@@ -15,6 +16,7 @@
 #include "cut_clip.h"
 #include "cut_detail.h"
 #include "cut_links.h"
+#include "cut_merge.h"
 #include "cut_split.h"
 #include "cut_weld.h"
 #include "tile_cut_assemble.h"
@@ -212,6 +214,7 @@ Result<TileData> cutTile(const TileData& tile, std::span<const Footprint> footpr
   for (CutPoly& piece : pieces) mesh.polys.push_back(std::move(piece));
   detail::insertEdgeVertices(mesh, tolerances.onEdgeM, kWeldHeightM);
   detail::splitOversized(mesh, params.maxVertsPerPoly);
+  detail::mergePieces(mesh, params.maxVertsPerPoly);
   return detail::assembleCutTile(mesh, detail::deriveNeighbours(mesh, tile, params), tile);
 }
 
