@@ -4,9 +4,9 @@
 /// the convex pieces of polygon minus footprints (cut_clip.cpp); new vertices get heights on the
 /// source's edges or surface and are welded (cut_weld.cpp); the T-junction repair splices
 /// vertices into the edges they lie on (cut_weld.cpp); oversized polygons are split
-/// (cut_split.cpp) and pieces merged back where their union is convex (cut_merge.cpp); neighbour codes are derived from
-/// vertex pairs and the source's edges (cut_links.cpp); detail meshes, bounds and BV tree are rebuilt
-/// (tile_cut_assemble.cpp).
+/// (cut_split.cpp) and pieces merged back where their union is convex (cut_merge.cpp);
+/// neighbour codes are derived from vertex pairs and the source's edges (cut_links.cpp); detail
+/// meshes, bounds and BV tree are rebuilt (tile_cut_assemble.cpp).
 
 #include "nav/dynamic/tile_cut.h"
 
