@@ -47,11 +47,7 @@ PlazaTile loadTile(int32_t tx, int32_t tz) {
   PlazaTile out;
   out.tile = std::move(tile).value();
   REQUIRE(!out.tile.polys.empty());
-  const TileGrid& grid = file.header.grid;
-  out.params.maxVertsPerPoly = file.header.config.maxVertsPerPoly;
-  out.params.tileMinX = grid.originX + float(tx) * grid.tileSizeM;
-  out.params.tileMinZ = grid.originZ + float(tz) * grid.tileSizeM;
-  out.params.tileSizeM = grid.tileSizeM;
+  out.params = dynamic::cutParamsFor(file.header.grid, tx, tz, file.header.config.maxVertsPerPoly);
   out.winding = nav::test::twiceAreaXZ(out.tile, out.tile.polys[0]) > 0 ? 1 : -1;
   return out;
 }

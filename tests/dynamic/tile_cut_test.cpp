@@ -185,6 +185,21 @@ TEST_CASE("cutTile: each footprint kind removes exactly its overlap", "[dynamic]
   }
 }
 
+TEST_CASE("cutTile: without a tile square, edges on a portal edge keep its code", "[dynamic][cut]") {
+  const std::vector<Footprint> acrossBorder{nav::test::boxFootprint(10, 8, 1, 1, 0, -1, 1)};
+  CutParams noSquare;  // tileSizeM 0
+  Result<TileData> cut = dynamic::cutTile(threePolyTile(), acrossBorder, noSquare);
+  REQUIRE(cut.ok());
+  CHECK(portalLengthM(cut.value(), TileSide::PosX) == Approx(8).margin(1e-4));
+  CHECK(portalLengthM(cut.value(), TileSide::PosZ) == Approx(10).margin(1e-4));
+  // With a tile square elsewhere, the border edges are no longer on it: walls.
+  CutParams elsewhere = tileParams();
+  elsewhere.tileMinX = 100;
+  Result<TileData> off = dynamic::cutTile(threePolyTile(), acrossBorder, elsewhere);
+  REQUIRE(off.ok());
+  CHECK(portalLengthM(off.value(), TileSide::PosX) == 0);
+}
+
 TEST_CASE("cutTile: every footprint kind at once, at every polygon size limit", "[dynamic][cut]") {
   std::vector<Footprint> all;
   double overlap = 0;

@@ -180,6 +180,15 @@ bool keepsArea(const CutMesh& mesh, const CutPoly& poly, bool reversed) {
 
 }  // namespace
 
+CutParams cutParamsFor(const TileGrid& grid, int32_t x, int32_t z, int maxVertsPerPoly) {
+  CutParams params;
+  params.maxVertsPerPoly = maxVertsPerPoly;
+  params.tileMinX = grid.originX + float(x) * grid.tileSizeM;
+  params.tileMinZ = grid.originZ + float(z) * grid.tileSizeM;
+  params.tileSizeM = grid.tileSizeM;
+  return params;
+}
+
 Result<TileData> cutTile(const TileData& tile, std::span<const Footprint> footprints, const CutParams& params) {
   if (footprints.empty()) return tile;
   if (Status s = detail::checkCutParams(params); !s.ok()) return s.error();
