@@ -1,10 +1,15 @@
-# Tests of nav::dynamic (tag [dynamic]), in one executable. The tile cut's tests bake
-# samples/levels/plaza.glb in memory with nav::bake (a test may link the baker; nav::dynamic
-# itself never does).
-#   tile_cut_test        cutTile on hand-made flat tiles with known answers: areas, convexity,
-#                        codes, heights, bad input, [dynamic][cut]
-#   tile_cut_plaza_test  cutTile on the baked plaza: validation, prepareTile, paths round a cut
-#                        box, 500 random footprints, [dynamic][cut][plaza]
+# Tests of nav::dynamic (tag [dynamic]), in one executable. It links nav::bake to bake the plaza
+# sample in memory (tests/sample_bake.cpp); nav::dynamic itself never links the baker.
+#   tile_cut_test        cutTile on hand-made flat tiles with known answers: the overlap area of
+#                        each footprint kind, convex CCW pieces, symmetric neighbours, portal
+#                        lengths, one connected surface, detail coverage and edge flags, heights
+#                        from the detail surface, height ranges and layers, the whole tile cut,
+#                        determinism, merged pieces, limits, bad input, [dynamic][cut]
+#   tile_cut_plaza_test  cutTile on the baked plaza: validation and prepareTile, paths round a box
+#                        cut in one tile and across a tile border, nothing found inside it, 500
+#                        seeded random footprints (and a second cut of each result),
+#                        [dynamic][cut][plaza]
+#   tile_cut_checks      what every test checks on a cut tile (cutTileProblem), footprint builders
 nav_add_test(nav_tests_dynamic
   SOURCES
     tile_cut_checks.cpp
