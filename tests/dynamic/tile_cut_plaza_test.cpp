@@ -161,30 +161,71 @@ TEST_CASE("cutTile on the plaza: a box across a tile border, cut from both tiles
   checkPathRound(*mesh, Vec3{borderX, 0, cz - 4}, Vec3{borderX, 0, cz + 4}, box);
 }
 
+namespace {
+
+/// One random case: 1 .. 3 footprints, a polygon size limit, and one more footprint to cut the
+/// result with again.
+struct FuzzCase {
+  std::vector<Footprint> footprints;
+  CutParams params;
+  std::vector<Footprint> more;
+};
+
+FuzzCase drawCase(Random& random, const PlazaTile& tile) {
+  FuzzCase c;
+  const int count = 1 + int(random.next() % 3);
+  for (int k = 0; k < count; ++k) c.footprints.push_back(randomFootprint(random, tile.params));
+  c.params = tile.params;
+  c.params.maxVertsPerPoly = 3 + int(random.next() % 6);
+  c.more.push_back(randomFootprint(random, tile.params));
+  return c;
+}
+
+/// Open ground, a pillar's tile, and a corner tile with the perimeter wall.
+std::vector<PlazaTile> fuzzTiles() {
+  std::vector<PlazaTile> tiles;
+  for (const auto& [tx, tz] : {tileOf(7, 7), tileOf(30, 0), tileOf(-45, -45)}) tiles.push_back(loadTile(tx, tz));
+  return tiles;
+}
+
+/// Cuts the case, checks the result, cuts it again and checks that (many T-junctions, collinear
+/// vertices, slivers' neighbours).
+void runCase(const PlazaTile& tile, const FuzzCase& c) {
+  Result<TileData> cut = dynamic::cutTile(tile.tile, c.footprints, c.params);
+  REQUIRE(cut.ok());
+  REQUIRE(nav::test::cutTileProblem(cut.value(), c.footprints, c.params, tile.winding) == "");
+  REQUIRE(runtime::NavMesh::prepareTile(cut.value()).ok());
+  CHECK(walkableAreaXZ(cut.value()) <= walkableAreaXZ(tile.tile) + 1e-3);
+  Result<TileData> again = dynamic::cutTile(cut.value(), c.more, c.params);
+  REQUIRE(again.ok());
+  REQUIRE(nav::test::cutTileProblem(again.value(), c.more, c.params, tile.winding) == "");
+  REQUIRE(runtime::NavMesh::prepareTile(again.value()).ok());
+}
+
+}  // namespace
+
 TEST_CASE("cutTile on the plaza: 500 random footprints always give valid tiles", "[dynamic][cut][plaza][fuzz]") {
-  // Open ground, a pillar's tile, and a corner tile with the perimeter wall.
-  const std::vector<std::pair<int32_t, int32_t>> tiles = {tileOf(7, 7), tileOf(30, 0), tileOf(-45, -45)};
-  std::vector<PlazaTile> baked;
-  for (const auto& [tx, tz] : tiles) baked.push_back(loadTile(tx, tz));
+  const std::vector<PlazaTile> tiles = fuzzTiles();
   Random random{20251224};
   for (int run = 0; run < 500; ++run) {
-    const PlazaTile& tile = baked[size_t(run) % baked.size()];
-    std::vector<Footprint> footprints;
-    const int count = 1 + int(random.next() % 3);
-    for (int k = 0; k < count; ++k) footprints.push_back(randomFootprint(random, tile.params));
-    CutParams params = tile.params;
-    params.maxVertsPerPoly = 3 + int(random.next() % 6);
-    INFO("run " << run << ", maxVertsPerPoly " << params.maxVertsPerPoly);
-    Result<TileData> cut = dynamic::cutTile(tile.tile, footprints, params);
-    REQUIRE(cut.ok());
-    REQUIRE(nav::test::cutTileProblem(cut.value(), footprints, params, tile.winding) == "");
-    REQUIRE(runtime::NavMesh::prepareTile(cut.value()).ok());
-    CHECK(walkableAreaXZ(cut.value()) <= walkableAreaXZ(tile.tile) + 1e-3);
-    // Cutting the cut tile again (many T-junctions, collinear vertices) holds up as well.
-    const std::vector<Footprint> more{randomFootprint(random, tile.params)};
-    Result<TileData> again = dynamic::cutTile(cut.value(), more, params);
-    REQUIRE(again.ok());
-    REQUIRE(nav::test::cutTileProblem(again.value(), more, params, tile.winding) == "");
-    REQUIRE(runtime::NavMesh::prepareTile(again.value()).ok());
+    const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
+    const FuzzCase c = drawCase(random, tile);
+    INFO("run " << run << ", maxVertsPerPoly " << c.params.maxVertsPerPoly);
+    runCase(tile, c);
+  }
+}
+
+TEST_CASE("cutTile on the plaza: the random cases that once failed", "[dynamic][cut][plaza][fuzz]") {
+  // Seed 99, run 3533: the second cut left a sliver triangle whose corner lies within the splice
+  // tolerance of its neighbour's shared edge; splicing it in made that neighbour overlap the
+  // sliver, and splitting the dented polygon gave an inside-out piece.
+  const std::vector<PlazaTile> tiles = fuzzTiles();
+  Random random{99};
+  for (int run = 0; run <= 3533; ++run) {
+    const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
+    const FuzzCase c = drawCase(random, tile);
+    if (run < 3533) continue;
+    INFO("run " << run);
+    runCase(tile, c);
   }
 }

@@ -1,9 +1,9 @@
 /// @file cut_split.cpp
 /// Splitting an oversized convex polygon: a diagonal between two vertices of a convex polygon
 /// cuts it into two convex polygons. Each step cuts off a run of at most maxVerts consecutive
-/// vertices, choosing of the runs of the longest usable length the one whose smaller side is the
-/// largest (so neither side has zero area, which a run of collinear vertices would give), until
-/// what remains fits.
+/// vertices, choosing of the runs of the longest usable length the one whose narrower side is the
+/// widest (so neither side is a sliver or has zero or inside-out area, which a run of collinear
+/// or all but collinear vertices would give), until what remains fits.
 
 #include "cut_split.h"
 
@@ -16,18 +16,22 @@ namespace nav::dynamic::detail {
 
 namespace {
 
-/// |area| of the run of `poly`'s vertices from i to j (inclusive, wrapping), closed by j -> i.
-double runArea(const CutMesh& mesh, const std::vector<uint32_t>& verts, size_t i, size_t j) {
+/// The width (area over longest edge, the closing diagonal included) of the run of `verts` from
+/// i to j (inclusive, wrapping) closed by j -> i, its area taken with the polygon's `winding`;
+/// -1 when that area is not positive (the run would be a zero-area or inside-out piece).
+double runWidth(const CutMesh& mesh, const std::vector<uint32_t>& verts, size_t i, size_t j, double winding) {
   const size_t n = verts.size();
-  double sum = 0;
+  double twiceArea = 0, longest = 0;
   for (size_t k = i;; k = (k + 1) % n) {
     const size_t next = k == j ? i : (k + 1) % n;
     const Vec3& a = mesh.verts[verts[k]];
     const Vec3& b = mesh.verts[verts[next]];
-    sum += double(a.x) * double(b.z) - double(b.x) * double(a.z);
+    twiceArea += double(a.x) * double(b.z) - double(b.x) * double(a.z);
+    longest = std::max(longest, std::hypot(double(b.x) - a.x, double(b.z) - a.z));
     if (k == j) break;
   }
-  return std::fabs(sum) * 0.5;
+  const double area = 0.5 * twiceArea * winding;
+  return area > kMinPieceAreaM2 ? area / longest : -1;
 }
 
 CutPoly takeRun(const CutPoly& poly, size_t i, size_t j) {
@@ -43,29 +47,39 @@ CutPoly takeRun(const CutPoly& poly, size_t i, size_t j) {
   return piece;
 }
 
-/// Cuts one run off `poly` (which keeps the rest) and returns it; false when no diagonal has
-/// positive area on both sides.
+/// A diagonal: the run of `length` vertices from `start`, and the narrower side's width.
+struct RunChoice {
+  size_t start = 0, length = 0;
+  double minWidthM = -1;
+};
+
+/// Cuts one run off `poly` (which keeps the rest) and returns it: the longest run whose two
+/// sides are both wider than kMinPieceWidthM (the widest such), else the widest split with
+/// positive area on both sides; false when there is none.
 bool cutOneRun(const CutMesh& mesh, CutPoly& poly, int maxVerts, CutPoly& run) {
   const size_t n = poly.verts.size();
-  for (size_t length = size_t(maxVerts); length >= 3; --length) {
-    double bestMin = kMinPieceAreaM2;
-    size_t bestStart = n;
+  std::vector<Vec3> points;
+  for (uint32_t v : poly.verts) points.push_back(mesh.verts[v]);
+  const double winding = twiceAreaXZ(points) >= 0 ? 1.0 : -1.0;
+  RunChoice chosen, fallback;
+  for (size_t length = size_t(maxVerts); length >= 3 && chosen.length == 0; --length) {
+    RunChoice best;
     for (size_t i = 0; i < n; ++i) {
       const size_t j = (i + length - 1) % n;
-      const double smaller = std::min(runArea(mesh, poly.verts, i, j), runArea(mesh, poly.verts, j, i));
-      if (smaller > bestMin) {
-        bestMin = smaller;
-        bestStart = i;
-      }
+      const double width =
+          std::min(runWidth(mesh, poly.verts, i, j, winding), runWidth(mesh, poly.verts, j, i, winding));
+      if (width > best.minWidthM) best = RunChoice{i, length, width};
     }
-    if (bestStart == n) continue;
-    const size_t end = (bestStart + length - 1) % n;
-    run = takeRun(poly, bestStart, end);
-    CutPoly rest = takeRun(poly, end, bestStart);
-    poly = std::move(rest);
-    return true;
+    if (best.minWidthM >= kMinPieceWidthM) chosen = best;
+    if (best.minWidthM > fallback.minWidthM) fallback = best;
   }
-  return false;
+  if (chosen.length == 0) chosen = fallback;
+  if (chosen.minWidthM <= 0) return false;
+  const size_t end = (chosen.start + chosen.length - 1) % n;
+  run = takeRun(poly, chosen.start, end);
+  CutPoly rest = takeRun(poly, end, chosen.start);
+  poly = std::move(rest);
+  return true;
 }
 
 }  // namespace

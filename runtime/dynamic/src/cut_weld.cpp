@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 namespace nav::dynamic::detail {
 
@@ -95,17 +96,31 @@ std::vector<OnEdge> verticesOnEdge(const CutMesh& mesh, const UsedVertexGrid& gr
   return found;
 }
 
-/// Splices the on-edge vertices into one polygon; true when it changed.
-bool repairPoly(const CutMesh& mesh, const UsedVertexGrid& grid, CutPoly& poly, double onEdgeM,
-                float heightToleranceM) {
+/// Every directed edge of every polygon, as a << 32 | b.
+std::unordered_set<uint64_t> directedEdges(const CutMesh& mesh) {
+  std::unordered_set<uint64_t> edges;
+  for (const CutPoly& poly : mesh.polys) {
+    for (size_t i = 0; i < poly.verts.size(); ++i) {
+      edges.insert(uint64_t{poly.verts[i]} << 32 | poly.verts[(i + 1) % poly.verts.size()]);
+    }
+  }
+  return edges;
+}
+
+/// Splices the on-edge vertices into one polygon; true when it changed. An edge some polygon
+/// already holds the other way round is shared whole: a vertex near it is a sliver's corner
+/// beside it, not a T-junction, and is left out.
+bool repairPoly(const CutMesh& mesh, const UsedVertexGrid& grid, const std::unordered_set<uint64_t>& edges,
+                CutPoly& poly, double onEdgeM, float heightToleranceM) {
   std::vector<uint32_t> verts;
   std::vector<int8_t> slots;
   const size_t n = poly.verts.size();
   for (size_t i = 0; i < n; ++i) {
     verts.push_back(poly.verts[i]);
     slots.push_back(poly.sourceSlot[i]);
-    for (const OnEdge& on :
-         verticesOnEdge(mesh, grid, poly, poly.verts[i], poly.verts[(i + 1) % n], onEdgeM, heightToleranceM)) {
+    const uint32_t a = poly.verts[i], b = poly.verts[(i + 1) % n];
+    if (edges.count(uint64_t{b} << 32 | a) != 0) continue;
+    for (const OnEdge& on : verticesOnEdge(mesh, grid, poly, a, b, onEdgeM, heightToleranceM)) {
       if (std::find(verts.begin(), verts.end(), on.vertex) != verts.end()) continue;
       verts.push_back(on.vertex);
       slots.push_back(-1);
@@ -157,9 +172,10 @@ uint32_t VertexWelder::add(const Vec3& p) {
 
 void insertEdgeVertices(CutMesh& mesh, double onEdgeM, float heightToleranceM) {
   const UsedVertexGrid grid = buildUsedGrid(mesh);
+  const std::unordered_set<uint64_t> edges = directedEdges(mesh);
   for (CutPoly& poly : mesh.polys) {
     if (!poly.dirty) continue;
-    if (repairPoly(mesh, grid, poly, onEdgeM, heightToleranceM) && poly.detail == DetailPlan::Copy)
+    if (repairPoly(mesh, grid, edges, poly, onEdgeM, heightToleranceM) && poly.detail == DetailPlan::Copy)
       poly.detail = DetailPlan::Remap;
   }
 }
