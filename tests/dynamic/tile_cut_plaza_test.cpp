@@ -163,17 +163,17 @@ TEST_CASE("cutTile on the plaza: a box across a tile border, cut from both tiles
 
 namespace {
 
-/// One random case: 1 .. 3 footprints, a polygon size limit, and one more footprint to cut the
-/// result with again.
+/// One random case: 1 .. maxFootprints footprints, a polygon size limit, and one more footprint
+/// to cut the result with again.
 struct FuzzCase {
   std::vector<Footprint> footprints;
   CutParams params;
   std::vector<Footprint> more;
 };
 
-FuzzCase drawCase(Random& random, const PlazaTile& tile) {
+FuzzCase drawCase(Random& random, const PlazaTile& tile, int maxFootprints = 3) {
   FuzzCase c;
-  const int count = 1 + int(random.next() % 3);
+  const int count = 1 + int(random.next() % uint64_t(maxFootprints));
   for (int k = 0; k < count; ++k) c.footprints.push_back(randomFootprint(random, tile.params));
   c.params = tile.params;
   c.params.maxVertsPerPoly = 3 + int(random.next() % 6);
@@ -216,16 +216,26 @@ TEST_CASE("cutTile on the plaza: 500 random footprints always give valid tiles",
 }
 
 TEST_CASE("cutTile on the plaza: the random cases that once failed", "[dynamic][cut][plaza][fuzz]") {
+  struct Replay {
+    uint64_t seed;
+    int run;
+    int maxFootprints;
+  };
   // Seed 99, run 3533: the second cut left a sliver triangle whose corner lies within the splice
   // tolerance of its neighbour's shared edge; splicing it in made that neighbour overlap the
-  // sliver, and splitting the dented polygon gave an inside-out piece.
+  // sliver, and splitting the dented polygon gave an inside-out piece. Seed 17, run 12388 (up to
+  // 6 footprints): a footprint edge crossed two edges 0.05 mm apart near their common corner;
+  // welding the two crossings (then 0.05 mm apart at most) moved one off its edge and dented a
+  // polygon by 0.1 mm.
   const std::vector<PlazaTile> tiles = fuzzTiles();
-  Random random{99};
-  for (int run = 0; run <= 3533; ++run) {
-    const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
-    const FuzzCase c = drawCase(random, tile);
-    if (run < 3533) continue;
-    INFO("run " << run);
-    runCase(tile, c);
+  for (const Replay& replay : {Replay{99, 3533, 3}, Replay{17, 12388, 6}}) {
+    Random random{replay.seed};
+    for (int run = 0; run <= replay.run; ++run) {
+      const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
+      const FuzzCase c = drawCase(random, tile, replay.maxFootprints);
+      if (run < replay.run) continue;
+      INFO("seed " << replay.seed << ", run " << run);
+      runCase(tile, c);
+    }
   }
 }

@@ -14,8 +14,10 @@
 
 namespace nav::dynamic::detail {
 
-/// Points this close in XZ are one vertex (welding), metres, at least (see CutTolerances).
-inline constexpr double kWeldXZM = 5e-5;
+/// Points this close in XZ are one vertex (welding), metres, at least (see CutTolerances): the
+/// same crossing computed from both sides of an edge differs by float rounding only; a larger
+/// tolerance merges distinct crossings near a corner and dents a polygon.
+inline constexpr double kWeldXZM = 1e-5;
 /// A vertex this close to an edge in XZ lies on it (T-junction repair), metres, at least. Points
 /// the cut computes on an edge lie within float rounding of it; a larger tolerance would splice
 /// in vertices that lie beside an edge (a sliver's corner) and dent the polygon.
@@ -40,12 +42,12 @@ struct CutTolerances {
   double onEdgeM = kOnEdgeXZM;  ///< see kOnEdgeXZM
 };
 
-/// The tolerances for a tile inside `bounds` (8 and 4 float steps of its largest |x| or |z|).
+/// The tolerances for a tile inside `bounds` (4 float steps of its largest |x| or |z| each).
 inline CutTolerances tolerancesFor(const Aabb& bounds) {
   const float largest = std::fmax(std::fmax(std::fabs(bounds.min.x), std::fabs(bounds.max.x)),
                                   std::fmax(std::fabs(bounds.min.z), std::fabs(bounds.max.z)));
   const double step = double(std::nextafter(largest, 2 * largest + 1)) - double(largest);
-  return CutTolerances{std::fmax(kWeldXZM, 8 * step), std::fmax(kOnEdgeXZM, 4 * step)};
+  return CutTolerances{std::fmax(kWeldXZM, 4 * step), std::fmax(kOnEdgeXZM, 4 * step)};
 }
 
 /// A point of a ring being clipped; `original` is the tile vertex it copies, or -1.
