@@ -1,9 +1,15 @@
-# Tests of nav::dynamic (tag [dynamic]), in one executable. The tests bake sample levels in
-# memory with nav::bake (a test may link the baker; nav::dynamic itself never does).
-#   tile_cut_test         cutTile on hand-made flat tiles with known answers: areas, convexity,
-#                         codes, heights, bad input, [dynamic][cut]
-#   tile_cut_plaza_test   cutTile on the baked plaza: validation, prepareTile, paths round a cut
-#                         box, 500 random footprints, [dynamic][cut][plaza]
+# Tests of nav::dynamic (tag [dynamic]), in one executable. It links nav::bake to bake sample
+# levels in memory (tests/sample_bake.cpp); nav::dynamic itself never links the baker.
+#   tile_cut_test        cutTile on hand-made flat tiles with known answers: the overlap area of
+#                        each footprint kind, convex CCW pieces, symmetric neighbours, portal
+#                        lengths, one connected surface, detail coverage and edge flags, heights
+#                        from the detail surface, height ranges and layers, the whole tile cut,
+#                        determinism, merged pieces, limits, bad input, [dynamic][cut]
+#   tile_cut_plaza_test  cutTile on the baked plaza: validation and prepareTile, paths round a box
+#                        cut in one tile and across a tile border, nothing found inside it, 500
+#                        seeded random footprints (and a second cut of each result),
+#                        [dynamic][cut][plaza]
+#   tile_cut_checks      what every test checks on a cut tile (cutTileProblem), footprint builders
 #   obstacle_world_test   the ObstacleWorld on the baked plaza: paths round a box and a
 #                         cylinder, a move, restoring the original tiles byte for byte, stale
 #                         ids, bad input changing nothing, the update interval, memory,

@@ -47,11 +47,7 @@ PlazaTile loadTile(int32_t tx, int32_t tz) {
   PlazaTile out;
   out.tile = std::move(tile).value();
   REQUIRE(!out.tile.polys.empty());
-  const TileGrid& grid = file.header.grid;
-  out.params.maxVertsPerPoly = file.header.config.maxVertsPerPoly;
-  out.params.tileMinX = grid.originX + float(tx) * grid.tileSizeM;
-  out.params.tileMinZ = grid.originZ + float(tz) * grid.tileSizeM;
-  out.params.tileSizeM = grid.tileSizeM;
+  out.params = dynamic::cutParamsFor(file.header.grid, tx, tz, file.header.config.maxVertsPerPoly);
   out.winding = nav::test::twiceAreaXZ(out.tile, out.tile.polys[0]) > 0 ? 1 : -1;
   return out;
 }
@@ -165,30 +161,81 @@ TEST_CASE("cutTile on the plaza: a box across a tile border, cut from both tiles
   checkPathRound(*mesh, Vec3{borderX, 0, cz - 4}, Vec3{borderX, 0, cz + 4}, box);
 }
 
+namespace {
+
+/// One random case: 1 .. maxFootprints footprints, a polygon size limit, and one more footprint
+/// to cut the result with again.
+struct FuzzCase {
+  std::vector<Footprint> footprints;
+  CutParams params;
+  std::vector<Footprint> more;
+};
+
+FuzzCase drawCase(Random& random, const PlazaTile& tile, int maxFootprints = 3) {
+  FuzzCase c;
+  const int count = 1 + int(random.next() % uint64_t(maxFootprints));
+  for (int k = 0; k < count; ++k) c.footprints.push_back(randomFootprint(random, tile.params));
+  c.params = tile.params;
+  c.params.maxVertsPerPoly = 3 + int(random.next() % 6);
+  c.more.push_back(randomFootprint(random, tile.params));
+  return c;
+}
+
+/// Open ground, a pillar's tile, and a corner tile with the perimeter wall.
+std::vector<PlazaTile> fuzzTiles() {
+  std::vector<PlazaTile> tiles;
+  for (const auto& [tx, tz] : {tileOf(7, 7), tileOf(30, 0), tileOf(-45, -45)}) tiles.push_back(loadTile(tx, tz));
+  return tiles;
+}
+
+/// Cuts the case, checks the result, cuts it again and checks that (many T-junctions, collinear
+/// vertices, slivers' neighbours).
+void runCase(const PlazaTile& tile, const FuzzCase& c) {
+  Result<TileData> cut = dynamic::cutTile(tile.tile, c.footprints, c.params);
+  REQUIRE(cut.ok());
+  REQUIRE(nav::test::cutTileProblem(cut.value(), c.footprints, c.params, tile.winding) == "");
+  REQUIRE(runtime::NavMesh::prepareTile(cut.value()).ok());
+  CHECK(walkableAreaXZ(cut.value()) <= walkableAreaXZ(tile.tile) + 1e-3);
+  Result<TileData> again = dynamic::cutTile(cut.value(), c.more, c.params);
+  REQUIRE(again.ok());
+  REQUIRE(nav::test::cutTileProblem(again.value(), c.more, c.params, tile.winding) == "");
+  REQUIRE(runtime::NavMesh::prepareTile(again.value()).ok());
+}
+
+}  // namespace
+
 TEST_CASE("cutTile on the plaza: 500 random footprints always give valid tiles", "[dynamic][cut][plaza][fuzz]") {
-  // Open ground, a pillar's tile, and a corner tile with the perimeter wall.
-  const std::vector<std::pair<int32_t, int32_t>> tiles = {tileOf(7, 7), tileOf(30, 0), tileOf(-45, -45)};
-  std::vector<PlazaTile> baked;
-  for (const auto& [tx, tz] : tiles) baked.push_back(loadTile(tx, tz));
+  const std::vector<PlazaTile> tiles = fuzzTiles();
   Random random{20251224};
   for (int run = 0; run < 500; ++run) {
-    const PlazaTile& tile = baked[size_t(run) % baked.size()];
-    std::vector<Footprint> footprints;
-    const int count = 1 + int(random.next() % 3);
-    for (int k = 0; k < count; ++k) footprints.push_back(randomFootprint(random, tile.params));
-    CutParams params = tile.params;
-    params.maxVertsPerPoly = 3 + int(random.next() % 6);
-    INFO("run " << run << ", maxVertsPerPoly " << params.maxVertsPerPoly);
-    Result<TileData> cut = dynamic::cutTile(tile.tile, footprints, params);
-    REQUIRE(cut.ok());
-    REQUIRE(nav::test::cutTileProblem(cut.value(), footprints, params, tile.winding) == "");
-    REQUIRE(runtime::NavMesh::prepareTile(cut.value()).ok());
-    CHECK(walkableAreaXZ(cut.value()) <= walkableAreaXZ(tile.tile) + 1e-3);
-    // Cutting the cut tile again (many T-junctions, collinear vertices) holds up as well.
-    const std::vector<Footprint> more{randomFootprint(random, tile.params)};
-    Result<TileData> again = dynamic::cutTile(cut.value(), more, params);
-    REQUIRE(again.ok());
-    REQUIRE(nav::test::cutTileProblem(again.value(), more, params, tile.winding) == "");
-    REQUIRE(runtime::NavMesh::prepareTile(again.value()).ok());
+    const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
+    const FuzzCase c = drawCase(random, tile);
+    INFO("run " << run << ", maxVertsPerPoly " << c.params.maxVertsPerPoly);
+    runCase(tile, c);
+  }
+}
+
+TEST_CASE("cutTile on the plaza: the random cases that once failed", "[dynamic][cut][plaza][fuzz]") {
+  struct Replay {
+    uint64_t seed;
+    int run;
+    int maxFootprints;
+  };
+  // Seed 99, run 3533: the second cut left a sliver triangle whose corner lies within the splice
+  // tolerance of its neighbour's shared edge; splicing it in made that neighbour overlap the
+  // sliver, and splitting the dented polygon gave an inside-out piece. Seed 17, run 12388 (up to
+  // 6 footprints): a footprint edge crossed two edges 0.05 mm apart near their common corner;
+  // welding the two crossings (then 0.05 mm apart at most) moved one off its edge and dented a
+  // polygon by 0.1 mm.
+  const std::vector<PlazaTile> tiles = fuzzTiles();
+  for (const Replay& replay : {Replay{99, 3533, 3}, Replay{17, 12388, 6}}) {
+    Random random{replay.seed};
+    for (int run = 0; run <= replay.run; ++run) {
+      const PlazaTile& tile = tiles[size_t(run) % tiles.size()];
+      const FuzzCase c = drawCase(random, tile, replay.maxFootprints);
+      if (run < replay.run) continue;
+      INFO("seed " << replay.seed << ", run " << run);
+      runCase(tile, c);
+    }
   }
 }

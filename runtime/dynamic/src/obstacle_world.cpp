@@ -219,12 +219,7 @@ Result<PreparedTile> ObstacleWorld::cutOne(const TileKey& key, const TileState& 
   std::vector<Footprint> footprints;
   footprints.reserve(state.obstacles.size());
   for (uint32_t slot : state.obstacles) footprints.push_back(slots_[slot].footprint);
-  const TileGrid& grid = mesh_.params().grid;
-  CutParams params;
-  params.maxVertsPerPoly = config_.maxVertsPerPoly;
-  params.tileMinX = grid.originX + grid.tileSizeM * static_cast<float>(key.x);
-  params.tileMinZ = grid.originZ + grid.tileSizeM * static_cast<float>(key.z);
-  params.tileSizeM = grid.tileSizeM;
+  const CutParams params = cutParamsFor(mesh_.params().grid, key.x, key.z, config_.maxVertsPerPoly);
   Result<TileData> cut = cutTile(state.original.data(), footprints, params);
   if (!cut.ok()) return cut.error();
   return runtime::NavMesh::prepareTile(std::move(cut).value(), 0);
