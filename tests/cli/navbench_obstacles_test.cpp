@@ -68,7 +68,7 @@ TEST_CASE("navbench obstacles: bad input gives one line and exit 2", "[cli][benc
       {"obstacles", nav, "--frobnicate"},
   };
   for (const std::vector<std::string>& args : cases) {
-    INFO(args[1] << " " << (args.size() > 2 ? args[2] + " " + args[3] : ""));
+    INFO(args[1] << " " << (args.size() > 2 ? args[2] : "") << " " << (args.size() > 3 ? args[3] : ""));
     const nav::test::ToolRun run = nav::test::runTool("navbench", args, dir);
     CHECK(run.exitCode == 2);
     CHECK(nav::test::lineCount(run.err) == 1);
