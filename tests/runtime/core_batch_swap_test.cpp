@@ -18,6 +18,7 @@ using namespace nav::runtime;
 namespace {
 
 constexpr int kBatches = 400;
+constexpr int kReads = 20'000;  ///< reads the reader makes while batches are published
 constexpr uint64_t kHashBaseA = 1'000'000;  ///< tile (0, 0) of batch i has hash kHashBaseA + i
 constexpr uint64_t kHashBaseB = 2'000'000;  ///< tile (1, 0) of batch i has hash kHashBaseB + i
 
@@ -53,16 +54,19 @@ TEST_CASE("replaceTiles publishes a batch as one snapshot: a reader never sees h
       ++reads;
     }
   });
-  for (int i = 1; i < kBatches; ++i) REQUIRE(mesh.replaceTiles(batches[i]).ok());
-  while (reads.load() < 1000) std::this_thread::yield();  // the reader read at least this much
+  // Batches go in round after round until the reader has read this often while they did (a
+  // count, not a time): with the tiles published one by one it sees a mixed pair within a few.
+  uint64_t published = 0;
+  for (int i = 1; i < kBatches || reads.load() < kReads; ++i, ++published) {
+    REQUIRE(mesh.replaceTiles(batches[static_cast<size_t>(i % kBatches)]).ok());
+  }
   done = true;
   reader.join();
   CHECK(mixed.load() == 0);
-  CHECK(mesh.version() == versionBefore + kBatches - 1);  // one publish a batch
+  CHECK(mesh.version() == versionBefore + published);  // one publish a batch
   const std::shared_ptr<const Snapshot> last = mesh.snapshot();
   CHECK(last->tileCount() == 2);
-  CHECK(last->contentHashAt({0, 0, 0}) == kHashBaseA + kBatches - 1);
-  CHECK(last->contentHashAt({1, 0, 0}) == kHashBaseB + kBatches - 1);
+  CHECK(last->contentHashAt({0, 0, 0}) - kHashBaseA == last->contentHashAt({1, 0, 0}) - kHashBaseB);
 }
 
 TEST_CASE("replaceTiles adds missing tiles and links them in the same snapshot", "[runtime][core][batch]") {
