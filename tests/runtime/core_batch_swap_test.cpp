@@ -18,7 +18,7 @@ using namespace nav::runtime;
 namespace {
 
 constexpr int kBatches = 400;
-constexpr int kReads = 20'000;  ///< reads the reader makes while batches are published
+constexpr int kReads = 20'000;              ///< reads the reader makes while batches are published
 constexpr uint64_t kHashBaseA = 1'000'000;  ///< tile (0, 0) of batch i has hash kHashBaseA + i
 constexpr uint64_t kHashBaseB = 2'000'000;  ///< tile (1, 0) of batch i has hash kHashBaseB + i
 
