@@ -13,7 +13,6 @@ namespace {
 /// Polygons visited at most per agent and tick (a local neighbourhood, not a flood fill).
 constexpr size_t kMaxVisitedPolys = 64;
 
-
 /// Distance from `pointM` to polygon `poly` of `tile` in XZ (0 inside).
 float distanceToPolyM(const TileData& tile, const Poly& poly, Vec2 pointM) {
   float bestM = 1e30f;

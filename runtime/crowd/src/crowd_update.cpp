@@ -9,11 +9,11 @@
 #include <cmath>
 
 #include "boundary.h"
-#include "vec2_math.h"
 #include "crowd_arrival.h"
 #include "crowd_impl.h"
 #include "steering.h"
 #include "surface_move.h"
+#include "vec2_math.h"
 
 namespace nav::crowd {
 namespace {
@@ -65,7 +65,6 @@ constexpr float kArrivalReleaseGapM = 0.2f;
 /// left (steering.h, avoidanceHorizonS), to at least kMinHorizonFraction of the crowd's, metres.
 constexpr float kNearTargetM = 2.0f;
 constexpr float kMinHorizonFraction = 0.25f;
-
 
 }  // namespace
 

@@ -23,7 +23,6 @@ namespace {
 /// 30 ticks a second, quick against minRepathIntervalS.
 constexpr uint64_t kSenseTicks = 4;
 
-
 /// The XZ centre (vertex mean) of polygon `ref`; false when the snapshot does not hold it.
 bool polyCentre(const runtime::Snapshot& snapshot, runtime::PolyRef ref, Vec2& centreM) {
   const auto [tile, poly] = snapshot.polyOf(ref);

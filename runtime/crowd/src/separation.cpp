@@ -12,12 +12,11 @@
 #include <cmath>
 
 #include "crowd_impl.h"
-#include "vec2_math.h"
 #include "surface_move.h"
+#include "vec2_math.h"
 
 namespace nav::crowd {
 namespace {
-
 
 /// Overlap of two discs at `a` and `b` whose radii sum to `radiusSumM`, metres (< 0: apart).
 float overlapM(Vec2 a, Vec2 b, float radiusSumM) {
