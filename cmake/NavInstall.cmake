@@ -1,6 +1,8 @@
 # Installs navbake as a CMake package and as pkg-config files, in two install components:
 #   runtime  nav::format and nav::runtime, their headers, navbakeConfig.cmake,
-#            navbakeConfigVersion.cmake, navbake-format.pc and navbake-runtime.pc
+#            navbakeConfigVersion.cmake, navbake-format.pc and navbake-runtime.pc; the shared
+#            C API library libnavbake_runtime.so (nav::runtime_shared), nav/c/navbake.h and
+#            navbake-runtime-shared.pc
 #   bake     nav::bake, its headers and navbake-bake.pc (only when NAV_BUILD_BAKE is on)
 # find_package(navbake COMPONENTS runtime) finds zstd and Threads and nothing of the baker
 # (STYLE.md rule 11). What an installed package finds or requires for each library follows from
@@ -130,6 +132,20 @@ nav_install_pkg_config(nav_format NAME navbake-format COMPONENT runtime
   DESCRIPTION "navbake's .nav container and tile codec (nav::format)")
 nav_install_pkg_config(nav_runtime NAME navbake-runtime COMPONENT runtime
   DESCRIPTION "navbake's navmesh runtime: tiles, hot-swap, path queries (nav::runtime)")
+
+# The shared C API library (runtime/c_api): its dependencies are its own NEEDED entries, so its
+# .pc names only the library (-lnavbake_runtime) and the header's folder.
+install(TARGETS navbake_runtime_shared EXPORT navbakeRuntimeTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT runtime)
+install(DIRECTORY runtime/c_api/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT runtime)
+set(NAV_PC_NAME navbake-runtime-shared)
+set(NAV_PC_DESCRIPTION "navbake's C API (nav/c/navbake.h) in the shared runtime library libnavbake_runtime.so")
+set(NAV_PC_REQUIRES "")
+set(NAV_PC_LIBS "-L\${libdir} -lnavbake_runtime")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/navbake.pc.in
+               ${PROJECT_BINARY_DIR}/pkgconfig/navbake-runtime-shared.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/navbake-runtime-shared.pc DESTINATION ${NAV_PKG_CONFIG_DIR}
+        COMPONENT runtime)
 
 # bake
 if(TARGET nav_bake)

@@ -34,3 +34,6 @@ nav_target_warnings(nav_runtime)
 
 # nav::crowd (runtime/crowd): agents and local avoidance on top of the runtime.
 add_subdirectory(crowd)
+
+# libnavbake_runtime.so (runtime/c_api): the C API and the shared runtime library.
+add_subdirectory(c_api)

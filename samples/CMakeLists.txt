@@ -25,3 +25,6 @@ nav_target_warnings(navbake_levelgen)
 
 # The runtime-only example a game programmer copies first (links nav::runtime alone).
 add_subdirectory(runtime_example)
+
+# The C API example (links the shared runtime library, libnavbake_runtime.so).
+add_subdirectory(c_example)
