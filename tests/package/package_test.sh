@@ -10,6 +10,10 @@
 #   add_subdirectory  navbake built from source inside a game, runtime only
 #   pkg_config        `pkg-config --cflags --libs navbake-runtime` (and navbake-bake) build the
 #                     same programs
+#   find_c            find_package(navbake 0.1 COMPONENTS runtime) and nav::runtime_shared build
+#                     the C example (C99) against libnavbake_runtime.so; it runs from the prefix
+#   pkg_config_c      `pkg-config --cflags --libs navbake-runtime-shared` builds the C example
+#                     with the C compiler alone; it loads the installed libnavbake_runtime.so.1
 set -euo pipefail
 
 step=$1
@@ -18,6 +22,7 @@ prefix=$work/prefix
 runtime_prefix=$work/prefix-runtime
 here=$NAV_SOURCE_DIR/tests/package
 example=$NAV_SOURCE_DIR/samples/runtime_example/main.cpp
+c_example=$NAV_SOURCE_DIR/samples/c_example/main.c
 
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -33,7 +38,7 @@ configure() {
   env -u CMAKE_BUILD_TYPE -u CMAKE_PREFIX_PATH "$NAV_CMAKE" -S "$source" -B "$work/$name" \
     -G "$NAV_GENERATOR" -DCMAKE_MAKE_PROGRAM="$NAV_MAKE_PROGRAM" \
     -DCMAKE_CXX_COMPILER="$NAV_CXX" "${launcher[@]}" \
-    -DNAV_EXAMPLE_SOURCE="$example" "$@"
+    -DCMAKE_C_COMPILER="$NAV_CC" -DNAV_EXAMPLE_SOURCE="$example" -DNAV_C_EXAMPLE_SOURCE="$c_example" "$@"
 }
 
 # no_bake_dependency DIR: DIR's CMake cache and link commands name nothing of the baker.
@@ -59,6 +64,21 @@ run_example() {
   output=$("$1" "$NAV_TEST_NAV" 1 0 1 10 0 6) || fail "$1 exited $?"
   echo "$output"
   echo "$output" | grep -qE '^status ok, [0-9]+ points' || fail "$1 found no path"
+}
+
+# run_c_example EXE: the C example finds the same path and loads the installed shared library.
+run_c_example() {
+  local output
+  output=$("$1" "$NAV_TEST_NAV" 1 0 1 10 0 6) || fail "$1 exited $?"
+  echo "$output"
+  echo "$output" | grep -qE '^status ok, [0-9]+ points' || fail "$1 found no path"
+  local loaded
+  loaded=$(ldd "$1" | grep libnavbake_runtime) || fail "$1 does not load libnavbake_runtime.so"
+  echo "$loaded"
+  case $loaded in
+    *"$prefix"/*) ;;
+    *) fail "$1 loads libnavbake_runtime.so from outside the prefix: $loaded" ;;
+  esac
 }
 
 # write_level FILE: a 20 m square floor as OBJ, for the bake consumers.
@@ -124,6 +144,26 @@ case $step in
       write_level "$out/floor.obj"
       "$out/bake_consumer" "$out/floor.obj" "$out/floor.nav"
     fi
+    ;;
+
+  find_c)
+    configure find_c "$here/find_c" -DCMAKE_PREFIX_PATH="$prefix"
+    "$NAV_CMAKE" --build "$work/find_c"
+    run_c_example "$work/find_c/c_game"
+    ;;
+
+  pkg_config_c)
+    pcdir=$(dirname "$(find "$prefix" -name navbake-runtime-shared.pc)")
+    export PKG_CONFIG_PATH=$pcdir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}
+    out=$work/pkg_config_c
+    rm -rf "$out" && mkdir -p "$out"
+    flags=$("$NAV_PKG_CONFIG" --cflags --libs navbake-runtime-shared)
+    libdir=$("$NAV_PKG_CONFIG" --variable=libdir navbake-runtime-shared)
+    echo "navbake-runtime-shared: $flags (libdir $libdir)"
+    [ -e "$libdir/libnavbake_runtime.so.1" ] || fail "no libnavbake_runtime.so.1 in $libdir"
+    # shellcheck disable=SC2086 # the flags are words
+    "$NAV_CC" -std=c99 -Wall -Wextra -pedantic -Werror "$c_example" $flags -Wl,-rpath,"$libdir" -o "$out/c_example"
+    run_c_example "$out/c_example"
     ;;
 
   *)
