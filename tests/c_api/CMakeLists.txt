@@ -43,6 +43,35 @@ if(TARGET navbake_c_example AND TARGET navbake)
     PASS_REGULAR_EXPRESSION "status ok, [0-9]+ points, [0-9.]+ m\n  -40.000 [0-9.]+ -40.000\n.*  40.000 [0-9.]+ 40.000\n$")
   add_test(NAME c_api.sample.missing_file COMMAND navbake_c_example ${CMAKE_CURRENT_BINARY_DIR}/missing.nav)
   set_tests_properties(c_api.sample.missing_file PROPERTIES WILL_FAIL ON)
+
+  # The binding sketches of docs/c-api.md (bindings/), built and run on the same plaza where a
+  # compiler for them is found: Rust with rustc, C# with mono's mcs (docs/c-api.md says what the
+  # project's machines have). Sanitizer trees skip them (the library would need the runtime).
+  set(nav_plaza_path_regex "status ok, [0-9]+ points, [0-9.]+ m\n  -40.000 [0-9.]+ -40.000\n.*  40.000 [0-9.]+ 40.000\n")
+  set(nav_shared_dir $<TARGET_FILE_DIR:navbake_runtime_shared>)
+  find_program(NAV_RUSTC rustc)
+  if(NAV_RUSTC AND NOT NAV_SANITIZE)
+    add_test(NAME c_api.bindings.rust.build
+      COMMAND ${NAV_RUSTC} --edition 2021 ${CMAKE_CURRENT_SOURCE_DIR}/bindings/navbake_sketch.rs
+              -L ${nav_shared_dir} -l navbake_runtime -C link-arg=-Wl,-rpath,${nav_shared_dir}
+              -o ${CMAKE_CURRENT_BINARY_DIR}/navbake_sketch_rs)
+    set_tests_properties(c_api.bindings.rust.build PROPERTIES FIXTURES_SETUP nav_rust_sketch)
+    add_test(NAME c_api.bindings.rust.run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/navbake_sketch_rs ${nav_c_sample_nav})
+    set_tests_properties(c_api.bindings.rust.run PROPERTIES FIXTURES_REQUIRED "nav_rust_sketch;nav_c_sample_nav"
+      PASS_REGULAR_EXPRESSION "${nav_plaza_path_regex}junk: corrupt: ")
+  endif()
+  find_program(NAV_MCS mcs)
+  find_program(NAV_MONO mono)
+  if(NAV_MCS AND NAV_MONO AND NOT NAV_SANITIZE)
+    add_test(NAME c_api.bindings.csharp.build
+      COMMAND ${NAV_MCS} -out:${CMAKE_CURRENT_BINARY_DIR}/navbake_sketch.exe ${CMAKE_CURRENT_SOURCE_DIR}/bindings/NavbakeSketch.cs)
+    set_tests_properties(c_api.bindings.csharp.build PROPERTIES FIXTURES_SETUP nav_csharp_sketch)
+    add_test(NAME c_api.bindings.csharp.run COMMAND ${NAV_MONO} ${CMAKE_CURRENT_BINARY_DIR}/navbake_sketch.exe ${nav_c_sample_nav})
+    set_tests_properties(c_api.bindings.csharp.run PROPERTIES FIXTURES_REQUIRED "nav_csharp_sketch;nav_c_sample_nav"
+      ENVIRONMENT "LD_LIBRARY_PATH=${nav_shared_dir}" PASS_REGULAR_EXPRESSION "${nav_plaza_path_regex}")
+  else()
+    message(STATUS "navbake: no mcs and mono: the C# sketch of docs/c-api.md is not built (apt-get install mono-mcs mono-runtime)")
+  endif()
 endif()
 
 # The ABI check: the exported symbols of libnavbake_runtime.so against abi/symbols.txt and the
