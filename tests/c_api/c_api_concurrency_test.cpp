@@ -1,7 +1,7 @@
 /// @file c_api_concurrency_test.cpp
 /// Two threads with their own nav_query find paths on one nav_mesh while the main thread swaps
-/// its tiles back and forth with nav_mesh_replace_tiles (scripts/sanitize.sh runs it under TSan):
-/// every answer is one of the two bakes' answers, never a mix, never a crash.
+/// its tiles back and forth with nav_mesh_replace_tiles, 40 times at least and until the workers
+/// have answered 100 times (scripts/sanitize.sh runs it under TSan): every answer is one of the two bakes' answers, never a mix, never a crash.
 
 #include <catch2/catch.hpp>
 
@@ -52,14 +52,19 @@ TEST_CASE("C API: queries on two threads while the main thread replaces tiles", 
     }
   };
   std::thread first(worker), second(worker);
-  for (int swap = 0; swap < 40; ++swap) {
-    const std::vector<uint8_t>& next = swap % 2 == 0 ? thin : wide;
-    REQUIRE(nav_mesh_replace_tiles(mesh.get(), next.data(), next.size()) == NAV_OK);
+  // At least 40 swaps, and on until the workers have answered 100 times meanwhile (a cap keeps a
+  // failing worker from holding the loop).
+  int swaps = 0;
+  int failedSwaps = 0;
+  for (; swaps < 40 || (answered.load() < 100 && swaps < 100000); ++swaps) {
+    const std::vector<uint8_t>& next = swaps % 2 == 0 ? thin : wide;
+    if (nav_mesh_replace_tiles(mesh.get(), next.data(), next.size()) != NAV_OK) ++failedSwaps;
     std::this_thread::yield();
   }
-  while (answered.load() < 20) std::this_thread::yield();
   stop = true;
   first.join();
   second.join();
+  CHECK(failedSwaps == 0);
   CHECK(wrong.load() == 0);
+  CHECK(answered.load() >= 100);
 }
