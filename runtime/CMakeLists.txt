@@ -39,3 +39,6 @@ nav_target_warnings(nav_runtime)
 add_subdirectory(crowd)
 # nav::dynamic (runtime/dynamic): runtime obstacles cut out of the tiles.
 add_subdirectory(dynamic)
+
+# libnavbake_runtime.so (runtime/c_api): the C API and the shared runtime library.
+add_subdirectory(c_api)
