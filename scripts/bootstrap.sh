@@ -12,6 +12,7 @@ packages=(
   assimp-testmodels               # broken glTF files for the robustness tests
   time                            # /usr/bin/time -v for memory measurements
   librecast-dev                   # Recast/Detour for navbench bake --recast (side by side on this machine)
+  mono-mcs mono-runtime           # compiles and runs docs/c-api.md's C# P/Invoke sketch (tests/c_api/bindings)
 )
 
 missing=()
