@@ -4,11 +4,13 @@ add_library(nav_runtime STATIC
   src/area_changes.cpp
   src/bezier.cpp
   src/find_path.cpp
+  src/find_path_optimal.cpp
   src/islands.cpp
   src/mesh_access.cpp
   src/nav_mesh.cpp
   src/nav_mesh_load.cpp
   src/nav_query.cpp
+  src/optimal_search.cpp
   src/path_modifiers.cpp
   src/path_request.cpp
   src/poly_cost.cpp

@@ -468,6 +468,8 @@ PathResult NavQuery::findPath(PolyRef startRef, PolyRef endRef, const Vec3& star
     result.status = QueryStatus::NoPath;
     return result;
   }
+  if (options.optimal)
+    return findOptimalPath(snapshot, callerFilter, filter, startRef, endRef, startPos, endPos, corridor, options);
   SearchOutcome outcome;
   bool endReachable = true;
   uint32_t nodesTouched = 0;  // no search: 0

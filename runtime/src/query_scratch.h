@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "nav/runtime/nav_query.h"
+#include "optimal_search.h"
 
 namespace nav::runtime {
 
@@ -171,6 +172,9 @@ struct NavQuery::Scratch : SearchPool {
   uint64_t corridorVersion = 0;
   size_t corridorCount = 0;
   std::vector<Vec3> portalLeft, portalRight;  // funnel portals
+  OptimalScratch optimal;                     // the optimal search's nodes (PathOptions::optimal)
+  std::vector<PolyRef> optimalCorridor;       // its corridor before it is copied out
+  std::vector<PolyRef> fallbackCorridor;      // the default search's partial corridor it ends on
 
   /// True when `refs` are exactly the refs findPath last wrote from `snapshot` (the usual
   /// findPath -> findStraightPath sequence): they are valid there, no need to check each again.

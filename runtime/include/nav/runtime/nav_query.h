@@ -64,6 +64,13 @@ struct PathOptions {
   /// Extra cost per metre per polygon on top of the filter's area costs (poly_cost.h); null =
   /// area costs only. Read during the call only: the caller keeps it alive until findPath returns.
   const PolyCostOverlay* costOverlay = nullptr;
+  /// The truly shortest any-angle path (XZ length) instead of A*'s corridor: findPath returns
+  /// the corridor of the shortest path over the polygons the filter passes, and
+  /// findStraightPath on it gives that path (docs/runtime.md, "Optimal paths"). Uniform costs
+  /// only: when the usable areas' costs differ, closed doors carry an entry cost or costOverlay
+  /// is non-empty, the default search runs instead (PathResult::optimal tells). maxNodes counts
+  /// the optimal search's nodes (interval nodes, several per polygon).
+  bool optimal = false;
 };
 
 /// Result of findPath; the corridor (polygons start .. last) is in the caller's buffer.
@@ -76,6 +83,9 @@ struct PathResult {
   size_t polyCount = 0;       ///< corridor polygons written (a prefix when BufferTooSmall)
   size_t polysNeeded = 0;     ///< corridor length the full result needs
   uint32_t nodesTouched = 0;  ///< A* nodes created (the work done)
+  /// True when PathOptions::optimal ran the optimal search (false: the default A* ran, also when
+  /// optimal was asked for under non-uniform costs).
+  bool optimal = false;
 
   /// True when the corridor (the full one, when BufferTooSmall) reaches the end polygon.
   bool complete() const noexcept { return hasResult(status) && partialReason == PartialReason::None; }
@@ -220,6 +230,11 @@ class NavQuery {
   friend class SnapshotHold;
   struct Scratch;
   const Snapshot& acquire() noexcept;
+  /// findPath with PathOptions::optimal, after findPath checked its input (find_path_optimal.cpp).
+  /// `callerFilter` is findPath's argument, `filter` that under the snapshot's area state.
+  PathResult findOptimalPath(const Snapshot& snapshot, const QueryFilter& callerFilter, const QueryFilter& filter,
+                             PolyRef startRef, PolyRef endRef, const Vec3& startPos, const Vec3& endPos,
+                             std::span<PolyRef> corridor, const PathOptions& options);
   /// `filter` under the area state of `snapshot` (closed doors, switched-off areas, cost
   /// scales): `filter` itself when the state changes nothing, else a copy kept in this query.
   const QueryFilter& underAreaState(const Snapshot& snapshot, const QueryFilter& filter) noexcept;

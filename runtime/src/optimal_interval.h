@@ -1,0 +1,76 @@
+#pragma once
+/// @file optimal_interval.h
+/// Internal: the XZ geometry of the optimal (Polyanya-style) search: points in the plane, the
+/// cone a root sees through an interval, clipping a polygon's portal piece to a half-plane
+/// through the root, and the search's heuristic (root -> interval -> goal, with the goal
+/// mirrored across the interval's line when it lies on the root's side). Doubles throughout:
+/// the search compares lengths to 1e-9 m.
+///
+/// Threading: pure functions, safe anywhere.
+
+#include <cmath>
+
+namespace nav::runtime::optimal {
+
+/// A point in the (x, z) plane, metres.
+struct P2 {
+  double x = 0, z = 0;
+};
+
+inline P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.z - b.z}; }
+inline P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.z + b.z}; }
+inline P2 scaled(P2 a, double s) { return {a.x * s, a.z * s}; }
+/// Cross product a x b (> 0: b counter-clockwise of a).
+inline double cross(P2 a, P2 b) { return a.x * b.z - a.z * b.x; }
+inline double dot(P2 a, P2 b) { return a.x * b.x + a.z * b.z; }
+/// Euclidean distance, metres.
+inline double dist(P2 a, P2 b) { return std::hypot(a.x - b.x, a.z - b.z); }
+/// Twice the signed area of triangle (o, a, b): > 0 when b lies counter-clockwise of a seen from o.
+inline double orient(P2 o, P2 a, P2 b) { return cross(a - o, b - o); }
+
+/// Points closer than this are one point, metres.
+inline constexpr double kSameM = 1e-7;
+/// Twice a triangle's area below which its three points count as collinear, m^2 (relative to
+/// the lengths involved: see collinear()).
+inline constexpr double kCollinearRel = 1e-10;
+
+/// True when p lies on the line through a and b, within rounding.
+inline bool collinear(P2 a, P2 b, P2 p) {
+  const double scale = std::max(dist(a, b), 1e-6) * std::max(dist(a, p), 1e-6);
+  return std::fabs(orient(a, b, p)) <= kCollinearRel * std::max(scale, 1.0);
+}
+
+/// The part of segment [p0, p1] where side(p) = orient(o, d, p) * sign >= 0 (a half-plane
+/// bounded by the line through o and d): false when none is left; p0/p1 updated (each end
+/// keeps its side of the segment, so the order along it is kept).
+inline bool clipToHalfPlane(P2 o, P2 d, double sign, P2& p0, P2& p1) {
+  const double s0 = orient(o, d, p0) * sign, s1 = orient(o, d, p1) * sign;
+  const double tolerance = 1e-12 * std::max(1.0, dist(o, d) * std::max(dist(o, p0), dist(o, p1)));
+  const bool in0 = s0 >= -tolerance, in1 = s1 >= -tolerance;
+  if (in0 && in1) return true;
+  if (!in0 && !in1) return false;
+  const double t = s0 / (s0 - s1);  // where the side changes sign
+  const P2 cut = p0 + scaled(p1 - p0, t);
+  (in0 ? p1 : p0) = cut;
+  return true;
+}
+
+/// The length of the shortest path root -> some point of [a, b] -> goal (goal on the far side
+/// of the line through a and b from the root, or mirrored there): the search's heuristic.
+inline double viaIntervalM(P2 root, P2 a, P2 b, P2 goal) {
+  const P2 edge = b - a;
+  const double lengthSq = dot(edge, edge);
+  P2 target = goal;
+  if (lengthSq > 0 && orient(a, b, root) * orient(a, b, goal) > 0) {  // same side: mirror the goal
+    const P2 foot = a + scaled(edge, dot(goal - a, edge) / lengthSq);
+    target = foot + foot - goal;
+  }
+  const double sideA = orient(root, a, target), sideB = orient(root, target, b);
+  const bool ordered = orient(root, a, b) >= 0;  // a clockwise of b seen from the root
+  if (lengthSq > 0 && (ordered ? (sideA >= 0 && sideB >= 0) : (sideA <= 0 && sideB <= 0))) {
+    return dist(root, target);  // the straight line crosses the interval
+  }
+  return std::min(dist(root, a) + dist(a, target), dist(root, b) + dist(b, target));
+}
+
+}  // namespace nav::runtime::optimal

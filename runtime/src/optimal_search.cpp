@@ -1,0 +1,286 @@
+/// @file optimal_search.cpp
+/// The optimal any-angle search (optimal_search.h): node generation, the search loop, and the
+/// corridor of the node chain. Every root is a point a path may pass (the start, or an end of a
+/// portal piece, which is a polygon vertex or where a cross-tile link or a wall begins), so every
+/// node stands for real paths; turning is allowed at every piece end (a superset of the mesh's
+/// obstacle corners), which keeps the search optimal whatever the filter cuts away.
+
+#include "optimal_search.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "mesh_access.h"
+
+namespace nav::runtime {
+
+namespace {
+
+using optimal::P2;
+
+P2 xzOf(const Vec3& v) { return {v.x, v.z}; }
+
+/// One portal piece of a polygon: a-b (an edge, or the part of it one cross-tile link covers)
+/// opening onto `target`, which the filter passes.
+struct Piece {
+  P2 a, b;
+  float aY = 0, bY = 0;
+  PolyRef target;
+};
+
+/// Fan nodes in a row round one root are bounded (a vertex has few polygons round it).
+constexpr uint8_t kMaxFanDepth = 16;
+/// A root reached this much longer than its best is pruned, metres.
+constexpr double kPruneSlackM = 1e-9;
+
+/// Distance from p to segment [a, b], metres.
+double distToSegment(P2 p, P2 a, P2 b) {
+  const P2 edge = b - a;
+  const double lengthSq = optimal::dot(edge, edge);
+  const double t = lengthSq > 0 ? std::clamp(optimal::dot(p - a, edge) / lengthSq, 0.0, 1.0) : 0.0;
+  return optimal::dist(p, a + optimal::scaled(edge, t));
+}
+
+/// A root candidate: a point with its height, reached with length gM; a turning point keeps the
+/// root it turned from (boundFrom) and the side of that line it turns to (boundSign, 0: none).
+struct Root {
+  P2 pos;
+  float y = 0;
+  double gM = 0;
+  uint32_t id = 0;
+  P2 boundFrom;
+  int8_t boundSign = 0;
+};
+
+/// One optimal search towards (endRef, endPos). Not thread-safe (it writes the scratch); lives
+/// for one call.
+class OptimalSearch {
+ public:
+  OptimalSearch(const Snapshot& snapshot, OptimalScratch& scratch, const QueryFilter& filter, PolyRef endRef,
+                const Vec3& endPos, uint32_t maxNodes)
+      : snapshot_(snapshot), s_(scratch), filter_(filter), endRef_(endRef), goal_(xzOf(endPos)), maxNodes_(maxNodes) {}
+
+  OptimalOutcome run(PolyRef startRef, const Vec3& startPos, std::vector<PolyRef>& corridor) {
+    s_.nodes.clear();
+    s_.open.clear();
+    s_.rootBestM.clear();
+    s_.rootIds.clear();
+    startRef_ = startRef;
+    Root start{xzOf(startPos), startPos.y, 0, 0};
+    start.id = rootIdOf(start.pos, start.y, 0);
+    piecesOf(startRef, PolyRef{});
+    for (const Piece& piece : pieces_) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0);
+    OptimalOutcome outcome;
+    while (!s_.open.empty() && !budgetHit_) {
+      const uint32_t index = popOpen();
+      const OptimalNode& node = s_.nodes[index];
+      if (node.goal) {
+        outcome.reached = true;
+        outcome.lengthM = node.gM;
+        writeCorridor(startRef, index, corridor);
+        break;
+      }
+      if (node.gM > s_.rootBestM[node.rootId] + kPruneSlackM) continue;  // its root was reached shorter since
+      expand(index);
+    }
+    outcome.budgetHit = budgetHit_ && !outcome.reached;
+    if (outcome.budgetHit) {
+      writeCorridor(startRef, nearestToGoal(), corridor);
+    } else if (!outcome.reached) {
+      corridor.assign(1, startRef);
+    }
+    outcome.nodes = static_cast<uint32_t>(s_.nodes.size());
+    return outcome;
+  }
+
+ private:
+  /// The pieces of polygon `ref` onto polygons the filter passes, but those onto `skip`.
+  void piecesOf(PolyRef ref, PolyRef skip) {
+    pieces_.clear();
+    const detail::SlotEntry& entry = detail::dataOf(snapshot_).slots()[slotOf(ref)];
+    forEachNeighbourPoly(snapshot_, entry, ref,
+                         [&](PolyRef next, const Poly& poly, uint32_t, int, const Vec3& a, const Vec3& b) {
+                           if (next == skip || !filter_.passes(poly)) return;
+                           pieces_.push_back(Piece{xzOf(a), xzOf(b), a.y, b.y, next});
+                         });
+  }
+
+  /// The id of the root at (pos, y) reached with length gM, or UINT32_MAX when it was reached
+  /// shorter before (pruned).
+  uint32_t rootIdOf(P2 pos, float y, double gM) {
+    const OptimalScratch::RootKey key{std::bit_cast<uint32_t>(static_cast<float>(pos.x)), std::bit_cast<uint32_t>(y),
+                                      std::bit_cast<uint32_t>(static_cast<float>(pos.z))};
+    const auto [it, added] = s_.rootIds.try_emplace(key, static_cast<uint32_t>(s_.rootBestM.size()));
+    if (added) {
+      s_.rootBestM.push_back(gM);
+      return it->second;
+    }
+    double& best = s_.rootBestM[it->second];
+    if (gM > best + kPruneSlackM) return UINT32_MAX;
+    best = std::min(best, gM);
+    return it->second;
+  }
+
+  /// Offers the part p0-p1 of `piece` as a node rooted at `root`, reached from polygon `from`.
+  void offer(const Piece& piece, P2 p0, P2 p1, const Root& root, PolyRef from, uint32_t parent, uint8_t fanDepth) {
+    OptimalNode node;
+    node.root = root.pos;
+    node.gM = root.gM;
+    node.rootId = root.id;
+    node.next = piece.target;
+    node.from = from;
+    node.parent = parent;
+    if (distToSegment(root.pos, p0, p1) < optimal::kSameM) {  // the root sees all of the polygon beyond
+      if (fanDepth >= kMaxFanDepth || optimal::dist(p0, p1) < optimal::kSameM) return;
+      node.a = p0;
+      node.b = p1;
+      node.fan = true;
+      node.boundFrom = root.boundFrom;
+      node.boundSign = root.boundSign;
+      node.fanDepth = static_cast<uint8_t>(fanDepth + 1);
+      node.fM = root.gM + optimal::dist(root.pos, goal_);
+      push(node);
+      return;
+    }
+    const bool point = optimal::dist(p0, p1) < optimal::kSameM;
+    auto endHeight = [&](P2 p, float& y) {
+      if (optimal::dist(p, piece.a) < optimal::kSameM) return y = piece.aY, true;
+      if (optimal::dist(p, piece.b) < optimal::kSameM) return y = piece.bY, true;
+      return false;
+    };
+    float y0 = 0, y1 = 0;
+    bool turn0 = endHeight(p0, y0), turn1 = endHeight(p1, y1);
+    if (point ? !turn0 : optimal::collinear(p0, p1, root.pos)) return;  // sees nothing beyond
+    if (optimal::orient(root.pos, p0, p1) < 0) std::swap(p0, p1), std::swap(y0, y1), std::swap(turn0, turn1);
+    node.a = p0;
+    node.b = p1;
+    node.aY = y0;
+    node.bY = y1;
+    node.aTurn = turn0;
+    node.bTurn = turn1;
+    node.fM = root.gM + optimal::viaIntervalM(root.pos, p0, p1, goal_);
+    push(node);
+  }
+
+  void push(const OptimalNode& node) {
+    if (maxNodes_ != 0 && s_.nodes.size() >= maxNodes_) {
+      budgetHit_ = true;
+      return;
+    }
+    const auto index = static_cast<uint32_t>(s_.nodes.size());
+    s_.nodes.push_back(node);
+    s_.open.push_back(OptimalScratch::Open{node.fM, node.gM, index});
+    std::push_heap(s_.open.begin(), s_.open.end(), later);
+  }
+
+  /// Heap order: least f first, then the longer g (nearer the goal).
+  static bool later(const OptimalScratch::Open& x, const OptimalScratch::Open& y) {
+    return x.fM > y.fM || (x.fM == y.fM && x.gM < y.gM);
+  }
+
+  uint32_t popOpen() {
+    std::pop_heap(s_.open.begin(), s_.open.end(), later);
+    const uint32_t index = s_.open.back().node;
+    s_.open.pop_back();
+    return index;
+  }
+
+  void expand(uint32_t index) {
+    const OptimalNode node = s_.nodes[index];  // a copy: offering grows the node vector
+    if (node.next == endRef_) offerGoal(node, index);
+    piecesOf(node.next, node.from);
+    if (node.fan) {  // the root lies on the polygon's boundary: all of it (on the bound's side) is in sight
+      const Root root{node.root, 0, node.gM, node.rootId, node.boundFrom, node.boundSign};
+      for (const Piece& piece : pieces_) {
+        if (node.next == startRef_ && node.boundSign == 0) break;  // round the start: back where it began
+        P2 p0 = piece.a, p1 = piece.b;
+        if (node.boundSign != 0 && !optimal::clipToHalfPlane(node.boundFrom, node.root, node.boundSign, p0, p1))
+          continue;
+        offer(piece, p0, p1, root, node.next, index, node.fanDepth);
+      }
+      return;
+    }
+    const Root root{node.root, 0, node.gM, node.rootId};
+    Root rootA{node.a, node.aY, node.gM + optimal::dist(node.root, node.a), UINT32_MAX, node.root, -1};
+    Root rootB{node.b, node.bY, node.gM + optimal::dist(node.root, node.b), UINT32_MAX, node.root, 1};
+    if (node.aTurn) rootA.id = rootIdOf(rootA.pos, rootA.y, rootA.gM);
+    if (node.bTurn) rootB.id = rootIdOf(rootB.pos, rootB.y, rootB.gM);
+    const bool pointInterval = optimal::dist(node.a, node.b) < optimal::kSameM;
+    for (const Piece& piece : pieces_) {
+      P2 p0 = piece.a, p1 = piece.b;  // inside the cone: the root sees it (a point interval's ray: its turns cover it)
+      if (!pointInterval && optimal::clipToHalfPlane(node.root, node.a, 1, p0, p1) &&
+          optimal::clipToHalfPlane(node.root, node.b, -1, p0, p1)) {
+        offer(piece, p0, p1, root, node.next, index, 0);
+      }
+      p0 = piece.a, p1 = piece.b;  // beyond the ray through a: round a
+      if (rootA.id != UINT32_MAX && optimal::clipToHalfPlane(node.root, node.a, -1, p0, p1)) {
+        offer(piece, p0, p1, rootA, node.next, index, 0);
+      }
+      p0 = piece.a, p1 = piece.b;  // beyond the ray through b: round b
+      if (rootB.id != UINT32_MAX && optimal::clipToHalfPlane(node.root, node.b, 1, p0, p1)) {
+        offer(piece, p0, p1, rootB, node.next, index, 0);
+      }
+    }
+  }
+
+  /// The end node of the paths through `node` into the end polygon: straight to the goal when
+  /// the root sees it through the interval, else round the nearer interval end (the polygon is
+  /// convex, so the goal is in sight from any point of its boundary).
+  void offerGoal(const OptimalNode& node, uint32_t index) {
+    double lengthM = node.gM + optimal::dist(node.root, goal_);
+    if (!node.fan) {
+      const double sideA = optimal::orient(node.root, node.a, goal_), sideB = optimal::orient(node.root, node.b, goal_);
+      if (sideA < 0) {
+        lengthM = node.gM + optimal::dist(node.root, node.a) + optimal::dist(node.a, goal_);
+      } else if (sideB > 0) {
+        lengthM = node.gM + optimal::dist(node.root, node.b) + optimal::dist(node.b, goal_);
+      }
+    }
+    OptimalNode end = node;
+    end.goal = true;
+    end.gM = end.fM = lengthM;
+    end.parent = index;
+    push(end);
+  }
+
+  /// The created node whose heuristic part (f - g) is least: nearest the goal.
+  uint32_t nearestToGoal() const {
+    uint32_t best = 0;
+    for (uint32_t i = 1; i < s_.nodes.size(); ++i) {
+      if (s_.nodes[i].fM - s_.nodes[i].gM < s_.nodes[best].fM - s_.nodes[best].gM) best = i;
+    }
+    return best;
+  }
+
+  /// startRef, then the polygon beyond each node's interval from the first node to `last`.
+  void writeCorridor(PolyRef startRef, uint32_t last, std::vector<PolyRef>& corridor) {
+    s_.chain.clear();
+    for (uint32_t i = last; i != UINT32_MAX; i = s_.nodes[i].parent) {
+      if (!s_.nodes[i].goal) s_.chain.push_back(i);
+    }
+    corridor.clear();
+    corridor.push_back(startRef);
+    for (size_t k = s_.chain.size(); k-- > 0;) corridor.push_back(s_.nodes[s_.chain[k]].next);
+  }
+
+  const Snapshot& snapshot_;
+  OptimalScratch& s_;
+  const QueryFilter& filter_;
+  const PolyRef endRef_;
+  const P2 goal_;
+  const uint32_t maxNodes_;
+  bool budgetHit_ = false;
+  PolyRef startRef_;
+  std::vector<Piece> pieces_;
+};
+
+}  // namespace
+
+OptimalOutcome searchOptimal(const Snapshot& snapshot, OptimalScratch& scratch, const QueryFilter& filter,
+                             PolyRef startRef, const Vec3& startPos, PolyRef endRef, const Vec3& endPos,
+                             uint32_t maxNodes, std::vector<PolyRef>& corridor) {
+  OptimalSearch search(snapshot, scratch, filter, endRef, endPos, maxNodes);
+  return search.run(startRef, startPos, corridor);
+}
+
+}  // namespace nav::runtime
