@@ -69,7 +69,7 @@ class OptimalSearch {
     Root start{xzOf(startPos), startPos.y, 0, 0};
     start.id = rootIdOf(start.pos, start.y, 0);
     piecesOf(startRef, PolyRef{});
-    for (const Piece& piece : pieces_) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0);
+    for (const Piece& piece : pieces_) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0, true);
     OptimalOutcome outcome;
     while (!s_.open.empty() && !budgetHit_) {
       const uint32_t index = popOpen();
@@ -97,6 +97,11 @@ class OptimalSearch {
   /// The pieces of polygon `ref` onto polygons the filter passes, but those onto `skip`.
   void piecesOf(PolyRef ref, PolyRef skip) {
     pieces_.clear();
+    const PolyView p = view(snapshot_, ref);
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(*p.tile, *p.poly, verts);
+    centroid_ = P2{};
+    for (int i = 0; i < count; ++i) centroid_ = centroid_ + optimal::scaled(xzOf(verts[i]), 1.0 / count);
     const detail::SlotEntry& entry = detail::dataOf(snapshot_).slots()[slotOf(ref)];
     forEachNeighbourPoly(snapshot_, entry, ref,
                          [&](PolyRef next, const Poly& poly, uint32_t, int, const Vec3& a, const Vec3& b) {
@@ -121,8 +126,11 @@ class OptimalSearch {
     return it->second;
   }
 
-  /// Offers the part p0-p1 of `piece` as a node rooted at `root`, reached from polygon `from`.
-  void offer(const Piece& piece, P2 p0, P2 p1, const Root& root, PolyRef from, uint32_t parent, uint8_t fanDepth) {
+  /// Offers the part p0-p1 of `piece` as a node rooted at `root`, reached from polygon `from`
+  /// (the polygon piecesOf read last). `rootOnBoundary`: the root lies in or on `from`, so it sees
+  /// all of its boundary.
+  void offer(const Piece& piece, P2 p0, P2 p1, const Root& root, PolyRef from, uint32_t parent, uint8_t fanDepth,
+             bool rootOnBoundary) {
     OptimalNode node;
     node.root = root.pos;
     node.gM = root.gM;
@@ -150,7 +158,11 @@ class OptimalSearch {
     };
     float y0 = 0, y1 = 0;
     bool turn0 = endHeight(p0, y0), turn1 = endHeight(p1, y1);
-    if (point ? !turn0 : optimal::collinear(p0, p1, root.pos)) return;  // sees nothing beyond
+    if (point && !turn0) return;                           // sees nothing beyond
+    if (!point && optimal::collinear(p0, p1, root.pos)) {  // along the piece's line: turn at its near end
+      if (rootOnBoundary) turnAtNearEnd(piece, root, from, parent);
+      return;
+    }
     if (optimal::orient(root.pos, p0, p1) < 0) std::swap(p0, p1), std::swap(y0, y1), std::swap(turn0, turn1);
     node.a = p0;
     node.b = p1;
@@ -160,6 +172,18 @@ class OptimalSearch {
     node.bTurn = turn1;
     node.fM = root.gM + optimal::viaIntervalM(root.pos, p0, p1, goal_);
     push(node);
+  }
+
+  /// The root, on `from`'s boundary on the line of `piece` (which it does not touch), sees the
+  /// piece's near end along that line: the path may turn there into the piece's polygon, on the
+  /// side of the line away from `from` (centroid_).
+  void turnAtNearEnd(const Piece& piece, const Root& root, PolyRef from, uint32_t parent) {
+    const bool aNear = optimal::dist(root.pos, piece.a) <= optimal::dist(root.pos, piece.b);
+    Root turn{aNear ? piece.a : piece.b, aNear ? piece.aY : piece.bY, 0, 0, root.pos, 0};
+    turn.gM = root.gM + optimal::dist(root.pos, turn.pos);
+    turn.boundSign = optimal::orient(root.pos, turn.pos, centroid_) > 0 ? -1 : 1;
+    turn.id = rootIdOf(turn.pos, turn.y, turn.gM);
+    if (turn.id != UINT32_MAX) offer(piece, piece.a, piece.b, turn, from, parent, 0, false);
   }
 
   void push(const OptimalNode& node) {
@@ -196,7 +220,7 @@ class OptimalSearch {
         P2 p0 = piece.a, p1 = piece.b;
         if (node.boundSign != 0 && !optimal::clipToHalfPlane(node.boundFrom, node.root, node.boundSign, p0, p1))
           continue;
-        offer(piece, p0, p1, root, node.next, index, node.fanDepth);
+        offer(piece, p0, p1, root, node.next, index, node.fanDepth, true);
       }
       return;
     }
@@ -210,15 +234,15 @@ class OptimalSearch {
       P2 p0 = piece.a, p1 = piece.b;  // inside the cone: the root sees it (a point interval's ray: its turns cover it)
       if (!pointInterval && optimal::clipToHalfPlane(node.root, node.a, 1, p0, p1) &&
           optimal::clipToHalfPlane(node.root, node.b, -1, p0, p1)) {
-        offer(piece, p0, p1, root, node.next, index, 0);
+        offer(piece, p0, p1, root, node.next, index, 0, false);
       }
       p0 = piece.a, p1 = piece.b;  // beyond the ray through a: round a
       if (rootA.id != UINT32_MAX && optimal::clipToHalfPlane(node.root, node.a, -1, p0, p1)) {
-        offer(piece, p0, p1, rootA, node.next, index, 0);
+        offer(piece, p0, p1, rootA, node.next, index, 0, true);
       }
       p0 = piece.a, p1 = piece.b;  // beyond the ray through b: round b
       if (rootB.id != UINT32_MAX && optimal::clipToHalfPlane(node.root, node.b, 1, p0, p1)) {
-        offer(piece, p0, p1, rootB, node.next, index, 0);
+        offer(piece, p0, p1, rootB, node.next, index, 0, true);
       }
     }
   }
@@ -271,6 +295,7 @@ class OptimalSearch {
   const uint32_t maxNodes_;
   bool budgetHit_ = false;
   PolyRef startRef_;
+  P2 centroid_;  // of the polygon piecesOf read last
   std::vector<Piece> pieces_;
 };
 

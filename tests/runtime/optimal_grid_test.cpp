@@ -159,7 +159,7 @@ double visibilityGraphLength(const GridLevel& level, P s, P g) {
 TEST_CASE("optimal: lengths equal the visibility graph's on grid levels with holes", "[runtime][optimal]") {
   std::mt19937 rng(21);
   int compared = 0, shorter = 0;
-  for (int levelIndex = 0; levelIndex < 7; ++levelIndex) {
+  for (int levelIndex = 0; levelIndex < 30; ++levelIndex) {
     const GridLevel level = randomLevel(rng);
     const auto mesh = meshOf(level);
     NavQuery query(*mesh);
