@@ -36,6 +36,7 @@ struct BenchQueryOptions {
   int threads = 1;
   int repeat = 5;
   bool json = false;
+  bool optimal = false;
 };
 
 /// One thread's query context and buffers, reused for every query.
@@ -47,7 +48,7 @@ struct QueryKernel {
     const runtime::NearestPoly from = query.findNearestPoly(pair.start, filter);
     const runtime::NearestPoly to = query.findNearestPoly(pair.end, filter);
     if (from.status != runtime::QueryStatus::Ok || to.status != runtime::QueryStatus::Ok) return false;
-    const runtime::PathResult path = query.findPath(from.ref, to.ref, from.point, to.point, filter, corridor);
+    const runtime::PathResult path = query.findPath(from.ref, to.ref, from.point, to.point, filter, corridor, options);
     if (!runtime::hasResult(path.status) || corridor.empty()) return false;
     query.findStraightPath(from.point, to.point, corridor, corners);  // clamps the end onto the last polygon
     return path.complete();
@@ -55,6 +56,7 @@ struct QueryKernel {
 
   runtime::NavQuery query;
   runtime::QueryFilter filter;
+  runtime::PathOptions options;  // optimal from --optimal
   std::vector<runtime::PolyRef> corridor;
   std::vector<runtime::PathCorner> corners;
 };
@@ -76,6 +78,7 @@ int runBenchQuery(const BenchQueryOptions& options) {
 
   auto worker = [&](size_t index) {
     QueryKernel kernel(*mesh.value());
+    kernel.options.optimal = options.optimal;
     size_t completed = 0;
     for (const QueryPair& pair : pairs) completed += kernel.run(pair) ? 1 : 0;  // warm-up, untimed
     if (index == 0) complete = completed;
@@ -127,6 +130,8 @@ Subcommand addBenchQuery(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--threads", options->threads, "query threads sharing the mesh (default 1)")->check(CLI::Range(1, 256));
   sub->add_option("--repeat", options->repeat, "passes over the pairs (default 5)")->check(CLI::Range(1, 100000));
+  sub->add_flag("--optimal", options->optimal,
+                "time the optimal any-angle search (PathOptions::optimal) instead of A*");
   sub->add_flag("--json", options->json, "print {queries, threads, median_us, p99_us, queries_per_s} on stdout");
   return Subcommand{sub, [options] { return runBenchQuery(*options); }};
 }

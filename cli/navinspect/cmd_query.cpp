@@ -34,6 +34,7 @@ struct QueryOptions {
   std::string smooth = "none";
   std::vector<std::string> closedDoors;
   bool json = false;
+  bool optimal = false;
 };
 
 runtime::SmoothQuality smoothQualityOf(const std::string& name) {
@@ -79,6 +80,7 @@ int runQuery(const QueryOptions& options) {
   runtime::PathRequest request;
   request.halfExtents = extents.value();
   request.modifiers.smooth = smoothQualityOf(options.smooth);
+  request.optimal = options.optimal;
   nlohmann::json out = nlohmann::json::array();
   for (size_t i = 0; i < pairs.value().size(); ++i) {
     request.start = pairs.value()[i].start;
@@ -109,6 +111,8 @@ Subcommand addQueryCommand(CLI::App& app) {
   sub->add_option("--close-door", options->closedDoors, "close this door (by name) before the queries; repeatable")
       ->take_all()
       ->expected(1);
+  sub->add_flag("--optimal", options->optimal,
+                "the shortest any-angle path (PathOptions::optimal; uniform area costs, else the default search)");
   sub->add_flag("--json", options->json,
                 "print a JSON array, one {found, complete, length_m, corridor_polygons, nodes, points} a line");
   return Subcommand{sub, [options] { return runQuery(*options); }};

@@ -8,7 +8,7 @@
 #include "optimal_search.h"
 
 #include <algorithm>
-#include <bit>
+#include <cmath>
 
 #include "mesh_access.h"
 
@@ -113,8 +113,7 @@ class OptimalSearch {
   /// The id of the root at (pos, y) reached with length gM, or UINT32_MAX when it was reached
   /// shorter before (pruned).
   uint32_t rootIdOf(P2 pos, float y, double gM) {
-    const OptimalScratch::RootKey key{std::bit_cast<uint32_t>(static_cast<float>(pos.x)), std::bit_cast<uint32_t>(y),
-                                      std::bit_cast<uint32_t>(static_cast<float>(pos.z))};
+    const OptimalScratch::RootKey key{std::llround(pos.x * 1e4), std::llround(y * 10.0), std::llround(pos.z * 1e4)};
     const auto [it, added] = s_.rootIds.try_emplace(key, static_cast<uint32_t>(s_.rootBestM.size()));
     if (added) {
       s_.rootBestM.push_back(gM);

@@ -58,9 +58,10 @@ struct OptimalScratch {
   };
   std::vector<Open> open;
   std::vector<double> rootBestM;  ///< per root id: the least g it was reached with
-  /// Root id by the root's 3D position bits (roots on different floors stay apart).
+  /// Root id by the root's position rounded to 0.1 mm in XZ and 0.1 m in height (one corner
+  /// seen from two tiles is one root; roots on different floors stay apart).
   struct RootKey {
-    uint32_t x, y, z;
+    int64_t x, y, z;
     friend bool operator==(const RootKey&, const RootKey&) = default;
   };
   struct RootKeyHash {

@@ -92,6 +92,7 @@ PathResponse runOnce(NavQuery& query, const PathRequest& request) {
 
   PathOptions options;
   options.maxNodes = request.maxNodes;
+  options.optimal = request.optimal;
   options.costOverlay = request.costOverlay.get();
   const PathResult search = query.findPath(from.ref, goal.ref, from.point, goal.point, request.filter,
                                            response.corridor, options);

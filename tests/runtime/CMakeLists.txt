@@ -40,6 +40,7 @@ nav_add_test(nav_tests_runtime
     detail_ranges_test.cpp
     nearest_layers_test.cpp
     optimal_grid_test.cpp
+    optimal_level_test.cpp
     open_list_test.cpp
     poly_cost_test.cpp
     search_test.cpp

@@ -40,6 +40,7 @@ struct PathRequest {
   QueryFilter filter;        ///< polygons the agent may use and their costs
   PathModifiers modifiers;   ///< post-processing
   uint32_t maxNodes = 0;     ///< A* node budget, 0 = unlimited (hit: a partial path)
+  bool optimal = false;      ///< the shortest any-angle path (PathOptions::optimal)
   /// Extra cost per metre per polygon for A* (poly_cost.h); null = area costs only. Shared and
   /// immutable, so a request carries it to a QueryService worker safely.
   std::shared_ptr<const PolyCostOverlay> costOverlay;
