@@ -39,6 +39,7 @@ nav_add_test(nav_tests_runtime
     geometry_test.cpp
     detail_ranges_test.cpp
     nearest_layers_test.cpp
+    optimal_baked_test.cpp
     optimal_grid_test.cpp
     optimal_level_test.cpp
     open_list_test.cpp
