@@ -44,6 +44,21 @@ Vec3 closestOn(const Snapshot& snapshot, PolyRef ref, const Vec3& pos) {
   return closestPointOn(view(snapshot, ref), pos, overPoly);
 }
 
+/// True when the straight segment start -> end stays on the polygons the filter passes and reaches
+/// endRef (the shortest path there is): `polys` then holds the polygons it crosses.
+bool straightSegment(const Snapshot& snapshot, PolyRef startRef, PolyRef endRef, const Vec3& start, const Vec3& end,
+                     const QueryFilter& filter, std::vector<PolyRef>& polys) {
+  polys.resize(std::max<size_t>(polys.size(), 64));
+  RaycastResult ray = raycastOn(snapshot, startRef, start, end, filter, polys, nullptr, HitHeight::OnSegment);
+  if (ray.status == QueryStatus::BufferTooSmall) {
+    polys.resize(ray.polysNeeded);
+    ray = raycastOn(snapshot, startRef, start, end, filter, polys, nullptr, HitHeight::OnSegment);
+  }
+  if (ray.status != QueryStatus::Ok || ray.hit || ray.lastPoly != endRef) return false;
+  polys.resize(ray.polyCount);
+  return true;
+}
+
 /// Copies `polys` into the caller's span and sets the counts and the status.
 void writeResult(const std::vector<PolyRef>& polys, std::span<PolyRef> corridor, PathResult& result) {
   result.polysNeeded = polys.size();
@@ -77,8 +92,12 @@ PathResult NavQuery::findOptimalPath(const Snapshot& snapshot, const QueryFilter
       polys.assign(1, startRef);
       outcome.reached = true;
     } else if (mayReach && filter.passes(*view(snapshot, endRef).poly)) {
-      outcome = searchOptimal(snapshot, scratch.optimal, filter, startRef, start, endRef,
-                              closestOn(snapshot, endRef, endPos), options.maxNodes, polys);
+      const Vec3 end = closestOn(snapshot, endRef, endPos);
+      outcome.reached = straightSegment(snapshot, startRef, endRef, start, end, filter, polys);
+      if (!outcome.reached) {
+        outcome =
+            searchOptimal(snapshot, scratch.optimal, filter, startRef, start, endRef, end, options.maxNodes, polys);
+      }
     }
     result.nodesTouched = outcome.nodes;
     if (outcome.budgetHit) result.partialReason = PartialReason::NodeBudget;

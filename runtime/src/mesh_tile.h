@@ -112,6 +112,9 @@ struct MeshTile {
   std::vector<PolyLinks> polyLinks;
   /// Every polygon's internal neighbours, grouped by polygon, in edge order.
   std::vector<InternalLink> internalLinks;
+  /// Per vertex: 1 when every polygon edge at it is an internal link (no wall, no tile-border
+  /// edge): polygons close round it, so no path turns there (the optimal search's corners).
+  std::vector<uint8_t> innerVerts;
   /// The connected components of its polygons within the tile.
   TileParts parts;
   /// The detail triangles' ranges and grids, which surface lookups read first.

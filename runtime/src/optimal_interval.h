@@ -24,7 +24,10 @@ inline P2 scaled(P2 a, double s) { return {a.x * s, a.z * s}; }
 inline double cross(P2 a, P2 b) { return a.x * b.z - a.z * b.x; }
 inline double dot(P2 a, P2 b) { return a.x * b.x + a.z * b.z; }
 /// Euclidean distance, metres.
-inline double dist(P2 a, P2 b) { return std::hypot(a.x - b.x, a.z - b.z); }
+inline double dist(P2 a, P2 b) {
+  const double dx = a.x - b.x, dz = a.z - b.z;
+  return std::sqrt(dx * dx + dz * dz);
+}
 /// Twice the signed area of triangle (o, a, b): > 0 when b lies counter-clockwise of a seen from o.
 inline double orient(P2 o, P2 a, P2 b) { return cross(a - o, b - o); }
 

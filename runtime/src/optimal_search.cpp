@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
+#include "islands.h"
 #include "mesh_access.h"
 
 namespace nav::runtime {
@@ -20,13 +22,7 @@ using optimal::P2;
 
 P2 xzOf(const Vec3& v) { return {v.x, v.z}; }
 
-/// One portal piece of a polygon: a-b (an edge, or the part of it one cross-tile link covers)
-/// opening onto `target`, which the filter passes.
-struct Piece {
-  P2 a, b;
-  float aY = 0, bY = 0;
-  PolyRef target;
-};
+using Piece = OptimalScratch::Piece;
 
 /// Fan nodes in a row round one root are bounded (a vertex has few polygons round it).
 constexpr uint8_t kMaxFanDepth = 16;
@@ -60,16 +56,25 @@ class OptimalSearch {
                 const Vec3& endPos, uint32_t maxNodes)
       : snapshot_(snapshot), s_(scratch), filter_(filter), endRef_(endRef), goal_(xzOf(endPos)), maxNodes_(maxNodes) {}
 
+  /// Whether closed-round vertices are known not to be corners: when the filter passes every
+  /// polygon of the start's island (else a polygon it rejects may touch any vertex).
+  void knowCorners(PolyRef startRef) {
+    const detail::IslandTable* islands = detail::dataOf(snapshot_).islands();
+    innerExact_ =
+        islands != nullptr && islands->acceptsAll(islands->islandOf(snapshot_, startRef), filter_.usableAreaMask(),
+                                                  filter_.includeFlags, filter_.excludeFlags);
+  }
+
   OptimalOutcome run(PolyRef startRef, const Vec3& startPos, std::vector<PolyRef>& corridor) {
     s_.nodes.clear();
     s_.open.clear();
     s_.rootBestM.clear();
-    s_.rootIds.clear();
+    beginRoots();
     startRef_ = startRef;
     Root start{xzOf(startPos), startPos.y, 0, 0};
     start.id = rootIdOf(start.pos, start.y, 0);
     piecesOf(startRef, PolyRef{});
-    for (const Piece& piece : pieces_) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0, true);
+    for (const Piece& piece : s_.pieces) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0, true);
     OptimalOutcome outcome;
     while (!s_.open.empty() && !budgetHit_) {
       const uint32_t index = popOpen();
@@ -96,33 +101,74 @@ class OptimalSearch {
  private:
   /// The pieces of polygon `ref` onto polygons the filter passes, but those onto `skip`.
   void piecesOf(PolyRef ref, PolyRef skip) {
-    pieces_.clear();
-    const PolyView p = view(snapshot_, ref);
-    Vec3 verts[geo::kMaxVerts];
-    const int count = geo::polyVerts(*p.tile, *p.poly, verts);
-    centroid_ = P2{};
-    for (int i = 0; i < count; ++i) centroid_ = centroid_ + optimal::scaled(xzOf(verts[i]), 1.0 / count);
+    s_.pieces.clear();
+    piecesRef_ = ref;
     const detail::SlotEntry& entry = detail::dataOf(snapshot_).slots()[slotOf(ref)];
+    const std::vector<Vec3>& verts = entry.tile->data.verts;
+    const std::vector<uint8_t>& inner = entry.tile->innerVerts;
+    // An internal link's ends are the tile's own vertices (a cross-tile link's are interpolated):
+    // one closed round by polygons is no corner, when every polygon round it passes the filter.
+    auto corner = [&](const Vec3& v) {
+      const std::less<const Vec3*> before;
+      if (!innerExact_ || before(&v, verts.data()) || !before(&v, verts.data() + verts.size())) return true;
+      const auto index = static_cast<size_t>(&v - verts.data());
+      return index >= inner.size() || inner[index] == 0;
+    };
     forEachNeighbourPoly(snapshot_, entry, ref,
                          [&](PolyRef next, const Poly& poly, uint32_t, int, const Vec3& a, const Vec3& b) {
                            if (next == skip || !filter_.passes(poly)) return;
-                           pieces_.push_back(Piece{xzOf(a), xzOf(b), a.y, b.y, next});
+                           s_.pieces.push_back(Piece{xzOf(a), xzOf(b), a.y, b.y, next, corner(a), corner(b)});
                          });
   }
 
   /// The id of the root at (pos, y) reached with length gM, or UINT32_MAX when it was reached
   /// shorter before (pruned).
   uint32_t rootIdOf(P2 pos, float y, double gM) {
-    const OptimalScratch::RootKey key{std::llround(pos.x * 1e4), std::llround(y * 10.0), std::llround(pos.z * 1e4)};
-    const auto [it, added] = s_.rootIds.try_emplace(key, static_cast<uint32_t>(s_.rootBestM.size()));
-    if (added) {
-      s_.rootBestM.push_back(gM);
-      return it->second;
+    if (2 * (s_.rootBestM.size() + 1) > s_.rootSlots.size()) growRoots();
+    const int64_t x = std::llround(pos.x * 1e4), h = std::llround(y * 10.0), z = std::llround(pos.z * 1e4);
+    const size_t mask = s_.rootSlots.size() - 1;
+    for (size_t i = hashOf(x, h, z) & mask;; i = (i + 1) & mask) {
+      OptimalScratch::RootSlot& slot = s_.rootSlots[i];
+      if (slot.stamp != s_.stamp) {  // not known: a new root
+        slot = OptimalScratch::RootSlot{x, h, z, static_cast<uint32_t>(s_.rootBestM.size()), s_.stamp};
+        s_.rootBestM.push_back(gM);
+        return slot.id;
+      }
+      if (slot.x != x || slot.y != h || slot.z != z) continue;
+      double& best = s_.rootBestM[slot.id];
+      if (gM > best + kPruneSlackM) return UINT32_MAX;
+      best = std::min(best, gM);
+      return slot.id;
     }
-    double& best = s_.rootBestM[it->second];
-    if (gM > best + kPruneSlackM) return UINT32_MAX;
-    best = std::min(best, gM);
-    return it->second;
+  }
+
+  static size_t hashOf(int64_t x, int64_t y, int64_t z) {
+    const uint64_t h = static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^
+                       static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4Full ^
+                       static_cast<uint64_t>(z) * 0x165667B19E3779F9ull;
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+
+  /// Empties the root table (a new stamp; the slots are cleared when the stamp wraps).
+  void beginRoots() {
+    if (s_.rootSlots.empty()) s_.rootSlots.resize(256);
+    if (++s_.stamp == 0) {
+      std::fill(s_.rootSlots.begin(), s_.rootSlots.end(), OptimalScratch::RootSlot{});
+      s_.stamp = 1;
+    }
+  }
+
+  /// Doubles the root table, keeping this search's roots.
+  void growRoots() {
+    std::vector<OptimalScratch::RootSlot> old(s_.rootSlots.size() * 2);
+    old.swap(s_.rootSlots);
+    const size_t mask = s_.rootSlots.size() - 1;
+    for (const OptimalScratch::RootSlot& slot : old) {
+      if (slot.stamp != s_.stamp) continue;
+      size_t i = hashOf(slot.x, slot.y, slot.z) & mask;
+      while (s_.rootSlots[i].stamp == s_.stamp) i = (i + 1) & mask;
+      s_.rootSlots[i] = slot;
+    }
   }
 
   /// Offers the part p0-p1 of `piece` as a node rooted at `root`, reached from polygon `from`
@@ -150,9 +196,9 @@ class OptimalSearch {
       return;
     }
     const bool point = optimal::dist(p0, p1) < optimal::kSameM;
-    auto endHeight = [&](P2 p, float& y) {
-      if (optimal::dist(p, piece.a) < optimal::kSameM) return y = piece.aY, true;
-      if (optimal::dist(p, piece.b) < optimal::kSameM) return y = piece.bY, true;
+    auto endHeight = [&](P2 p, float& y) {  // a piece end the path may turn round
+      if (optimal::dist(p, piece.a) < optimal::kSameM) return y = piece.aY, piece.aCorner;
+      if (optimal::dist(p, piece.b) < optimal::kSameM) return y = piece.bY, piece.bCorner;
       return false;
     };
     float y0 = 0, y1 = 0;
@@ -175,14 +221,24 @@ class OptimalSearch {
 
   /// The root, on `from`'s boundary on the line of `piece` (which it does not touch), sees the
   /// piece's near end along that line: the path may turn there into the piece's polygon, on the
-  /// side of the line away from `from` (centroid_).
+  /// side of the line away from `from` (the polygon piecesOf read last).
   void turnAtNearEnd(const Piece& piece, const Root& root, PolyRef from, uint32_t parent) {
     const bool aNear = optimal::dist(root.pos, piece.a) <= optimal::dist(root.pos, piece.b);
     Root turn{aNear ? piece.a : piece.b, aNear ? piece.aY : piece.bY, 0, 0, root.pos, 0};
     turn.gM = root.gM + optimal::dist(root.pos, turn.pos);
-    turn.boundSign = optimal::orient(root.pos, turn.pos, centroid_) > 0 ? -1 : 1;
+    turn.boundSign = optimal::orient(root.pos, turn.pos, centroidOf(piecesRef_)) > 0 ? -1 : 1;
     turn.id = rootIdOf(turn.pos, turn.y, turn.gM);
     if (turn.id != UINT32_MAX) offer(piece, piece.a, piece.b, turn, from, parent, 0, false);
+  }
+
+  /// The mean of polygon `ref`'s corners in XZ (a point inside it).
+  P2 centroidOf(PolyRef ref) const {
+    const PolyView p = view(snapshot_, ref);
+    Vec3 verts[geo::kMaxVerts];
+    const int count = geo::polyVerts(*p.tile, *p.poly, verts);
+    P2 sum;
+    for (int i = 0; i < count; ++i) sum = sum + xzOf(verts[i]);
+    return optimal::scaled(sum, 1.0 / count);
   }
 
   void push(const OptimalNode& node) {
@@ -214,7 +270,7 @@ class OptimalSearch {
     piecesOf(node.next, node.from);
     if (node.fan) {  // the root lies on the polygon's boundary: all of it (on the bound's side) is in sight
       const Root root{node.root, 0, node.gM, node.rootId, node.boundFrom, node.boundSign};
-      for (const Piece& piece : pieces_) {
+      for (const Piece& piece : s_.pieces) {
         if (node.next == startRef_ && node.boundSign == 0) break;  // round the start: back where it began
         P2 p0 = piece.a, p1 = piece.b;
         if (node.boundSign != 0 && !optimal::clipToHalfPlane(node.boundFrom, node.root, node.boundSign, p0, p1))
@@ -229,7 +285,7 @@ class OptimalSearch {
     if (node.aTurn) rootA.id = rootIdOf(rootA.pos, rootA.y, rootA.gM);
     if (node.bTurn) rootB.id = rootIdOf(rootB.pos, rootB.y, rootB.gM);
     const bool pointInterval = optimal::dist(node.a, node.b) < optimal::kSameM;
-    for (const Piece& piece : pieces_) {
+    for (const Piece& piece : s_.pieces) {
       P2 p0 = piece.a, p1 = piece.b;  // inside the cone: the root sees it (a point interval's ray: its turns cover it)
       if (!pointInterval && optimal::clipToHalfPlane(node.root, node.a, 1, p0, p1) &&
           optimal::clipToHalfPlane(node.root, node.b, -1, p0, p1)) {
@@ -294,8 +350,8 @@ class OptimalSearch {
   const uint32_t maxNodes_;
   bool budgetHit_ = false;
   PolyRef startRef_;
-  P2 centroid_;  // of the polygon piecesOf read last
-  std::vector<Piece> pieces_;
+  PolyRef piecesRef_;
+  bool innerExact_ = false;  // see knowCorners  // the polygon piecesOf read last
 };
 
 }  // namespace
@@ -304,6 +360,7 @@ OptimalOutcome searchOptimal(const Snapshot& snapshot, OptimalScratch& scratch, 
                              PolyRef startRef, const Vec3& startPos, PolyRef endRef, const Vec3& endPos,
                              uint32_t maxNodes, std::vector<PolyRef>& corridor) {
   OptimalSearch search(snapshot, scratch, filter, endRef, endPos, maxNodes);
+  search.knowCorners(startRef);
   return search.run(startRef, startPos, corridor);
 }
 

@@ -16,7 +16,6 @@
 /// Threading: an OptimalScratch belongs to one NavQuery (one thread), like its other scratch.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "nav/runtime/nav_mesh.h"
@@ -59,18 +58,24 @@ struct OptimalScratch {
   std::vector<Open> open;
   std::vector<double> rootBestM;  ///< per root id: the least g it was reached with
   /// Root id by the root's position rounded to 0.1 mm in XZ and 0.1 m in height (one corner
-  /// seen from two tiles is one root; roots on different floors stay apart).
-  struct RootKey {
-    int64_t x, y, z;
-    friend bool operator==(const RootKey&, const RootKey&) = default;
+  /// seen from two tiles is one root; roots on different floors stay apart): an open-addressing
+  /// table (linear probing), emptied in O(1) by a search stamp.
+  struct RootSlot {
+    int64_t x = 0, y = 0, z = 0;
+    uint32_t id = 0;
+    uint32_t stamp = 0;  // the slot is used when it equals `stamp`
   };
-  struct RootKeyHash {
-    size_t operator()(const RootKey& k) const noexcept {
-      return (uint64_t{k.x} * 0x9E3779B97F4A7C15ull) ^ (uint64_t{k.y} * 0xC2B2AE3D27D4EB4Full) ^
-             (uint64_t{k.z} + (uint64_t{k.x} << 21));
-    }
+  std::vector<RootSlot> rootSlots;
+  uint32_t stamp = 0;
+  /// One portal piece of a polygon: a-b (an edge, or the part of it one cross-tile link covers)
+  /// opening onto `target`, which the filter passes.
+  struct Piece {
+    optimal::P2 a, b;
+    float aY = 0, bY = 0;
+    PolyRef target;
+    bool aCorner = true, bCorner = true;  ///< the end may be a turning point (not a closed-round vertex)
   };
-  std::unordered_map<RootKey, uint32_t, RootKeyHash> rootIds;
+  std::vector<Piece> pieces;    ///< the pieces of the polygon being expanded
   std::vector<uint32_t> chain;  ///< path reconstruction
 };
 

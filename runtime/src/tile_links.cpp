@@ -126,6 +126,21 @@ void linkEdge(const Snapshot& snapshot, const TileData& tile, uint32_t polyIndex
   }
 }
 
+/// MeshTile::innerVerts of `tile`.
+std::vector<uint8_t> innerVertsOf(const TileData& tile) {
+  std::vector<uint8_t> inner(tile.verts.size(), 1);
+  for (const Poly& poly : tile.polys) {
+    for (int e = 0; e < poly.vertCount; ++e) {
+      const uint16_t code = poly.neighbours[e];
+      if (code != kEdgeWall && !isPortal(code)) continue;
+      const uint16_t a = poly.verts[e], b = poly.verts[e + 1 == poly.vertCount ? 0 : e + 1];
+      if (a < inner.size()) inner[a] = 0;
+      if (b < inner.size()) inner[b] = 0;
+    }
+  }
+  return inner;
+}
+
 }  // namespace
 
 std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t contentHash) {
@@ -155,6 +170,7 @@ std::shared_ptr<const detail::MeshTile> makeMeshTile(TileData tile, uint64_t con
       }
     }
   }
+  meshTile->innerVerts = innerVertsOf(tile);
   meshTile->data = std::move(tile);
   meshTile->contentHash = contentHash;
   meshTile->parts = detail::buildTileParts(*meshTile);
