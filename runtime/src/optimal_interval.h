@@ -28,12 +28,20 @@ inline double dist(P2 a, P2 b) {
   const double dx = a.x - b.x, dz = a.z - b.z;
   return std::sqrt(dx * dx + dz * dz);
 }
+/// Squared distance, m^2.
+inline double distSq(P2 a, P2 b) {
+  const double dx = a.x - b.x, dz = a.z - b.z;
+  return dx * dx + dz * dz;
+}
+/// True when a and b are one point (kSameM).
+inline bool same(P2 a, P2 b);
 /// Twice the signed area of triangle (o, a, b): > 0 when b lies counter-clockwise of a seen from o.
 inline double orient(P2 o, P2 a, P2 b) { return cross(a - o, b - o); }
 
 /// Points closer than this are one point, metres: the float vertices of one corner, seen from
 /// two tiles (a cross-tile link's ends are interpolated), differ by about 1e-6 m.
 inline constexpr double kSameM = 1e-5;
+inline bool same(P2 a, P2 b) { return distSq(a, b) < kSameM * kSameM; }
 /// Twice a triangle's area below which its three points count as collinear, m^2 (relative to
 /// the lengths involved: see collinear()).
 inline constexpr double kCollinearRel = 1e-10;

@@ -29,12 +29,12 @@ constexpr uint8_t kMaxFanDepth = 16;
 /// A root reached this much longer than its best is pruned, metres.
 constexpr double kPruneSlackM = 1e-9;
 
-/// Distance from p to segment [a, b], metres.
-double distToSegment(P2 p, P2 a, P2 b) {
+/// Squared distance from p to segment [a, b], m^2.
+double distSqToSegment(P2 p, P2 a, P2 b) {
   const P2 edge = b - a;
   const double lengthSq = optimal::dot(edge, edge);
   const double t = lengthSq > 0 ? std::clamp(optimal::dot(p - a, edge) / lengthSq, 0.0, 1.0) : 0.0;
-  return optimal::dist(p, a + optimal::scaled(edge, t));
+  return optimal::distSq(p, a + optimal::scaled(edge, t));
 }
 
 /// A root candidate: a point with its height, reached with length gM; a turning point keeps the
@@ -183,8 +183,9 @@ class OptimalSearch {
     node.next = piece.target;
     node.from = from;
     node.parent = parent;
-    if (distToSegment(root.pos, p0, p1) < optimal::kSameM) {  // the root sees all of the polygon beyond
-      if (fanDepth >= kMaxFanDepth || optimal::dist(p0, p1) < optimal::kSameM) return;
+    if (distSqToSegment(root.pos, p0, p1) <
+        optimal::kSameM * optimal::kSameM) {  // the root sees all of the polygon beyond
+      if (fanDepth >= kMaxFanDepth || optimal::same(p0, p1)) return;
       node.a = p0;
       node.b = p1;
       node.fan = true;
@@ -195,10 +196,10 @@ class OptimalSearch {
       push(node);
       return;
     }
-    const bool point = optimal::dist(p0, p1) < optimal::kSameM;
+    const bool point = optimal::same(p0, p1);
     auto endHeight = [&](P2 p, float& y) {  // a piece end the path may turn round
-      if (optimal::dist(p, piece.a) < optimal::kSameM) return y = piece.aY, piece.aCorner;
-      if (optimal::dist(p, piece.b) < optimal::kSameM) return y = piece.bY, piece.bCorner;
+      if (optimal::same(p, piece.a)) return y = piece.aY, piece.aCorner;
+      if (optimal::same(p, piece.b)) return y = piece.bY, piece.bCorner;
       return false;
     };
     float y0 = 0, y1 = 0;
@@ -249,16 +250,18 @@ class OptimalSearch {
     const auto index = static_cast<uint32_t>(s_.nodes.size());
     s_.nodes.push_back(node);
     s_.open.push_back(OptimalScratch::Open{node.fM, node.gM, index});
-    std::push_heap(s_.open.begin(), s_.open.end(), later);
+    std::push_heap(s_.open.begin(), s_.open.end(), Later{});
   }
 
   /// Heap order: least f first, then the longer g (nearer the goal).
-  static bool later(const OptimalScratch::Open& x, const OptimalScratch::Open& y) {
-    return x.fM > y.fM || (x.fM == y.fM && x.gM < y.gM);
-  }
+  struct Later {
+    bool operator()(const OptimalScratch::Open& x, const OptimalScratch::Open& y) const {
+      return x.fM > y.fM || (x.fM == y.fM && x.gM < y.gM);
+    }
+  };
 
   uint32_t popOpen() {
-    std::pop_heap(s_.open.begin(), s_.open.end(), later);
+    std::pop_heap(s_.open.begin(), s_.open.end(), Later{});
     const uint32_t index = s_.open.back().node;
     s_.open.pop_back();
     return index;
@@ -284,7 +287,7 @@ class OptimalSearch {
     Root rootB{node.b, node.bY, node.gM + optimal::dist(node.root, node.b), UINT32_MAX, node.root, 1};
     if (node.aTurn) rootA.id = rootIdOf(rootA.pos, rootA.y, rootA.gM);
     if (node.bTurn) rootB.id = rootIdOf(rootB.pos, rootB.y, rootB.gM);
-    const bool pointInterval = optimal::dist(node.a, node.b) < optimal::kSameM;
+    const bool pointInterval = optimal::same(node.a, node.b);
     for (const Piece& piece : s_.pieces) {
       P2 p0 = piece.a, p1 = piece.b;  // inside the cone: the root sees it (a point interval's ray: its turns cover it)
       if (!pointInterval && optimal::clipToHalfPlane(node.root, node.a, 1, p0, p1) &&
