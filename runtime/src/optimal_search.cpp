@@ -116,9 +116,17 @@ class OptimalSearch {
     };
     forEachNeighbourPoly(snapshot_, entry, ref,
                          [&](PolyRef next, const Poly& poly, uint32_t, int, const Vec3& a, const Vec3& b) {
-                           if (next == skip || !filter_.passes(poly)) return;
+                           if (next == skip || !filter_.passes(poly) || deadEnd(next)) return;
                            s_.pieces.push_back(Piece{xzOf(a), xzOf(b), a.y, b.y, next, corner(a), corner(b)});
                          });
+  }
+
+  /// A polygon other than the end one with a single neighbour: entered, the path cannot go on.
+  bool deadEnd(PolyRef ref) const {
+    if (ref == endRef_) return false;
+    const detail::MeshTile& tile = *detail::dataOf(snapshot_).slots()[slotOf(ref)].tile;
+    const detail::PolyLinks links = tile.polyLinks[polyIndexOf(ref)];
+    return links.count <= 1 && !links.hasPortal;
   }
 
   /// The id of the root at (pos, y) reached with length gM, or UINT32_MAX when it was reached
@@ -243,6 +251,8 @@ class OptimalSearch {
   }
 
   void push(const OptimalNode& node) {
+    if (node.fM >= bestGoalM_) return;  // the goal pops first
+    if (node.goal) bestGoalM_ = node.fM;
     if (maxNodes_ != 0 && s_.nodes.size() >= maxNodes_) {
       budgetHit_ = true;
       return;
@@ -354,7 +364,8 @@ class OptimalSearch {
   bool budgetHit_ = false;
   PolyRef startRef_;
   PolyRef piecesRef_;
-  bool innerExact_ = false;  // see knowCorners  // the polygon piecesOf read last
+  bool innerExact_ = false;      // see knowCorners
+  double bestGoalM_ = INFINITY;  // the shortest goal node pushed  // the polygon piecesOf read last
 };
 
 }  // namespace
