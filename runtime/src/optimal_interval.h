@@ -33,14 +33,13 @@ inline double distSq(P2 a, P2 b) {
   const double dx = a.x - b.x, dz = a.z - b.z;
   return dx * dx + dz * dz;
 }
-/// True when a and b are one point (kSameM).
-inline bool same(P2 a, P2 b);
 /// Twice the signed area of triangle (o, a, b): > 0 when b lies counter-clockwise of a seen from o.
 inline double orient(P2 o, P2 a, P2 b) { return cross(a - o, b - o); }
 
 /// Points closer than this are one point, metres: the float vertices of one corner, seen from
 /// two tiles (a cross-tile link's ends are interpolated), differ by about 1e-6 m.
 inline constexpr double kSameM = 1e-5;
+/// True when a and b are one point (kSameM).
 inline bool same(P2 a, P2 b) { return distSq(a, b) < kSameM * kSameM; }
 /// Twice a triangle's area below which its three points count as collinear, m^2 (relative to
 /// the lengths involved: see collinear()).
@@ -48,8 +47,9 @@ inline constexpr double kCollinearRel = 1e-10;
 
 /// True when p lies on the line through a and b, within rounding.
 inline bool collinear(P2 a, P2 b, P2 p) {
-  const double scale = std::max(dist(a, b), 1e-6) * std::max(dist(a, p), 1e-6);
-  return std::fabs(orient(a, b, p)) <= kCollinearRel * std::max(scale, 1.0);
+  const double scaleSq = std::max(distSq(a, b), 1e-12) * std::max(distSq(a, p), 1e-12);
+  const double area = orient(a, b, p);
+  return area * area <= kCollinearRel * kCollinearRel * std::max(scaleSq, 1.0);
 }
 
 /// The part of segment [p0, p1] where side(p) = orient(o, d, p) * sign >= 0 (a half-plane
@@ -57,7 +57,8 @@ inline bool collinear(P2 a, P2 b, P2 p) {
 /// keeps its side of the segment, so the order along it is kept).
 inline bool clipToHalfPlane(P2 o, P2 d, double sign, P2& p0, P2& p1) {
   const double s0 = orient(o, d, p0) * sign, s1 = orient(o, d, p1) * sign;
-  const double tolerance = 1e-12 * std::max(1.0, dist(o, d) * std::max(dist(o, p0), dist(o, p1)));
+  auto span = [](P2 a, P2 b) { return std::fabs(a.x - b.x) + std::fabs(a.z - b.z); };  // >= the distance
+  const double tolerance = 1e-12 * std::max(1.0, span(o, d) * std::max(span(o, p0), span(o, p1)));
   const bool in0 = s0 >= -tolerance, in1 = s1 >= -tolerance;
   if (in0 && in1) return true;
   if (!in0 && !in1) return false;
