@@ -157,11 +157,66 @@ class OptimalSearch {
     return static_cast<size_t>(h ^ (h >> 29));
   }
 
-  /// Empties the root table (a new stamp; the slots are cleared when the stamp wraps).
+  /// False when an equal node (root, polygon, interval, fan or not) was pushed before; else
+  /// remembers this one.
+  bool firstTime(const OptimalNode& node) {
+    if (2 * (s_.nodeSlotsUsed + 1) > s_.nodeSlots.size()) growNodeSlots();
+    OptimalScratch::NodeSlot key;
+    key.next = node.next.value;
+    key.ax = std::llround(node.a.x * 1e4), key.az = std::llround(node.a.z * 1e4);
+    key.bx = std::llround(node.b.x * 1e4), key.bz = std::llround(node.b.z * 1e4);
+    key.boundX = std::llround(node.boundFrom.x * 1e4), key.boundZ = std::llround(node.boundFrom.z * 1e4);
+    key.gM = node.gM;
+    key.rootId = node.rootId;
+    key.stamp = s_.stamp;
+    key.boundSign = node.boundSign;
+    key.fan = node.fan;
+    const size_t mask = s_.nodeSlots.size() - 1;
+    for (size_t i = nodeHashOf(key) & mask;; i = (i + 1) & mask) {
+      OptimalScratch::NodeSlot& slot = s_.nodeSlots[i];
+      if (slot.stamp != s_.stamp) {
+        slot = key;
+        ++s_.nodeSlotsUsed;
+        return true;
+      }
+      if (slot.next == key.next && slot.ax == key.ax && slot.az == key.az && slot.bx == key.bx && slot.bz == key.bz &&
+          slot.rootId == key.rootId && slot.fan == key.fan && slot.boundSign == key.boundSign &&
+          slot.boundX == key.boundX && slot.boundZ == key.boundZ) {
+        if (key.gM >= slot.gM - kPruneSlackM) return false;
+        slot.gM = key.gM;
+        return true;
+      }
+    }
+  }
+
+  static size_t nodeHashOf(const OptimalScratch::NodeSlot& k) {
+    uint64_t h = k.next * 0x9E3779B97F4A7C15ull;
+    for (const int64_t v : {k.ax, k.az, k.bx, k.bz, k.boundX, k.boundZ, int64_t{k.rootId}})
+      h = (h ^ static_cast<uint64_t>(v)) * 0xC2B2AE3D27D4EB4Full;
+    return static_cast<size_t>(h ^ (h >> 31));
+  }
+
+  /// Doubles the node table, keeping this search's entries.
+  void growNodeSlots() {
+    std::vector<OptimalScratch::NodeSlot> old(std::max<size_t>(256, s_.nodeSlots.size() * 2));
+    old.swap(s_.nodeSlots);
+    const size_t mask = s_.nodeSlots.size() - 1;
+    for (const OptimalScratch::NodeSlot& slot : old) {
+      if (slot.stamp != s_.stamp) continue;
+      size_t i = nodeHashOf(slot) & mask;
+      while (s_.nodeSlots[i].stamp == s_.stamp) i = (i + 1) & mask;
+      s_.nodeSlots[i] = slot;
+    }
+  }
+
+  /// Empties the root and node tables (a new stamp; the slots are cleared when the stamp wraps).
   void beginRoots() {
     if (s_.rootSlots.empty()) s_.rootSlots.resize(256);
+    if (s_.nodeSlots.empty()) s_.nodeSlots.resize(256);
+    s_.nodeSlotsUsed = 0;
     if (++s_.stamp == 0) {
       std::fill(s_.rootSlots.begin(), s_.rootSlots.end(), OptimalScratch::RootSlot{});
+      std::fill(s_.nodeSlots.begin(), s_.nodeSlots.end(), OptimalScratch::NodeSlot{});
       s_.stamp = 1;
     }
   }
@@ -252,6 +307,7 @@ class OptimalSearch {
 
   void push(const OptimalNode& node) {
     if (node.fM >= bestGoalM_) return;  // the goal pops first
+    if (!node.goal && !firstTime(node)) return;
     if (node.goal) bestGoalM_ = node.fM;
     if (maxNodes_ != 0 && s_.nodes.size() >= maxNodes_) {
       budgetHit_ = true;

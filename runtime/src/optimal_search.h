@@ -66,6 +66,20 @@ struct OptimalScratch {
     uint32_t stamp = 0;  // the slot is used when it equals `stamp`
   };
   std::vector<RootSlot> rootSlots;
+  /// The nodes pushed, by root, polygon, interval (ends rounded to 0.1 mm) and a fan's bound: an
+  /// equal node reached another way is pushed again only when its root's length is shorter
+  /// (gM). Same table scheme.
+  struct NodeSlot {
+    uint64_t next = 0;
+    int64_t ax = 0, az = 0, bx = 0, bz = 0, boundX = 0, boundZ = 0;
+    double gM = 0;
+    uint32_t rootId = 0;
+    uint32_t stamp = 0;
+    int8_t boundSign = 0;
+    bool fan = false;
+  };
+  std::vector<NodeSlot> nodeSlots;
+  size_t nodeSlotsUsed = 0;
   uint32_t stamp = 0;
   /// One portal piece of a polygon: a-b (an edge, or the part of it one cross-tile link covers)
   /// opening onto `target`, which the filter passes.
