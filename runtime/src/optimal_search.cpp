@@ -29,6 +29,12 @@ constexpr uint8_t kMaxFanDepth = 16;
 /// A root reached this much longer than its best is pruned, metres.
 constexpr double kPruneSlackM = 1e-9;
 
+/// v x perM rounded to the nearest integer (half away from zero), inline.
+int64_t quantized(double v, double perM) {
+  const double scaled = v * perM;
+  return static_cast<int64_t>(scaled + (scaled >= 0 ? 0.5 : -0.5));
+}
+
 /// Squared distance from p to segment [a, b], m^2.
 double distSqToSegment(P2 p, P2 a, P2 b) {
   const P2 edge = b - a;
@@ -133,7 +139,7 @@ class OptimalSearch {
   /// shorter before (pruned).
   uint32_t rootIdOf(P2 pos, float y, double gM) {
     if (2 * (s_.rootBestM.size() + 1) > s_.rootSlots.size()) growRoots();
-    const int64_t x = std::llround(pos.x * 1e4), h = std::llround(y * 10.0), z = std::llround(pos.z * 1e4);
+    const int64_t x = quantized(pos.x, 1e4), h = quantized(y, 10.0), z = quantized(pos.z, 1e4);
     const size_t mask = s_.rootSlots.size() - 1;
     for (size_t i = hashOf(x, h, z) & mask;; i = (i + 1) & mask) {
       OptimalScratch::RootSlot& slot = s_.rootSlots[i];
@@ -163,9 +169,9 @@ class OptimalSearch {
     if (2 * (s_.nodeSlotsUsed + 1) > s_.nodeSlots.size()) growNodeSlots();
     OptimalScratch::NodeSlot key;
     key.next = node.next.value;
-    key.ax = std::llround(node.a.x * 1e4), key.az = std::llround(node.a.z * 1e4);
-    key.bx = std::llround(node.b.x * 1e4), key.bz = std::llround(node.b.z * 1e4);
-    key.boundX = std::llround(node.boundFrom.x * 1e4), key.boundZ = std::llround(node.boundFrom.z * 1e4);
+    key.ax = quantized(node.a.x, 1e4), key.az = quantized(node.a.z, 1e4);
+    key.bx = quantized(node.b.x, 1e4), key.bz = quantized(node.b.z, 1e4);
+    key.boundX = quantized(node.boundFrom.x, 1e4), key.boundZ = quantized(node.boundFrom.z, 1e4);
     key.gM = node.gM;
     key.rootId = node.rootId;
     key.stamp = s_.stamp;

@@ -11,6 +11,10 @@
 #                    without, [runtime][geometry][ranges]
 #   nearest_layers_test  findNearestPoly over layered tiles and negative grid coordinates,
 #                    [runtime][layers]
+#   optimal_*_test   PathOptions::optimal, [runtime][optimal]: lengths equal an exact visibility
+#                    graph's on hand-made grid levels with holes (grid) and on baked levels with
+#                    random rotated prisms (baked); never longer than the default path on the
+#                    plaza and the shared levels, measured against Detour's ([detour]); statuses
 #   open_list_test   the A* open list (runtime/src/query_scratch.h): a short unsorted list that
 #                    turns into a binary heap when it grows; pops come out least f first either
 #                    way, [runtime][search][open]
