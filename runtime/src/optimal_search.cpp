@@ -2,8 +2,10 @@
 /// The optimal any-angle search (optimal_search.h): node generation, the search loop, and the
 /// corridor of the node chain. Every root is a point a path may pass (the start, or an end of a
 /// portal piece, which is a polygon vertex or where a cross-tile link or a wall begins), so every
-/// node stands for real paths; turning is allowed at every piece end (a superset of the mesh's
-/// obstacle corners), which keeps the search optimal whatever the filter cuts away.
+/// node stands for real paths. Turning is allowed at every piece end but a tile's vertices that
+/// polygons close round (MeshTile::innerVerts) when the filter passes the start's whole island: a
+/// superset of the obstacle corners, which keeps the search optimal whatever the filter cuts away.
+/// Equal nodes reached twice (same root, polygon, interval and fan bound, no shorter) are pushed once.
 
 #include "optimal_search.h"
 
