@@ -12,6 +12,10 @@
 #                    without, [runtime][geometry][ranges]
 #   nearest_layers_test  findNearestPoly over layered tiles and negative grid coordinates,
 #                    [runtime][layers]
+#   optimal_*_test   PathOptions::optimal, [runtime][optimal]: lengths equal an exact visibility
+#                    graph's on hand-made grid levels with holes (grid) and on baked levels with
+#                    random rotated prisms (baked); never longer than the default path on the
+#                    plaza and the shared levels, measured against Detour's ([detour]); statuses
 #   open_list_test   the A* open list (runtime/src/query_scratch.h): a short unsorted list that
 #                    turns into a binary heap when it grows; pops come out least f first either
 #                    way, [runtime][search][open]
@@ -41,6 +45,9 @@ nav_add_test(nav_tests_runtime
     geometry_test.cpp
     detail_ranges_test.cpp
     nearest_layers_test.cpp
+    optimal_baked_test.cpp
+    optimal_grid_test.cpp
+    optimal_level_test.cpp
     open_list_test.cpp
     point_graph_test.cpp
     poly_cost_test.cpp
