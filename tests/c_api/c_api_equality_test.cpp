@@ -45,6 +45,7 @@ nav::runtime::PathRequest requestOf(const Vec3& a, const Vec3& b, const nav_path
   request.filter.includeAreaMask = options.include_area_mask;
   request.filter.excludeAreaMask = options.exclude_area_mask;
   request.maxNodes = options.max_nodes;
+  request.optimal = options.optimal != 0;
   return request;
 }
 
@@ -88,12 +89,13 @@ void compareOnSample(const std::string& sampleGlb) {
   nav::runtime::NavQuery query(*mesh);
   uint64_t seed = 21;
   int withPoints = 0;
-  for (int combination = 0; combination < 8; ++combination) {
+  for (int combination = 0; combination < 16; ++combination) {
     nav_path_options options;
     REQUIRE(nav_path_options_defaults(&options) == NAV_OK);
     options.funnel = (combination & 1) ? 0 : 1;
     options.simplify = (combination & 2) ? 1 : 0;
     options.smooth = (combination & 4) ? NAV_SMOOTH_MEDIUM : NAV_SMOOTH_NONE;
+    options.optimal = (combination & 8) ? 1 : 0;
     for (int pair = 0; pair < 25; ++pair) {
       const Vec3 a = query.findRandomPoint({}, seed).point;
       const Vec3 b = query.findRandomPoint({}, seed).point;

@@ -87,10 +87,13 @@ TEST_CASE("C API: path options: size, optimal, smoothing, area masks", "[c_api][
   REQUIRE(byDefault.status == NAV_OK);
   CHECK(findPath(query.get(), kWestRoom, kEastRoom, &options).points == byDefault.points);
 
-  SECTION("optimal is not built yet: NAV_INVALID_INPUT naming issue 21") {
+  SECTION("optimal: the shortest path (here the straight one through the door)") {
     options.optimal = 1;
-    CHECK(findPath(query.get(), kWestRoom, kEastRoom, &options).status == NAV_INVALID_INPUT);
-    CHECK(std::string(nav_last_error()).find("optimal") != std::string::npos);
+    const CPath optimal = findPath(query.get(), kWestRoom, kEastRoom, &options);
+    REQUIRE(optimal.status == NAV_OK);
+    CHECK(optimal.lengthM <= byDefault.lengthM + 1e-4f);
+    CHECK(optimal.points.front() == byDefault.points.front());
+    CHECK(optimal.points.back() == byDefault.points.back());
   }
   SECTION("a size below the size field, or unknown trailing fields set, is NAV_INVALID_INPUT") {
     options.size = 2;

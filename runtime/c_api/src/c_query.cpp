@@ -42,13 +42,11 @@ nav_status applyOptions(const nav_path_options& options, nav::runtime::PathReque
   if (options.smooth < NAV_SMOOTH_NONE || options.smooth > NAV_SMOOTH_HIGH) {
     return fail(NAV_INVALID_INPUT, kFindPath, "smooth must be a nav_smooth_quality (0 .. 3)");
   }
-  if (options.optimal != 0) {
-    return fail(NAV_INVALID_INPUT, kFindPath, "optimal is not supported yet (issue 21): set it to 0");
-  }
   request.halfExtents = {options.half_extents[0], options.half_extents[1], options.half_extents[2]};
   request.modifiers.funnel = options.funnel != 0;
   request.modifiers.simplify = options.simplify != 0;
   request.modifiers.smooth = static_cast<nav::runtime::SmoothQuality>(options.smooth);
+  request.optimal = options.optimal != 0;
   request.filter.includeAreaMask = options.include_area_mask;
   request.filter.excludeAreaMask = options.exclude_area_mask;
   request.maxNodes = options.max_nodes;

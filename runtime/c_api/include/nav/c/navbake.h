@@ -75,7 +75,7 @@ typedef struct nav_path_options {
   int32_t funnel;             /* nonzero: string pulling (1); 0: through portal midpoints */
   int32_t simplify;           /* nonzero: raycast simplification after the funnel (0) */
   int32_t smooth;             /* a nav_smooth_quality (NAV_SMOOTH_NONE) */
-  int32_t optimal;            /* must be 0: the optimal search is not built yet (NAV_INVALID_INPUT) */
+  int32_t optimal;            /* nonzero: the shortest any-angle path (docs/runtime.md, "Optimal paths") (0) */
   uint64_t include_area_mask; /* bit a set: area a may be used (all bits) */
   uint64_t exclude_area_mask; /* bit a set: area a is never used, wins over include (0) */
   uint32_t max_nodes;         /* A* node budget, 0 = unlimited (0); hit: NAV_PARTIAL */
