@@ -33,8 +33,7 @@ void appendChain(Iterator first, Iterator last, std::vector<PointXZ>& hull) {
 
 namespace {
 
-/// True when `nodeName`, in lower case, is `word` or starts with it followed by a non-letter,
-/// and is not an assimp FBX helper.
+/// True when `nodeName`, in lower case, starts with `word`, and is not an assimp FBX helper.
 bool isMarkerWord(std::string_view nodeName, std::string_view word) {
   // assimp's FBX importer puts pivot helpers "NAME_$AssimpFbx$_Translation" (and the like) above
   // the node NAME: the node itself starts the door, below them.
@@ -43,7 +42,7 @@ bool isMarkerWord(std::string_view nodeName, std::string_view word) {
   for (size_t i = 0; i < word.size(); ++i) {
     if (std::tolower(static_cast<unsigned char>(nodeName[i])) != word[i]) return false;
   }
-  return nodeName.size() == word.size() || !std::isalpha(static_cast<unsigned char>(nodeName[word.size()]));
+  return true;
 }
 
 }  // namespace

@@ -15,13 +15,12 @@
 
 namespace nav::bake {
 
-/// True when a level node called `nodeName` is a door volume: its lower-case name is "door" or
-/// starts with "door" followed by a character that is not a letter ("door_main", "Door01",
-/// "door.001"; not "doorway_1.6m"), and it is not one of assimp's FBX pivot helpers (a name
-/// holding "$AssimpFbx$", whose child is the door node).
+/// True when a level node called `nodeName` is a door volume: its name starts with "door" in
+/// any case ("door_main", "Door01", "doorway"; not "backdoor"), and it is not one of assimp's
+/// FBX pivot helpers (a name holding "$AssimpFbx$", whose child is the door node).
 bool isDoorNodeName(std::string_view nodeName);
-/// True when a level node called `nodeName` is a waypoint: the same rule with the word
-/// "waypoint" ("waypoint_03", "Waypoint.A"; not "waypoints").
+/// True when a level node called `nodeName` is a waypoint: its name starts with "waypoint" in any
+/// case ("waypoint_03", "Waypoint.A", "waypoints_east"), FBX helpers excepted as above.
 bool isWaypointNodeName(std::string_view nodeName);
 
 /// The convex hull of `points` on XZ (Andrew's monotone chain), counter-clockwise in (x, z),

@@ -162,8 +162,8 @@ Scene buildCourtyard() {
   scene.nodes.push_back(ground());
   scene.nodes.push_back(perimeterWalls());
   scene.nodes.push_back(roomDividers());
-  scene.nodes.push_back(doorwayWall(0, cy::kDoorwayNarrowM, "doorway_0.8m"));
-  scene.nodes.push_back(doorwayWall(1, cy::kDoorwayWideM, "doorway_1.6m"));
+  scene.nodes.push_back(doorwayWall(0, cy::kDoorwayNarrowM, "wall_doorway_0.8m"));
+  scene.nodes.push_back(doorwayWall(1, cy::kDoorwayWideM, "wall_doorway_1.6m"));
   scene.nodes.push_back(tunnel(2, cy::kTunnelLowHeightM, "tunnel_1.5m"));
   scene.nodes.push_back(tunnel(3, cy::kTunnelHighHeightM, "tunnel_2.4m"));
   scene.nodes.push_back(thinWall());

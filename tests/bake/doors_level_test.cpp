@@ -158,20 +158,19 @@ TEST_CASE("doors: glTF extras nav_door name the door of any node", "[bake][doors
   CHECK(mesh.doors[0].areaId == mesh.areaNames[0].id);
 }
 
-TEST_CASE("doors: node names starting with the word door mark door volumes", "[bake][doors]") {
+TEST_CASE("doors: node names starting with door mark door volumes", "[bake][doors]") {
   using nav::bake::isDoorNodeName;
-  for (const char* name : {"door", "door_main", "Door01", "DOOR.001", "door-a"}) {
+  for (const char* name : {"door", "door_main", "Door01", "DOOR.001", "door-a", "doorway_1.6m", "doors", "Doorframe"}) {
     INFO(name);
     CHECK(isDoorNodeName(name));
   }
-  for (const char* name :
-       {"doorway_1.6m", "doors", "Doorframe", "backdoor", "do", "", "door_main_$AssimpFbx$_Translation"}) {
+  for (const char* name : {"backdoor", "wall_doorway_1.6m", "do", "", "door_main_$AssimpFbx$_Translation"}) {
     INFO(name);
     CHECK_FALSE(isDoorNodeName(name));
   }
   const std::filesystem::path dir = nav::test::scratchDir("doors_names");
   nav::Result<nav::bake::ImportedLevel> solid =
-      nav::bake::importLevel(writeScene(floorAndBox("doorway_block", kDoorBox), dir, "doorway.glb"));
+      nav::bake::importLevel(writeScene(floorAndBox("block_by_the_door", kDoorBox), dir, "doorway.glb"));
   REQUIRE(solid.ok());
   CHECK(solid.value().mesh.doors.empty());
   CHECK(solid.value().mesh.triangleCount() == 24);

@@ -70,9 +70,10 @@ bool closed(const lg::Level& lvl, const std::string& node) {
 TEST_CASE("levelgen: courtyard.glb loads in assimp with its named nodes and extras", "[bake][samples][levelgen]") {
   const lg::Level& lvl = level("courtyard.glb");
   const std::set<std::string> names(lvl.nodeNames.begin(), lvl.nodeNames.end());
-  for (const char* expected : {"ground", "water", "nav_exclude", "wall_5cm", "wall_one_sided", "ramp_15deg",
-                               "ramp_25deg", "ramp_35deg", "stairs", "bridge", "upper_slab_a", "upper_slab_b",
-                               "tunnel_1.5m", "tunnel_2.4m", "doorway_0.8m", "doorway_1.6m", "step_0.4m", "step_0.7m"}) {
+  for (const char* expected :
+       {"ground", "water", "nav_exclude", "wall_5cm", "wall_one_sided", "ramp_15deg", "ramp_25deg", "ramp_35deg",
+        "stairs", "bridge", "upper_slab_a", "upper_slab_b", "tunnel_1.5m", "tunnel_2.4m", "wall_doorway_0.8m",
+        "wall_doorway_1.6m", "step_0.4m", "step_0.7m"}) {
     CHECK(names.count(expected) == 1);
   }
   CHECK(names.size() == lvl.nodeNames.size());  // no name twice

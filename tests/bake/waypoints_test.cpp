@@ -23,7 +23,7 @@
 namespace {
 
 /// The scene: floor, wall block x 9..11 z 0..6, markers waypoint_a (2, 2), waypoint_b (18, 2),
-/// waypoint_c (10, 8.5) as 0.2 m boxes on the floor, and two nodes whose names are no waypoint's.
+/// Waypoint.c (10, 8.5) as 0.2 m boxes on the floor, and a pillar whose name is no waypoint's.
 nav::samples::Scene wallScene() {
   nav::samples::Scene scene;
   nav::samples::SceneNode floor;
@@ -42,8 +42,8 @@ nav::samples::Scene wallScene() {
     nav::samples::addBox(marker.mesh, {{at.x - 0.1f, at.y, at.z - 0.1f}, {at.x + 0.1f, at.y + 0.2f, at.z + 0.1f}});
     scene.nodes.push_back(marker);
   }
-  nav::samples::SceneNode pillar;  // "waypoints" is no waypoint: its box stays geometry
-  pillar.name = "waypoints";
+  nav::samples::SceneNode pillar;  // "pillar_waypoint" does not start with "waypoint": its box stays geometry
+  pillar.name = "pillar_waypoint";
   nav::samples::addBox(pillar.mesh, {{15, 0, 8}, {15.5f, 2, 8.5f}});
   scene.nodes.push_back(pillar);
   return scene;
@@ -70,7 +70,7 @@ TEST_CASE("waypoint nodes become a point graph joined where they see each other"
   CHECK(waypoints[1].posM.y == Approx(0.0f).margin(1e-5));  // the marker's bottom
   CHECK(waypoints[1].posM.z == Approx(2.0f));
   CHECK(level.value().stats.markerTriangles == 3 * 12);
-  // The markers are no geometry: floor, wall and the "waypoints" pillar are (3 boxes).
+  // The markers are no geometry: floor, wall and the pillar are (3 boxes).
   CHECK(level.value().mesh.triangleCount() == 3 * 12);
 
   nav::Result<std::vector<std::pair<uint32_t, uint32_t>>> pairs =
