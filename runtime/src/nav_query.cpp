@@ -275,9 +275,9 @@ void SnapshotHold::end() noexcept {
 bool NavQuery::isValid(PolyRef ref) noexcept { return acquire().isValid(ref); }
 
 const QueryFilter& NavQuery::underAreaState(const Snapshot& snapshot, const QueryFilter& filter) noexcept {
-  const AreaState& state = snapshot.areaState();
-  if (&filter == &areaFiltered_ || state.neutral()) return filter;  // applied already, or nothing to apply
-  areaFiltered_ = state.apply(filter);
+  if (&filter == &areaFiltered_ || detail::dataOf(snapshot).areaStateNeutral())
+    return filter;  // applied, or nothing to apply
+  areaFiltered_ = snapshot.areaState().apply(filter);
   return areaFiltered_;
 }
 

@@ -79,7 +79,7 @@ class OptimalSearch {
     s_.rootBestM.clear();
     beginRoots();
     startRef_ = startRef;
-    Root start{xzOf(startPos), startPos.y, 0, 0};
+    Root start{xzOf(startPos), startPos.y, 0, 0, {}, 0};
     start.id = rootIdOf(start.pos, start.y, 0);
     piecesOf(startRef, PolyRef{});
     for (const Piece& piece : s_.pieces) offer(piece, piece.a, piece.b, start, startRef, UINT32_MAX, 0, true);
@@ -356,7 +356,7 @@ class OptimalSearch {
       }
       return;
     }
-    const Root root{node.root, 0, node.gM, node.rootId};
+    const Root root{node.root, 0, node.gM, node.rootId, {}, 0};
     Root rootA{node.a, node.aY, node.gM + optimal::dist(node.root, node.a), UINT32_MAX, node.root, -1};
     Root rootB{node.b, node.bY, node.gM + optimal::dist(node.root, node.b), UINT32_MAX, node.root, 1};
     if (node.aTurn) rootA.id = rootIdOf(rootA.pos, rootA.y, rootA.gM);

@@ -27,7 +27,10 @@ class SnapshotBuilder {
   /// Removes the tile at `key` (the slot's salt changes). False when none is resident.
   bool remove(const TileKey& key);
   /// Sets the area state (closed doors, switched-off areas, cost scales) of the next snapshot.
-  void setAreaState(const AreaState& state) { next_->areaState_ = state; }
+  void setAreaState(const AreaState& state) {
+    next_->areaState_ = state;
+    next_->areaStateNeutral_ = state.neutral();
+  }
   /// The area state of the next snapshot (the previous one's until set).
   const AreaState& areaState() const { return next_->areaState_; }
   /// Relinks the changed tiles and their neighbours, labels the islands again (islands.h) and

@@ -57,6 +57,8 @@ class SnapshotData final : public Snapshot {
   /// The islands (connected components) of the polygons across tiles; null in an empty mesh's
   /// first snapshot.
   const IslandTable* islands() const noexcept { return islands_.get(); }
+  /// True when the area state changes nothing (queries use the caller's filter as it is).
+  bool areaStateNeutral() const noexcept { return areaStateNeutral_; }
 
  private:
   friend class nav::runtime::Snapshot;
@@ -65,6 +67,7 @@ class SnapshotData final : public Snapshot {
   uint64_t version_ = 0;
   NavMeshParams params_;
   AreaState areaState_;
+  bool areaStateNeutral_ = true;  // areaState_.neutral(), worked out when it is set
   uint32_t totalPolys_ = 0;
   std::vector<SlotEntry> slots_;
   std::vector<std::shared_ptr<const MeshTile>> tileOwners_;   // by slot

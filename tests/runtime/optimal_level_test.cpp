@@ -73,7 +73,9 @@ double lengthXZ(const std::vector<PathCorner>& corners) {
 
 /// The value at fraction q (0..1) of sorted `values`.
 double quantile(const std::vector<double>& values, double q) {
-  return values.empty() ? 0 : values[std::min(values.size() - 1, static_cast<size_t>(q * values.size()))];
+  return values.empty()
+             ? 0
+             : values[std::min(values.size() - 1, static_cast<size_t>(q * static_cast<double>(values.size())))];
 }
 
 /// Random points on `mesh` (seeded).
@@ -254,10 +256,11 @@ TEST_CASE("optimal: the path request pipeline and its modifiers take optimal pat
     CHECK(best.status == normal.status);
     if (best.status != QueryStatus::Ok) continue;
     ++complete;
-    auto length = [](const std::vector<Vec3>& points) {
+    auto length = [](const std::vector<Vec3>& corners) {
       double m = 0;
-      for (size_t k = 1; k < points.size(); ++k)
-        m += std::hypot(points[k].x - points[k - 1].x, points[k].y - points[k - 1].y, points[k].z - points[k - 1].z);
+      for (size_t k = 1; k < corners.size(); ++k)
+        m += std::hypot(corners[k].x - corners[k - 1].x, corners[k].y - corners[k - 1].y,
+                        corners[k].z - corners[k - 1].z);
       return m;
     };
     shorterOrEqual += length(best.points) <= length(normal.points) + 1e-3 ? 1 : 0;

@@ -17,6 +17,8 @@ namespace {
 
 /// The smallest angle between the truncating disc's normal and the pair's axis, radians.
 constexpr double kMinCutoffTurnRad = 0.05;
+constexpr double kCosMinCutoffTurn = 0.99875026039496624;   ///< cos(kMinCutoffTurnRad)
+constexpr double kSinMinCutoffTurn = 0.049979169270678331;  ///< sin(kMinCutoffTurnRad)
 /// The shortest own horizon of an agent, seconds (as the solver's horizons).
 constexpr double kMinOwnHorizonS = 1e-3;
 
@@ -60,14 +62,28 @@ std::pair<Vec2d, double> nearestOnDisc(Vec2d relVelocity, Vec2d centre, double r
 /// with the symmetry breaker: the normal is turned at least kMinCutoffTurnRad away from the
 /// axis (to the side each agent keeps to its right, exactly on it), still on the disc's arc
 /// between the legs. Without it two agents exactly head-on only slow down to a standstill.
+/// Without trigonometry: the least turn is min(kMinCutoffTurnRad, half the arc's half-angle
+/// acos(radius / |relPosition|)), taken as a cosine and sine (half-angle formulas; the smaller
+/// angle has the larger cosine); `w` turned at least that far from the axis gives the normal
+/// itself, else the axis is turned by the least turn towards `w`'s side (clockwise when `w` lies
+/// on the axis or is zero).
 std::pair<Vec2d, double> nearestOnCutoff(Vec2d relPosition, Vec2d w, double radius, double horizonS) {
   const Vec2d back = unitOr(relPosition * -1.0, Vec2d{1, 0});
-  const double turnRad = std::atan2(det(back, w), dot(back, w));
-  const double arcHalfAngleRad = std::acos(std::min(radius / std::sqrt(lengthSq(relPosition)), 1.0));
-  const double minTurnRad = std::min(kMinCutoffTurnRad, 0.5 * arcHalfAngleRad);
-  const double usedRad = turnRad > 0 ? std::max(turnRad, minTurnRad) : std::min(turnRad, -minTurnRad);
-  const double c = std::cos(usedRad), s = std::sin(usedRad);
-  const Vec2d normal{back.x * c - back.z * s, back.x * s + back.z * c};
+  const double cosArc = std::min(radius / std::sqrt(lengthSq(relPosition)), 1.0);
+  double cosLeast = std::sqrt(0.5 * (1 + cosArc));
+  double sinLeast = std::sqrt(std::max(0.0, 0.5 * (1 - cosArc)));
+  if (cosLeast < kCosMinCutoffTurn) {
+    cosLeast = kCosMinCutoffTurn;
+    sinLeast = kSinMinCutoffTurn;
+  }
+  const double wLength = std::sqrt(lengthSq(w));
+  Vec2d normal;
+  if (wLength > 0 && dot(back, w) <= cosLeast * wLength) {
+    normal = w * (1.0 / wLength);
+  } else {
+    const double s = det(back, w) > 0 ? sinLeast : -sinLeast;
+    normal = {back.x * cosLeast - back.z * s, back.x * s + back.z * cosLeast};
+  }
   return {normal, radius / horizonS - dot(w, normal)};
 }
 
