@@ -55,6 +55,7 @@ nav_add_test(nav_tests_runtime
     islands_test.cpp
     straight_path_corridor_test.cpp
     service_fixture.cpp
+    ${PROJECT_SOURCE_DIR}/tests/sample_bake.cpp
     service_modifiers_test.cpp
     service_pool_test.cpp
     service_swap_stress_test.cpp

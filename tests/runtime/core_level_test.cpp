@@ -17,6 +17,7 @@
 #include "courtyard_layout.h"
 #include "nav/bake/bake.h"
 #include "nav/bake/import.h"
+#include "sample_bake.h"
 #include "test_paths.h"
 
 using namespace nav;
@@ -25,24 +26,9 @@ namespace court = nav::samples::courtyard;
 
 namespace {
 
-/// Imports and bakes `path` in memory and parses the result as a .nav would be read.
-NavFile bakeToNavFile(const std::filesystem::path& path, const BakeConfig& config) {
-  Result<bake::ImportedLevel> level = bake::importLevel(path);
-  REQUIRE(level.ok());
-  bake::BakeOptions options;
-  options.threads = 2;
-  Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config, options);
-  REQUIRE(baked.ok());
-  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-  REQUIRE(bytes.ok());
-  Result<NavFile> file = parseNavFile(std::move(bytes).value(), path.string());
-  REQUIRE(file.ok());
-  return std::move(file).value();
-}
-
 /// The courtyard baked once for every test case here (default = the paper's config).
 const NavFile& courtyardFile() {
-  static const NavFile file = bakeToNavFile(nav::test::samplePath("courtyard.glb"), BakeConfig{});
+  static const NavFile file = nav::test::bakeLevelNavFile(nav::test::samplePath("courtyard.glb"), BakeConfig{});
   return file;
 }
 
@@ -211,7 +197,7 @@ TEST_CASE("Detour comparison on the shared levels (recast-demo preset)", "[runti
     std::ifstream in(referencePath);
     REQUIRE(in.good());
     const nlohmann::json reference = nlohmann::json::parse(in);
-    const NavFile file = bakeToNavFile(*shared / "levels" / (level + ".glb"), config);
+    const NavFile file = nav::test::bakeLevelNavFile(*shared / "levels" / (level + ".glb"), config);
     Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
     REQUIRE(mesh.ok());
     NavQuery query(*mesh.value());
@@ -274,7 +260,7 @@ TEST_CASE("query timing on the shared levels", "[.bench][runtime][core]") {
   for (const std::string level : {"dungeon", "nav_test", "undulating", "ctf_inyard", "oa_dm5"}) {
     std::ifstream in(*shared / "reference" / (level + "_recastdemo.json"));
     const nlohmann::json reference = nlohmann::json::parse(in);
-    const NavFile file = bakeToNavFile(*shared / "levels" / (level + ".glb"), recastDemoPreset());
+    const NavFile file = nav::test::bakeLevelNavFile(*shared / "levels" / (level + ".glb"), recastDemoPreset());
     Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file);
     REQUIRE(mesh.ok());
     NavQuery query(*mesh.value());

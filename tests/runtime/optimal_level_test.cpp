@@ -15,6 +15,7 @@
 #include "nav/bake/bake.h"
 #include "nav/bake/import.h"
 #include "nav/runtime/path_request.h"
+#include "sample_bake.h"
 #include "test_paths.h"
 
 using namespace nav;
@@ -22,19 +23,9 @@ using namespace nav::runtime;
 
 namespace {
 
-/// Imports and bakes `path` in memory into a mesh.
+/// `path` baked in memory with `config` (tests/sample_bake.h), loaded into a mesh.
 std::unique_ptr<NavMesh> bakeMesh(const std::filesystem::path& path, const BakeConfig& config) {
-  Result<bake::ImportedLevel> level = bake::importLevel(path);
-  REQUIRE(level.ok());
-  bake::BakeOptions options;
-  options.threads = 2;
-  Result<bake::BakeResult> baked = bake::bakeLevel(level.value().mesh, config, options);
-  REQUIRE(baked.ok());
-  Result<std::vector<uint8_t>> bytes = encodeNavFile(baked.value().header, baked.value().tiles);
-  REQUIRE(bytes.ok());
-  Result<NavFile> file = parseNavFile(std::move(bytes).value(), path.string());
-  REQUIRE(file.ok());
-  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(file.value());
+  Result<std::unique_ptr<NavMesh>> mesh = NavMesh::fromNavFile(nav::test::bakeLevelNavFile(path, config));
   REQUIRE(mesh.ok());
   return std::move(mesh).value();
 }

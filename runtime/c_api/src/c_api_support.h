@@ -55,6 +55,17 @@ struct nav_obstacles {
 
 namespace nav::capi {
 
+/// A generational id (slot index, generation) as the C API's uint64: index low, generation high.
+template <class Id>
+uint64_t packId(Id id) noexcept {
+  return (uint64_t(id.generation) << 32) | id.index;
+}
+/// The generational id of type Id a C uint64 names (see packId).
+template <class Id>
+Id unpackId(uint64_t id) noexcept {
+  return Id{uint32_t(id & 0xffffffffu), uint32_t(id >> 32)};
+}
+
 /// Sets this thread's message to `message` (truncated to the buffer) and returns `status`.
 nav_status fail(nav_status status, const char* message) noexcept;
 /// fail() with "PREFIX: DETAIL".

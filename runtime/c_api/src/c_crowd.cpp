@@ -18,9 +18,7 @@ using nav::crowd::CrowdStatus;
 namespace {
 
 // The C id of an agent: index low, generation high (0 = none).
-nav_agent_id packId(AgentId id) noexcept { return (uint64_t(id.generation) << 32) | id.index; }
 // The crowd's id of a C id.
-AgentId unpackId(nav_agent_id id) noexcept { return AgentId{uint32_t(id & 0xffffffffu), uint32_t(id >> 32)}; }
 
 // The nav_status of a crowd call, with a message naming `function` unless Ok.
 nav_status crowdStatus(const char* function, CrowdStatus status) noexcept {
@@ -102,7 +100,7 @@ nav::crowd::AgentParams toAgentParams(const nav_agent_params& in) noexcept {
 
 // One agent's view, or NAV_STALE.
 nav_status viewOf(const char* function, const nav_crowd& crowd, nav_agent_id id, nav::crowd::AgentView& view) {
-  const nav::crowd::AgentResult agent = crowd.crowd.agent(unpackId(id));
+  const nav::crowd::AgentResult agent = crowd.crowd.agent(nav::capi::unpackId<AgentId>(id));
   if (agent.status != CrowdStatus::Ok) return crowdStatus(function, agent.status);
   view = agent.view;
   return NAV_OK;
@@ -165,15 +163,16 @@ nav_status nav_crowd_add_agent(nav_crowd* crowd, const float pivot[3], float piv
   return guarded(kFunction, [&] {
     const nav::crowd::AddAgentResult added =
         crowd->crowd.addAgent({pivot[0], pivot[1], pivot[2]}, pivot_height, toAgentParams(resolved));
-    if (added.status == CrowdStatus::Ok) *out = packId(added.id);
+    if (added.status == CrowdStatus::Ok) *out = nav::capi::packId(added.id);
     return crowdStatus(kFunction, added.status);
   });
 }
 
 nav_status nav_crowd_remove_agent(nav_crowd* crowd, nav_agent_id id) {
   if (crowd == nullptr) return nullArgument("nav_crowd_remove_agent", "crowd");
-  return guarded("nav_crowd_remove_agent",
-                 [&] { return crowdStatus("nav_crowd_remove_agent", crowd->crowd.removeAgent(unpackId(id))); });
+  return guarded("nav_crowd_remove_agent", [&] {
+    return crowdStatus("nav_crowd_remove_agent", crowd->crowd.removeAgent(nav::capi::unpackId<AgentId>(id)));
+  });
 }
 
 nav_status nav_crowd_set_target(nav_crowd* crowd, nav_agent_id id, const float target[3]) {
@@ -182,14 +181,16 @@ nav_status nav_crowd_set_target(nav_crowd* crowd, nav_agent_id id, const float t
   if (target == nullptr) return nullArgument(kFunction, "target");
   if (!allFinite(target, 3)) return fail(NAV_INVALID_INPUT, kFunction, "target must be finite");
   return guarded(kFunction, [&] {
-    return crowdStatus(kFunction, crowd->crowd.setTarget(unpackId(id), {target[0], target[1], target[2]}));
+    return crowdStatus(kFunction,
+                       crowd->crowd.setTarget(nav::capi::unpackId<AgentId>(id), {target[0], target[1], target[2]}));
   });
 }
 
 nav_status nav_crowd_clear_target(nav_crowd* crowd, nav_agent_id id) {
   if (crowd == nullptr) return nullArgument("nav_crowd_clear_target", "crowd");
-  return guarded("nav_crowd_clear_target",
-                 [&] { return crowdStatus("nav_crowd_clear_target", crowd->crowd.clearTarget(unpackId(id))); });
+  return guarded("nav_crowd_clear_target", [&] {
+    return crowdStatus("nav_crowd_clear_target", crowd->crowd.clearTarget(nav::capi::unpackId<AgentId>(id)));
+  });
 }
 
 nav_status nav_crowd_update(nav_crowd* crowd, float dt_s) {
@@ -215,7 +216,7 @@ nav_status nav_crowd_read_agent_ids(const nav_crowd* crowd, nav_agent_id* ids, s
   return guarded(kFunction, [&] {
     const std::vector<AgentId> live = crowd->crowd.agentIds();
     *count = live.size();
-    for (size_t i = 0; i < live.size() && i < max_agents; ++i) ids[i] = packId(live[i]);
+    for (size_t i = 0; i < live.size() && i < max_agents; ++i) ids[i] = nav::capi::packId(live[i]);
     if (live.size() > max_agents) return fail(NAV_BUFFER_TOO_SMALL, kFunction, "ids is too small: *count are needed");
     return succeed();
   });

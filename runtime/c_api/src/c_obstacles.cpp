@@ -14,14 +14,13 @@ using nav::dynamic::ObstacleId;
 
 namespace {
 
-nav_obstacle_id packId(ObstacleId id) noexcept { return (uint64_t(id.generation) << 32) | id.index; }
-ObstacleId unpackId(nav_obstacle_id id) noexcept { return ObstacleId{uint32_t(id & 0xffffffffu), uint32_t(id >> 32)}; }
 nav::Vec3 vec3(const float v[3]) noexcept { return {v[0], v[1], v[2]}; }
 
 // NAV_OK, or NAV_STALE for an id the world does not hold, or NAV_INVALID_INPUT with the message.
 nav_status fromStatus(const nav_obstacles& obstacles, nav_obstacle_id id, const nav::Status& status) noexcept {
   if (status.ok()) return succeed();
-  if (!obstacles.world.contains(unpackId(id))) return fail(NAV_STALE, status.error().message.c_str());
+  if (!obstacles.world.contains(nav::capi::unpackId<ObstacleId>(id)))
+    return fail(NAV_STALE, status.error().message.c_str());
   return fail(NAV_INVALID_INPUT, status.error().message.c_str());
 }
 
@@ -30,7 +29,7 @@ nav_status add(const char* function, nav_obstacles& obstacles, const nav::dynami
                const nav::dynamic::ObstaclePose& pose, nav_obstacle_id* out) {
   nav::Result<ObstacleId> added = obstacles.world.addObstacle(shape, pose);
   if (!added.ok()) return fail(NAV_INVALID_INPUT, function, added.error().message.c_str());
-  *out = packId(added.value());
+  *out = nav::capi::packId(added.value());
   return succeed();
 }
 
@@ -102,14 +101,17 @@ nav_status nav_obstacle_move(nav_obstacles* obstacles, nav_obstacle_id id, const
   if (obstacles == nullptr) return nullArgument(kFunction, "obstacles");
   if (center == nullptr) return nullArgument(kFunction, "center");
   return guarded(kFunction, [&] {
-    return fromStatus(*obstacles, id, obstacles->world.moveObstacle(unpackId(id), {vec3(center), yaw_rad}));
+    return fromStatus(*obstacles, id,
+                      obstacles->world.moveObstacle(nav::capi::unpackId<ObstacleId>(id), {vec3(center), yaw_rad}));
   });
 }
 
 nav_status nav_obstacle_remove(nav_obstacles* obstacles, nav_obstacle_id id) {
   constexpr const char* kFunction = "nav_obstacle_remove";
   if (obstacles == nullptr) return nullArgument(kFunction, "obstacles");
-  return guarded(kFunction, [&] { return fromStatus(*obstacles, id, obstacles->world.removeObstacle(unpackId(id))); });
+  return guarded(kFunction, [&] {
+    return fromStatus(*obstacles, id, obstacles->world.removeObstacle(nav::capi::unpackId<ObstacleId>(id)));
+  });
 }
 
 nav_status nav_obstacles_update(nav_obstacles* obstacles, double now_s, size_t* tiles_rebuilt) {
